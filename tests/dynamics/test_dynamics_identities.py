@@ -157,7 +157,9 @@ def test_cartesian_dynamics_singular_raises() -> None:
         placements=robot.chain.placements[:2], axes=robot.chain.axes[:2],
         prismatic=robot.chain.prismatic[:2], offsets=robot.chain.offsets[:2],
         masses=robot.chain.masses[:2], coms=robot.chain.coms[:2],
-        inertias=robot.chain.inertias[:2], viscous=[0, 0], coulomb=[0, 0]), 1.0)
+        inertias=robot.chain.inertias[:2], viscous=[0, 0], coulomb=[0, 0],
+        lower=robot.lower[:2], upper=robot.upper[:2], velocity_limits=robot.velocity_limits[:2],
+        effort_limits=robot.effort_limits[:2]), 1.0)
     with pytest.raises(SingularityError, match="fewer than 6 joints"):
         dyn.cartesian_dynamics(two_link, [0.1, 0.2], [0.0, 0.0])
 

@@ -1,4 +1,4 @@
-"""Validation of a chain's inertials and the constants the dynamics kernels run on.
+"""The constants the dynamics kernels run on.
 
 The kernels in this subpackage work in *canonical joint frames*: for every joint the
 frame is turned (by a fixed rotation ``A_i`` with ``A_i e_z = axes[i]``) so that the joint
@@ -24,71 +24,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from robotik.kinematics._chain import Chain, as_chain
+from robotik.kinematics import Chain, check_inertials
+from robotik.kinematics._chain import as_chain
 from robotik.kinematics._forward import _alignment
 
 FloatArray = NDArray[np.float64]
 
 __all__ = ["DynamicsModel", "as_chain", "check_inertials", "dynamics_model"]
-
-
-def _link_label(i: int, names: tuple[str, ...] | None) -> str:
-    label = f"link {i + 1}"
-    if names is not None and i < len(names):
-        label += f" ({names[i]})"
-    return label
-
-
-def check_inertials(chain: Chain, names: tuple[str, ...] | None = None) -> None:
-    """Check the inertial and friction parameters of a chain, naming the offending link.
-
-    Masses and friction coefficients must be non-negative, each inertia (about the centre of
-    mass) symmetric and positive semi-definite (a point mass has a zero inertia). The
-    triangle inequality of principal moments is not enforced: textbook data such as the
-    Puma 560's link 1 (only Izz given) violate it and are still useful.
-
-    Parameters
-    ----------
-    chain : Chain
-        The chain to check.
-    names : tuple of str, optional
-        Joint names used in the messages.
-
-    Raises
-    ------
-    ValueError
-        Naming the link and the violated property.
-
-    Examples
-    --------
-    >>> import numpy as np
-    >>> from robotik.kinematics import Chain
-    >>> c = Chain(placements=np.eye(4)[None], axes=[[0, 0, 1]], prismatic=[False],
-    ...           masses=[-1.0])
-    >>> check_inertials(c)
-    Traceback (most recent call last):
-    ...
-    ValueError: Expected a non-negative mass for link 1, got -1.0
-    """
-    for i in range(chain.n_joints):
-        label = _link_label(i, names)
-        m = float(chain.masses[i])
-        if m < 0:
-            raise ValueError(f"Expected a non-negative mass for {label}, got {m}")
-        inertia = chain.inertias[i]
-        scale = max(float(np.abs(inertia).max()), 1e-300)
-        if np.abs(inertia - inertia.T).max() > 1e-9 * scale:
-            raise ValueError(f"Expected a symmetric inertia for {label}, got {inertia.tolist()}")
-        eig = np.linalg.eigvalsh(inertia)
-        if eig[0] < -1e-12 * scale:
-            raise ValueError(
-                f"Expected a positive (semi-)definite inertia for {label}, "
-                f"got principal moments {eig.tolist()}")
-        for key in ("viscous", "coulomb"):
-            value = float(getattr(chain, key)[i])
-            if value < 0:
-                raise ValueError(f"Expected a non-negative {key} friction for joint {i + 1}, "
-                                 f"got {value}")
 
 
 _EPS = 1e-15
@@ -150,7 +92,6 @@ def dynamics_model(chain: Chain) -> DynamicsModel:
     model = _CACHE.get(chain)
     if model is not None:
         return model
-    check_inertials(chain)
     n = chain.n_joints
     # the same canonical frames as the kinematics kernels (identity for +z axes)
     align = np.array([_alignment(chain.axes[i])[:3, :3] for i in range(n)]).reshape(n, 3, 3)

@@ -8,7 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar, check_vector
-from robotik.dynamics._model import as_chain, check_inertials
+from robotik.dynamics._model import as_chain
 from robotik.kinematics._chain import Chain
 
 __all__ = ["combine_inertias", "with_friction", "with_payload"]
@@ -115,11 +115,10 @@ def with_payload(chain: Any, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
     c_p = check_vector(com, "com", 3)
     I_p = np.zeros((3, 3)) if inertia is None else check_array(inertia, "inertia", (3, 3),
                                                                  batch=False)
-    probe = Chain(placements=np.eye(4)[None], axes=np.array([[0.0, 0.0, 1.0]]),
-                  prismatic=np.array([False]), masses=np.array([m_p]), coms=c_p[None],
-                  inertias=I_p[None])
-    try:
-        check_inertials(probe)
+    try:  # the payload's inertial passes the checks of a link's
+        Chain(placements=np.eye(4)[None], axes=np.array([[0.0, 0.0, 1.0]]),
+              prismatic=np.array([False]), masses=np.array([m_p]), coms=c_p[None],
+              inertias=I_p[None])
     except ValueError as exc:
         raise ValueError(str(exc).replace("link 1", "the payload")) from None
     T = chain.flange @ chain.tool
@@ -170,6 +169,4 @@ def with_friction(chain: Any, viscous: ArrayLike, coulomb: ArrayLike) -> Chain:
         if arr.shape != (n,):
             raise ValueError(f"Expected {name} with shape ({n},), got shape {arr.shape}")
         values[name] = arr
-    new = chain.replace(**values)
-    check_inertials(new)
-    return new
+    return chain.replace(**values)  # checks the coefficients

@@ -6,7 +6,7 @@ methods delegate to them.
 
 from __future__ import annotations
 
-from robotik.kinematics._chain import Chain, chain_frames
+from robotik.kinematics._chain import Chain, chain_frames, check_inertials
 from robotik.kinematics._forward import forward_kinematics, link_frames
 from robotik.kinematics._ik import IKSolutions, analytic_inverse_kinematics, confdata_from_joints
 from robotik.kinematics._jacobian import (
@@ -45,6 +45,7 @@ __all__ = [
     "analytic_jacobian",
     "cartesian_path",
     "chain_frames",
+    "check_inertials",
     "condition_number",
     "confdata_from_joints",
     "euler_rate_matrix",

@@ -14,6 +14,13 @@ kernels in :mod:`robotik.kinematics` and :mod:`robotik.dynamics` never need the
 - inertials, per link i (the body that joint i moves), in joint i's frame:
   ``masses`` (n,), ``coms`` (n, 3), ``inertias`` (n, 3, 3) about the centre of mass.
 - friction per joint: ``viscous`` (n,), ``coulomb`` (n,).
+- joint limits: ``lower``, ``upper`` (n,) positions (rad or m), ``velocity_limits``,
+  ``effort_limits`` (n,) (rad/s or m/s, N m or N); unlimited by default.
+
+The chain is frozen: everything derived from it (the canonical joint frames, generated
+kernels, the OPW parameters of the analytic inverse kinematics) is computed from these
+arrays on first use and cached on the chain object itself, so a changed robot is a new chain
+and nothing derived can go stale.
 
 The pose of joint frame i is ``T_world_Ji = base @ prod_{k<=i} placements[k] @ motion_k``
 with ``motion_k`` a rotation about (revolute) or a translation along (prismatic)
@@ -22,16 +29,30 @@ with ``motion_k`` a rotation about (revolute) or a translation along (prismatic)
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
-from robotik.transforms._transform import check_transform
+from robotik.transforms import check_transform
 
-__all__ = ["Chain", "as_chain", "chain_frames", "check_joint_values", "joint_motion"]
+from ._canonical import CanonicalFrames, CanonicalInertials, canonical_frames, canonical_inertials
+
+__all__ = ["Chain", "as_chain", "chain_frames", "check_inertials", "check_joint_values",
+           "joint_motion"]
+
+#: Arrays that fix the chain's geometry; a chain that differs from another only in the
+#: other arrays (inertials, friction, limits) shares its geometry-derived cached data.
+GEOMETRY_FIELDS = ("placements", "axes", "prismatic", "offsets", "flange", "base", "tool")
+#: Relative and absolute tolerance (kg m^2) of the inertia checks: values printed to six or
+#: seven significant digits in real URDF files (and noise such as 1e-30 off-diagonals) pass,
+#: a non-physical inertia (a principal moment below -tol) does not.
+INERTIA_RTOL = 1e-6
+INERTIA_ATOL = 1e-12
 
 FloatArray = NDArray[np.float64]
 
@@ -46,7 +67,9 @@ def _readonly(a: np.ndarray) -> np.ndarray:
 class Chain:
     """Arrays of a serial joint chain (see the module docstring for the meaning).
 
-    All arrays are checked, copied and made read-only, so a chain is immutable.
+    All arrays are checked, copied and made read-only, so a chain is immutable. Derived data
+    (the canonical frames, generated kernels, the OPW parameters) is computed on first use
+    and cached on the chain; :meth:`replace` makes a new chain.
 
     Parameters
     ----------
@@ -61,23 +84,32 @@ class Chain:
     flange, base, tool : array_like, shape (4, 4), optional
         Rigid transforms; identity by default.
     masses, coms, inertias : array_like, shapes (n,), (n, 3), (n, 3, 3), optional
-        Link inertials in the joint frames (zeros by default).
+        Link inertials in the joint frames (zeros by default): mass (kg), centre of mass (m),
+        inertia about the centre of mass (kg m^2); checked by :func:`check_inertials`.
     viscous, coulomb : array_like, shape (n,), optional
-        Joint friction coefficients (zeros by default).
+        Joint friction coefficients (zeros by default), >= 0.
+    lower, upper : array_like, shape (n,), optional
+        Joint position limits (rad or m), ``lower <= upper``; ``-inf``/``inf`` by default.
+    velocity_limits, effort_limits : array_like, shape (n,), optional
+        Joint speed (rad/s or m/s) and effort (N m or N) limits, >= 0; ``inf`` by default.
+    names : sequence of str, optional
+        Joint names, used only in error messages (a robot passes its joint names).
 
     Raises
     ------
     ValueError
         Naming the argument, for wrong shapes, NaN or inf, non-unit axes, joint types other
-        than booleans or 0/1, or transforms that are not rigid.
+        than booleans or 0/1, transforms that are not rigid, limits with NaN or
+        ``lower > upper``, negative speed or effort limits, or inertials that are not
+        physical (naming the link, see :func:`check_inertials`).
 
     Examples
     --------
     >>> import numpy as np
     >>> c = Chain(placements=np.tile(np.eye(4), (2, 1, 1)), axes=[[0, 0, 1], [0, 0, 1]],
     ...           prismatic=[False, False])
-    >>> c.n_joints
-    2
+    >>> c.n_joints, c.upper.tolist()
+    (2, [inf, inf])
     >>> Chain(placements=[np.eye(4)], axes=[[0, 0, 1]], prismatic=["P"])
     Traceback (most recent call last):
     ...
@@ -96,6 +128,10 @@ class Chain:
     inertias: FloatArray
     viscous: FloatArray
     coulomb: FloatArray
+    lower: FloatArray
+    upper: FloatArray
+    velocity_limits: FloatArray
+    effort_limits: FloatArray
 
     def __init__(
         self,
@@ -111,6 +147,12 @@ class Chain:
         inertias: ArrayLike | None = None,
         viscous: ArrayLike | None = None,
         coulomb: ArrayLike | None = None,
+        lower: ArrayLike | None = None,
+        upper: ArrayLike | None = None,
+        velocity_limits: ArrayLike | None = None,
+        effort_limits: ArrayLike | None = None,
+        *,
+        names: Sequence[str] | None = None,
     ) -> None:
         placements_a = check_array(placements, "placements", (None, 4, 4), batch=False)
         check_transform(placements_a, name="placements")
@@ -128,6 +170,7 @@ class Chain:
         if kind != "b" and not (kind in "iuf" and np.all((prismatic_a == 0) | (prismatic_a == 1))):
             raise ValueError(
                 f"Expected prismatic with booleans (or 0/1), got {prismatic_a.tolist()}")
+        labels = _joint_labels(n, names)
 
         def array(value: ArrayLike | None, name: str, tail: tuple[int, ...]) -> FloatArray:
             if value is None:
@@ -152,7 +195,10 @@ class Chain:
             "inertias": array(inertias, "inertias", (n, 3, 3)),
             "viscous": array(viscous, "viscous", (n,)),
             "coulomb": array(coulomb, "coulomb", (n,)),
+            **_check_limits(n, labels, lower=lower, upper=upper,
+                            velocity_limits=velocity_limits, effort_limits=effort_limits),
         }
+        _check_inertial_arrays(values, labels)
         for key, value in values.items():
             object.__setattr__(self, key, _readonly(value))
 
@@ -161,15 +207,156 @@ class Chain:
         """Number of joints n."""
         return int(self.placements.shape[0])
 
-    def replace(self, **changes: ArrayLike) -> Chain:
-        """A new chain with some arrays replaced (the chain itself is immutable)."""
-        values = {k: getattr(self, k) for k in self.__dataclass_fields__}
+    # ------------------------------------------------------------ derived data (cached)
+    @cached_property
+    def canonical(self) -> CanonicalFrames:
+        """The geometry in canonical joint frames (each joint moves about or along z)."""
+        return canonical_frames(self)
+
+    @cached_property
+    def canonical_inertials(self) -> CanonicalInertials:
+        """The link inertials and friction in the canonical joint frames, as floats."""
+        return canonical_inertials(self)
+
+    def replace(self, *, names: Sequence[str] | None = None, **changes: ArrayLike) -> Chain:
+        """A new chain with some arrays replaced (the chain itself is immutable).
+
+        Everything derived is recomputed for the new chain, except that data derived from
+        the geometry alone (the :data:`GEOMETRY_FIELDS`) is shared when none of those
+        arrays changes (e.g. a new payload or friction).
+
+        Examples
+        --------
+        >>> c = Chain(placements=[np.eye(4)], axes=[[0, 0, 1]], prismatic=[False])
+        >>> c.replace(masses=[2.0]).masses.tolist()
+        [2.0]
+        >>> c.replace(mass=[2.0])
+        Traceback (most recent call last):
+        ...
+        TypeError: Chain has no array 'mass'; its arrays are placements, axes, prismatic, \
+offsets, flange, base, tool, masses, coms, inertias, viscous, coulomb, lower, upper, \
+velocity_limits, effort_limits
+        """
+        fields = tuple(self.__dataclass_fields__)
+        unknown = [k for k in changes if k not in fields]
+        if unknown:
+            raise TypeError(f"Chain has no array {unknown[0]!r}; its arrays are "
+                            f"{', '.join(fields)}")
+        values: dict[str, Any] = {k: getattr(self, k) for k in fields}
         values.update(changes)
-        return Chain(**values)
+        new = Chain(**values, names=names)
+        if not any(k in GEOMETRY_FIELDS for k in changes):
+            cache = vars(self)
+            for key in GEOMETRY_CACHE:
+                if key in cache:
+                    vars(new)[key] = cache[key]
+        return new
 
     def __reduce__(self) -> tuple[type[Chain], tuple[Any, ...]]:
-        # pickle and deepcopy through __init__, so copies are checked and read-only too
+        # pickle and deepcopy through __init__, so copies are checked and read-only too (and
+        # the cached derived data is recomputed, not copied)
         return (Chain, tuple(getattr(self, k) for k in self.__dataclass_fields__))
+
+
+#: Cached properties of a chain that depend on its :data:`GEOMETRY_FIELDS` only.
+GEOMETRY_CACHE = ("canonical",)
+
+
+def _joint_labels(n: int, names: Sequence[str] | None) -> list[str]:
+    """``"joint 2"`` or ``"joint 2 (elbow)"`` per joint, for error messages."""
+    labels = [f"joint {i + 1}" for i in range(n)]
+    if names is not None:
+        labels = [f"{lab} ({name})" for lab, name in zip(labels, list(names)[:n], strict=False)
+                  ] + labels[len(names):]
+    return labels
+
+
+def _check_limits(n: int, labels: list[str], **limits: ArrayLike | None) -> dict[str, FloatArray]:
+    out = {}
+    fills = {"lower": -np.inf, "upper": np.inf, "velocity_limits": np.inf,
+             "effort_limits": np.inf}
+    for key, value in limits.items():
+        arr = np.full(n, fills[key]) if value is None else check_array(
+            value, key, (n,), batch=False, finite=False)
+        if np.any(np.isnan(arr)):
+            i = int(np.argmax(np.isnan(arr)))
+            raise ValueError(f"Expected {key} without NaN, got NaN for {labels[i]}")
+        out[key] = arr
+    lo, hi = out["lower"], out["upper"]
+    if np.any(lo > hi):
+        i = int(np.argmax(lo > hi))
+        raise ValueError(f"Expected lower <= upper, got {labels[i]}: {lo[i]} > {hi[i]}")
+    for key in ("velocity_limits", "effort_limits"):
+        if np.any(out[key] < 0):
+            i = int(np.argmax(out[key] < 0))
+            raise ValueError(f"Expected {key} >= 0, got {labels[i]}: {out[key][i]}")
+    return out
+
+
+def _check_inertial_arrays(values: dict[str, Any], labels: list[str]) -> None:
+    """The checks of :func:`check_inertials` on the arrays of a chain being built."""
+    link_labels = [lab.replace("joint", "link", 1) for lab in labels]
+    for i, label in enumerate(link_labels):
+        m = float(values["masses"][i])
+        if m < 0:
+            raise ValueError(f"Expected a non-negative mass for {label}, got {m}")
+        inertia = np.asarray(values["inertias"][i])
+        tol = INERTIA_ATOL + INERTIA_RTOL * float(np.abs(inertia).max())
+        asym = float(np.abs(inertia - inertia.T).max())
+        if asym > tol:
+            raise ValueError(
+                f"Expected a symmetric inertia for {label}, got {inertia.tolist()} "
+                f"(asymmetry {asym:.3g} kg m^2 > tolerance {tol:.3g} kg m^2)")
+        eig = np.linalg.eigvalsh(0.5 * (inertia + inertia.T))
+        if eig[0] < -tol:
+            raise ValueError(
+                f"Expected a positive (semi-)definite inertia for {label}, got principal "
+                f"moments {eig.tolist()} kg m^2 (below -{tol:.3g} kg m^2: not physical)")
+        for key in ("viscous", "coulomb"):
+            value = float(values[key][i])
+            if value < 0:
+                raise ValueError(f"Expected a non-negative {key} friction for "
+                                 f"{labels[i]}, got {value}")
+
+
+def check_inertials(chain: Chain, names: Sequence[str] | None = None) -> None:
+    """Check the inertial and friction parameters of a chain, naming the offending link.
+
+    A :class:`Chain` runs this check when it is built, so every chain already passes it;
+    call it to re-check with joint ``names`` in the messages.
+
+    Masses and friction coefficients must be non-negative, each inertia (about the centre of
+    mass) symmetric and positive semi-definite within ``1e-12 kg m^2 + 1e-6 max|I|`` (a
+    point mass has a zero inertia; rounding noise of real URDF files passes). The triangle
+    inequality of principal moments is not enforced: textbook data such as the Puma 560's
+    link 1 (only Izz given) violate it and are still useful.
+
+    Parameters
+    ----------
+    chain : Chain
+        The chain to check.
+    names : sequence of str, optional
+        Joint names used in the messages.
+
+    Raises
+    ------
+    ValueError
+        Naming the link and the violated property (for an inertia that is not positive
+        semi-definite, its principal moments).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> bad = np.array([[1.0, 2.0, 0.0], [2.0, 1.0, 0.0], [0.0, 0.0, 1.0]])
+    >>> Chain(placements=np.eye(4)[None], axes=[[0, 0, 1]], prismatic=[False],
+    ...       inertias=[bad], names=["wrist"])
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected a positive (semi-)definite inertia for link 1 (wrist), got principal \
+moments [-1.0, 1.0, 3.0] kg m^2 (below -2e-06 kg m^2: not physical)
+    """
+    values = {k: getattr(chain, k) for k in ("masses", "inertias", "viscous", "coulomb")}
+    _check_inertial_arrays(values, _joint_labels(chain.n_joints, names))
 
 
 def as_chain(obj: Any) -> Chain:

@@ -316,8 +316,13 @@ def chain_from_dh(
     inertias: ArrayLike | None = None,
     viscous: ArrayLike | None = None,
     coulomb: ArrayLike | None = None,
+    **limits_and_names: Any,
 ) -> Chain:
     """Build the general joint chain of a DH table (see the module docstring).
+
+    ``limits_and_names``: the joint limits (``lower``, ``upper``, ``velocity_limits``,
+    ``effort_limits``) and the joint ``names`` for messages, passed on to
+    :class:`~robotik.kinematics.Chain`.
 
     Parameters
     ----------
@@ -372,13 +377,13 @@ def chain_from_dh(
     if inertias_a is not None:
         R = post[:, :3, :3]
         inertias_a = R @ inertias_a @ np.swapaxes(R, -1, -2)
-    # Chain converts and checks the array_like arguments (None = its default); the robot
-    # checks that the inertials are physical, naming the link
+    # Chain converts and checks the array_like arguments (None = its default), naming the
+    # joint or link in its messages
     arrays: dict[str, Any] = {
         "placements": placements, "axes": np.tile([0.0, 0.0, 1.0], (n, 1)),
         "prismatic": prismatic, "offsets": offsets, "flange": flange, "base": base,
         "tool": tool, "masses": masses, "coms": coms_a, "inertias": inertias_a,
-        "viscous": viscous, "coulomb": coulomb}
+        "viscous": viscous, "coulomb": coulomb, **limits_and_names}
     return Chain(**arrays)
 
 
@@ -405,8 +410,10 @@ def robot_fields_from_dh(
     """The :class:`~robotik.robots.SerialRobot` fields of a DH table (constructor helper)."""
     table_rows = check_array(rows, "rows", (None, 4), batch=False, what="DH table")
     table = DHTable(convention, table_rows, parse_joint_types(joint_types, len(table_rows)))
+    names = tuple(joint_names) or tuple(f"joint{i + 1}" for i in range(table.n_joints))
     chain = chain_from_dh(table, base=base, tool=tool, masses=masses, coms=coms,
-                          inertias=inertias, viscous=viscous, coulomb=coulomb)
-    return {"chain": chain, "name": name, "joint_names": tuple(joint_names), "lower": lower,
-            "upper": upper, "velocity_limits": velocity_limits, "effort_limits": effort_limits,
-            "dh": table, "opw_parameters": opw_parameters}
+                          inertias=inertias, viscous=viscous, coulomb=coulomb, lower=lower,
+                          upper=upper, velocity_limits=velocity_limits,
+                          effort_limits=effort_limits, names=names)
+    return {"chain": chain, "name": name, "joint_names": tuple(joint_names), "dh": table,
+            "opw_parameters": opw_parameters}

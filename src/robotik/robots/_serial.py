@@ -7,7 +7,6 @@ the methods here only delegate to them.
 
 from __future__ import annotations
 
-import dataclasses
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -16,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar
+from robotik._validation import check_scalar
 from robotik.kinematics._chain import Chain, check_joint_values
 from robotik.kinematics._forward import forward_kinematics as _forward_kinematics
 from robotik.kinematics._forward import link_frames as _link_frames
@@ -65,7 +64,7 @@ class SerialRobot:
     Attributes
     ----------
     lower, upper, velocity_limits, effort_limits : ndarray, shape (n,)
-        The limits as read-only float64 arrays.
+        The limits as read-only float64 arrays (stored on the chain).
     joint_names : tuple of str
         One name per joint.
 
@@ -75,7 +74,7 @@ class SerialRobot:
         Naming the argument (and joint or link), for limits of the wrong shape or with NaN,
         ``lower > upper``, negative speed or effort limits, wrong or repeated joint names,
         or link inertials that are not physical (negative mass or friction, an inertia that
-        is not symmetric positive semi-definite; see :func:`robotik.dynamics.check_inertials`).
+        is not symmetric positive semi-definite; see :func:`robotik.kinematics.check_inertials`).
 
     Examples
     --------
@@ -83,7 +82,7 @@ class SerialRobot:
     >>> c = Chain(placements=[np.eye(4)], axes=[[0, 0, 1]], prismatic=[False])
     >>> SerialRobot(c, name="1R", lower=[-1.0], upper=[1.0]).joint_names
     ('joint1',)
-    >>> SerialRobot(c.replace(masses=[-2.0]), joint_names=["hand"])
+    >>> SerialRobot(c.replace(masses=[-2.0], names=["hand"]), joint_names=["hand"])
     Traceback (most recent call last):
     ...
     ValueError: Expected a non-negative mass for link 1 (hand), got -2.0
@@ -92,10 +91,6 @@ class SerialRobot:
     chain: Chain
     name: str
     joint_names: tuple[str, ...]
-    lower: FloatArray
-    upper: FloatArray
-    velocity_limits: FloatArray
-    effort_limits: FloatArray
     dh: DHTable | None
     opw_parameters: OPWParameters | None
 
@@ -104,8 +99,6 @@ class SerialRobot:
                  velocity_limits: ArrayLike | None = None,
                  effort_limits: ArrayLike | None = None, dh: DHTable | None = None,
                  opw_parameters: OPWParameters | None = None) -> None:
-        from robotik.dynamics._model import check_inertials  # on use: dynamics loads scipy
-
         if not isinstance(chain, Chain):
             raise TypeError(f"Expected chain to be a Chain, got {type(chain).__name__}")
         n = chain.n_joints
@@ -119,34 +112,41 @@ class SerialRobot:
             raise ValueError(f"Expected distinct joint_names, got {repeated} more than once")
         if dh is not None and dh.n_joints != n:
             raise ValueError(f"Expected dh with {n} rows, got {dh.n_joints}")
-        limits = {}
-        for key, value, fill in (("lower", lower, -np.inf), ("upper", upper, np.inf),
-                                 ("velocity_limits", velocity_limits, np.inf),
-                                 ("effort_limits", effort_limits, np.inf)):
-            arr = np.full(n, fill) if value is None else check_array(
-                value, key, (n,), batch=False, finite=False)
-            if np.any(np.isnan(arr)):
-                raise ValueError(f"Expected {key} without NaN")
-            limits[key] = _ro(arr)
-        lo, hi = limits["lower"], limits["upper"]
-        if np.any(lo > hi):
-            i = int(np.argmax(lo > hi))
-            raise ValueError(f"Expected lower <= upper, got joint {i + 1} ({names[i]}): "
-                             f"{lo[i]} > {hi[i]}")
-        for key in ("velocity_limits", "effort_limits"):
-            if np.any(limits[key] < 0):
-                i = int(np.argmax(limits[key] < 0))
-                raise ValueError(f"Expected {key} >= 0, got joint {i + 1} ({names[i]}): "
-                                 f"{limits[key][i]}")
-        check_inertials(chain, names)
-        attributes = {"chain": chain, "name": name, "joint_names": names, **limits, "dh": dh,
+        # the limits live on the chain (the kernels read them there); given ones replace the
+        # chain's, and the chain's checks run again with the joint names in the messages
+        limits = {key: value for key, value in (
+            ("lower", lower), ("upper", upper), ("velocity_limits", velocity_limits),
+            ("effort_limits", effort_limits)) if value is not None}
+        chain = chain.replace(names=names, **limits)
+        attributes = {"chain": chain, "name": name, "joint_names": names, "dh": dh,
                       "opw_parameters": opw_parameters}
         for key, item in attributes.items():
             object.__setattr__(self, key, item)
 
     def __reduce__(self) -> tuple[type[SerialRobot], tuple[Any, ...]]:
         # pickle and deepcopy through __init__, so copies are checked and read-only too
-        return (type(self), tuple(getattr(self, k) for k in self.__dataclass_fields__))
+        return (type(self), (self.chain, self.name, self.joint_names, None, None, None, None,
+                             self.dh, self.opw_parameters))
+
+    @property
+    def lower(self) -> FloatArray:
+        """Lower joint position limits (rad or m), shape (n,); ``-inf`` where unlimited."""
+        return self.chain.lower
+
+    @property
+    def upper(self) -> FloatArray:
+        """Upper joint position limits (rad or m), shape (n,); ``inf`` where unlimited."""
+        return self.chain.upper
+
+    @property
+    def velocity_limits(self) -> FloatArray:
+        """Joint speed limits (rad/s or m/s), shape (n,); ``inf`` where unlimited."""
+        return self.chain.velocity_limits
+
+    @property
+    def effort_limits(self) -> FloatArray:
+        """Joint effort limits (N m or N), shape (n,); ``inf`` where unlimited."""
+        return self.chain.effort_limits
 
     # ------------------------------------------------------------------ basic properties
     @property
@@ -170,12 +170,26 @@ class SerialRobot:
         return self.chain.flange
 
     def replace(self, **changes: Any) -> SerialRobot:
-        """A copy with some fields replaced (``chain``, ``name``, limits, ...)."""
-        return dataclasses.replace(self, **changes)
+        """A copy with some fields replaced (``chain``, ``name``, ``joint_names``, limits,
+        ``dh``, ``opw_parameters``); everything is checked again.
+
+        A new ``chain`` brings its own limits unless limits are given too.
+        """
+        fields = ("chain", "name", "joint_names", "lower", "upper", "velocity_limits",
+                  "effort_limits", "dh", "opw_parameters")
+        unknown = [k for k in changes if k not in fields]
+        if unknown:
+            raise TypeError(f"SerialRobot has no field {unknown[0]!r}; its fields are "
+                            f"{', '.join(fields)}")
+        values: dict[str, Any] = {"chain": self.chain, "name": self.name,
+                                  "joint_names": self.joint_names, "dh": self.dh,
+                                  "opw_parameters": self.opw_parameters}
+        values.update(changes)
+        return type(self)(**values)
 
     def with_chain(self, **chain_changes: ArrayLike) -> SerialRobot:
         """A copy whose chain has some arrays replaced (e.g. ``tool=T``)."""
-        return self.replace(chain=self.chain.replace(**chain_changes))
+        return self.replace(chain=self.chain.replace(names=self.joint_names, **chain_changes))
 
     def with_tool(self, tool: ArrayLike) -> SerialRobot:
         """A copy with another tool transform ``T_flange_TCP`` (a rigid 4x4 transform).

@@ -282,8 +282,6 @@ def _merge(parts: list[tuple[_Inertial, FloatArray]]) -> tuple[float, FloatArray
 def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | None = None,
                            tip_link: str | None = None) -> dict[str, Any]:
     """The :class:`~robotik.robots.SerialRobot` fields of a URDF chain (constructor helper)."""
-    from robotik.dynamics._model import check_inertials  # imported on use (scipy)
-
     tree = _parse(source)
     roots = [name for name in tree.links if name not in tree.joints]
     if base_link is None:
@@ -323,9 +321,8 @@ def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | N
                   prismatic=np.array([j.kind == "prismatic" for j in movable]), flange=flange,
                   masses=np.array(masses), coms=np.array(coms), inertias=np.array(inertias),
                   viscous=np.array([j.damping for j in movable]),
-                  coulomb=np.array([j.friction for j in movable]))
-    # name the URDF links in messages (the robot checks again with the joint names)
-    check_inertials(chain, tuple(j.child for j in movable))
+                  coulomb=np.array([j.friction for j in movable]),
+                  names=[j.child for j in movable])  # messages name the URDF links
     return {"chain": chain, "name": tree.name, "joint_names": tuple(j.name for j in movable),
             "lower": np.array([j.lower for j in movable]),
             "upper": np.array([j.upper for j in movable]),

@@ -8,8 +8,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, Ops, assemble, columns, run_items
 from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
-from robotik.rotations._ops import ARRAY, SCALAR, Ops, assemble, columns, run_columns
 
 __all__ = [
     "DEFAULT_AXIS",
@@ -82,7 +82,7 @@ def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
            [ 0.,  0.,  1.]])
     """
     (x, y, z), theta, shape = axis_and_angle(axis, angle)
-    ops = SCALAR if shape is None else ARRAY
+    ops = FLOAT if shape is None else ARRAY
     return assemble(_rodrigues(x, y, z, ops.cos(theta), ops.sin(theta)), shape, (3, 3))
 
 
@@ -91,7 +91,7 @@ def axis_and_angle(axis: ArrayLike, angle: ArrayLike
     """The checked unit axis (x, y, z), the angle, and the batch shape they broadcast to.
 
     One axis and one angle come back as Python floats with shape ``None`` (for the
-    :data:`SCALAR` kernels), anything else as numpy columns with the broadcast shape.
+    :data:`FLOAT` kernels), anything else as numpy columns with the broadcast shape.
     Raises on wrong shapes, NaN/inf, a zero-length axis or one whose length overflows.
     """
     theta = as_float_array(angle, "angle")
@@ -127,7 +127,7 @@ def axis_angle_kernel(r: list, ops: Ops):  # type: ignore[no-untyped-def, type-a
     """Unit axis (x, y, z) and angle of rotation-matrix entries ``r`` (row-major, 9)."""
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = r
     vx, vy, vz = r21 - r12, r02 - r20, r10 - r01  # 2 sin(theta) k
-    sin2 = ops.sqrt(vx * vx + vy * vy + vz * vz)  # 2 sin(theta) >= 0
+    sin2 = ops.sqrt0(vx * vx + vy * vy + vz * vz)  # 2 sin(theta) >= 0
     cos2 = r00 + r11 + r22 - 1.0  # 2 cos(theta)
     angle = ops.atan2(sin2, cos2)
     # Small and medium angles (cos >= 0): the axis is v / |v|; at angle 0 the default axis.
@@ -144,7 +144,7 @@ def axis_angle_kernel(r: list, ops: Ops):  # type: ignore[no-untyped-def, type-a
     m1 = (kk1 > kk0) & (kk1 >= kk2) if ops is ARRAY else (kk1 > kk0 and kk1 >= kk2)
     m2 = (kk2 > kk0) & (kk2 > kk1) if ops is ARRAY else (kk2 > kk0 and kk2 > kk1)
     s01, s02, s12 = 0.5 * (r01 + r10) / den, 0.5 * (r02 + r20) / den, 0.5 * (r12 + r21) / den
-    km = ops.sqrt(ops.where(m2, kk2, ops.where(m1, kk1, kk0)))
+    km = ops.sqrt0(ops.where(m2, kk2, ops.where(m1, kk1, kk0)))
     km_safe = ops.where(km > 0.0, km, 1.0)
     bx = ops.where(m2, s02 / km_safe, ops.where(m1, s01 / km_safe, km))
     by = ops.where(m2, s12 / km_safe, ops.where(m1, km, s01 / km_safe))
@@ -216,7 +216,7 @@ def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatAr
     """
     arr = check_rotation_matrix(R, atol=atol)
     if arr.ndim == 2:
-        x, y, z, angle = axis_angle_kernel(columns(arr, 2), SCALAR)
+        x, y, z, angle = axis_angle_kernel(columns(arr, 2), FLOAT)
         return np.array([x, y, z]), np.array(angle)
-    out = run_columns(lambda c: axis_angle_kernel(c, ARRAY), arr, 2, 4)
+    out = run_items(lambda c: axis_angle_kernel(c, ARRAY), arr, 2, 4)
     return np.ascontiguousarray(out[..., :3]), np.ascontiguousarray(out[..., 3])

@@ -15,8 +15,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, Ops, columns, run_items
 from robotik._validation import check_array, check_finite
-from robotik.rotations._ops import ARRAY, SCALAR, Ops, columns, run_columns
 
 __all__ = [
     "ATOL",
@@ -75,7 +75,7 @@ def rotation_defects(r: list[Any], ops: Ops) -> list[Any]:
     g01 = r00 * r10 + r01 * r11 + r02 * r12
     g02 = r00 * r20 + r01 * r21 + r02 * r22
     g12 = r10 * r20 + r11 * r21 + r12 * r22
-    if ops is SCALAR:
+    if ops is FLOAT:
         err = max(abs(g00), abs(g11), abs(g22), abs(g01), abs(g02), abs(g12))
     else:
         m, a = np.maximum, np.abs
@@ -87,8 +87,8 @@ def rotation_defects(r: list[Any], ops: Ops) -> list[Any]:
 def orthonormality_error(R: FloatArray) -> FloatArray:
     """``max |R R^T - I|`` per matrix, shape (...)."""
     if R.ndim == 2:
-        return np.asarray(rotation_defects(columns(R, 2), SCALAR)[0])
-    return run_columns(lambda c: rotation_defects(c, ARRAY), R, 2, 2)[..., 0]
+        return np.asarray(rotation_defects(columns(R, 2), FLOAT)[0])
+    return run_items(lambda c: rotation_defects(c, ARRAY), R, 2, 2)[..., 0]
 
 
 def check_rotation_matrix(R: ArrayLike, *, atol: float = ATOL, name: str = "R") -> FloatArray:
@@ -132,12 +132,12 @@ def check_rotation_matrix(R: ArrayLike, *, atol: float = ATOL, name: str = "R") 
     """
     arr = as_float_array(R, name, (3, 3), what="rotation matrix")
     if arr.ndim == 2:
-        e, d = rotation_defects(columns(arr, 2), SCALAR)
+        e, d = rotation_defects(columns(arr, 2), FLOAT)
         if e <= atol and d > 0.0:
             return arr
         err, det = np.asarray(e), np.asarray(d)
     else:
-        defects = run_columns(lambda c: rotation_defects(c, ARRAY), arr, 2, 2)
+        defects = run_items(lambda c: rotation_defects(c, ARRAY), arr, 2, 2)
         err, det = defects[..., 0], defects[..., 1]
     worst = float(np.max(err)) if err.size else 0.0
     if not worst <= atol:
@@ -189,9 +189,9 @@ def is_rotation_matrix(R: ArrayLike, *, atol: float = ATOL) -> bool | NDArray[np
     arr = check_array(R, "R", (3, 3), finite=False, what="rotation matrix")
     with np.errstate(invalid="ignore"):
         if arr.ndim == 2:
-            e, d = rotation_defects(columns(arr, 2), SCALAR)
+            e, d = rotation_defects(columns(arr, 2), FLOAT)
             return bool(e <= atol and d > 0.0)
-        defects = run_columns(lambda c: rotation_defects(c, ARRAY), arr, 2, 2)
+        defects = run_items(lambda c: rotation_defects(c, ARRAY), arr, 2, 2)
     return np.asarray((defects[..., 0] <= atol) & (defects[..., 1] > 0))
 
 

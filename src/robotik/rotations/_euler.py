@@ -22,9 +22,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, Ops, run_items
 from robotik.errors import GimbalLockWarning
 from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
-from robotik.rotations._ops import ARRAY, SCALAR, Ops, run_columns
 from robotik.rotations._quaternion import (
     _canonical_sign,
     _matrix_entries,
@@ -254,14 +254,14 @@ def _from_angles(angles: ArrayLike, plan: _Plan, scale: float, reverse: bool,
                  post: Any = None) -> tuple[Any, Any]:
     arr = as_float_array(angles, "angles", (3,), what="Euler angles")
     if arr.ndim == 1:
-        kernel = _angle_kernel(plan, scale, reverse, SCALAR)
+        kernel = _angle_kernel(plan, scale, reverse, FLOAT)
         out = kernel(arr.tolist())
-        return (out if post is None else post(out, SCALAR)), None
+        return (out if post is None else post(out, FLOAT)), None
     kernel = _angle_kernel(plan, scale, reverse, ARRAY)
     n_out = len(plan.entries)
     if post is None:
-        return run_columns(kernel, arr, 1, n_out), arr.shape[:-1]
-    return run_columns(lambda c: post(kernel(c), ARRAY), arr, 1, n_out), arr.shape[:-1]
+        return run_items(kernel, arr, 1, n_out), arr.shape[:-1]
+    return run_items(lambda c: post(kernel(c), ARRAY), arr, 1, n_out), arr.shape[:-1]
 
 
 def matrix_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> FloatArray:
@@ -425,7 +425,7 @@ def _euler(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: A
     """Euler angles of a single item or a batch; ``entries(cols)`` gives the 9 R entries."""
     axes, reverse = _intrinsic(seq, extrinsic)
     if arr.ndim == item_ndim:
-        a, b, c, lock = euler_kernel(entries(arr.reshape(-1).tolist()), axes, reverse, SCALAR)
+        a, b, c, lock = euler_kernel(entries(arr.reshape(-1).tolist()), axes, reverse, FLOAT)
         out = np.array([c, b, a] if reverse else [a, b, c])
         n_lock, total = int(lock), 1
     else:
@@ -436,7 +436,7 @@ def _euler(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: A
             counts.append(int(np.count_nonzero(lock)))
             return [c, b, a] if reverse else [a, b, c]
 
-        out = run_columns(kernel, arr, item_ndim, 3)
+        out = run_items(kernel, arr, item_ndim, 3)
         n_lock, total = sum(counts), math.prod(arr.shape[: arr.ndim - item_ndim])
     if n_lock:
         warnings.warn(

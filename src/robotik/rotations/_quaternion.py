@@ -15,9 +15,9 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, Ops, assemble, columns, run_items
 from robotik.rotations._axis_angle import DEFAULT_AXIS, axis_and_angle
 from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
-from robotik.rotations._ops import ARRAY, SCALAR, Ops, assemble, columns, run_columns
 
 __all__ = [
     "axis_angle_from_quaternion",
@@ -106,7 +106,7 @@ def canonical_quaternion(q: ArrayLike) -> FloatArray:
 
 def _canonicalized(arr: FloatArray) -> FloatArray:
     """A new array: each quaternion of ``arr`` (..., 4) times its canonical sign."""
-    ops = SCALAR if arr.ndim == 1 else ARRAY
+    ops = FLOAT if arr.ndim == 1 else ARRAY
     w, x, y, z = columns(arr, 1)
     s = _canonical_sign(w, x, y, z, ops)
     return np.asarray(arr * (np.asarray(s)[..., None] if ops is ARRAY else s))
@@ -322,47 +322,19 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
         if not abs(w * w + x * x + y * y + z * z - 1.0) <= 2.0 * atol:
             check_unit_quaternion(arr, atol=atol)  # raises with the message
         return np.array(_matrix_entries(w, x, y, z)).reshape(3, 3)
-    bounds: list[tuple[float, float]] = []
     with np.errstate(invalid="ignore", over="ignore"):  # inf input: raised below
-        out = run_columns(lambda c, rows: _matrix_into(c, rows, bounds), arr, 1, 9, into=True)
-    if bounds:
-        high, low = np.max(bounds, axis=0)[0], np.min(bounds, axis=0)[1]  # NaN propagates
-        if not (high - 1.0 <= 2.0 * atol and 1.0 - low <= 2.0 * atol):
-            check_unit_quaternion(arr, atol=atol)  # raises with the message
-    return out.reshape(*arr.shape[:-1], 3, 3)
+        out = run_items(_matrix_and_norm, arr, 1, 10)
+    norm2 = out[..., 9]
+    if norm2.size and not (float(norm2.max()) - 1.0 <= 2.0 * atol
+                           and 1.0 - float(norm2.min()) <= 2.0 * atol):  # NaN fails too
+        check_unit_quaternion(arr, atol=atol)  # raises with the message
+    return np.ascontiguousarray(out[..., :9]).reshape(*arr.shape[:-1], 3, 3)
 
 
-def _matrix_into(cols: list[Any], rows: Any, bounds: list[tuple[float, float]]) -> None:
-    """:func:`_matrix_entries` on columns, written into ``rows``; records min/max of |q|^2.
-
-    The same arithmetic as :func:`_matrix_entries` (so a batch equals a loop bit for bit),
-    but each product of an off-diagonal pair is written into its output row and reused
-    for the partner row, which leaves one scratch column besides x2, y2, z2, xx, yy, zz.
-    """
+def _matrix_and_norm(cols: list[Any]) -> list[Any]:
+    """:func:`_matrix_entries` of quaternion columns, and ``|q|^2`` for the unit check."""
     w, x, y, z = cols
-    mul, add, sub = np.multiply, np.add, np.subtract
-    x2, y2, z2 = x + x, y + y, z + z
-    xx, yy, zz = x * x2, y * y2, z * z2
-    t = xx + yy
-    t += zz
-    t *= 0.5
-    t += w * w  # |q|^2, reusing 2 x^2, 2 y^2, 2 z^2
-    bounds.append((float(t.max()), float(t.min())))
-    mul(x, y2, out=rows[1])  # 2 x y
-    mul(w, z2, out=t)
-    add(rows[1], t, out=rows[3])
-    sub(rows[1], t, out=rows[1])
-    mul(x, z2, out=rows[2])  # 2 x z
-    mul(w, y2, out=t)
-    sub(rows[2], t, out=rows[6])
-    add(rows[2], t, out=rows[2])
-    mul(y, z2, out=rows[5])  # 2 y z
-    mul(w, x2, out=t)
-    add(rows[5], t, out=rows[7])
-    sub(rows[5], t, out=rows[5])
-    for i, a, b in ((0, yy, zz), (4, xx, zz), (8, xx, yy)):
-        add(a, b, out=rows[i])
-        sub(1.0, rows[i], out=rows[i])
+    return [*_matrix_entries(w, x, y, z), w * w + x * x + y * y + z * z]
 
 
 def shepperd_kernel(r: list[Any], ops: Ops) -> list[Any]:
@@ -373,7 +345,7 @@ def shepperd_kernel(r: list[Any], ops: Ops) -> list[Any]:
     d1, d2, d3 = r21 - r12, r02 - r20, r10 - r01
     s1, s2, s3 = r01 + r10, r02 + r20, r12 + r21
     # Rows of K = 4 q q^T; use the row with the largest diagonal entry 4 q_m^2 >= 1.
-    if ops is SCALAR:
+    if ops is FLOAT:
         m = max(range(4), key=(t0, t1, t2, t3).__getitem__)
         row = ((t0, d1, d2, d3), (d1, t1, s1, s2), (d2, s1, t2, s3), (d3, s2, s3, t3))[m]
         f = 0.5 / math.sqrt(row[m])
@@ -441,8 +413,8 @@ def quaternion_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """
     arr = check_rotation_matrix(R, atol=atol)
     if arr.ndim == 2:
-        return np.array(shepperd_kernel(columns(arr, 2), SCALAR))
-    return run_columns(lambda c: shepperd_kernel(c, ARRAY), arr, 2, 4)
+        return np.array(shepperd_kernel(columns(arr, 2), FLOAT))
+    return run_items(lambda c: shepperd_kernel(c, ARRAY), arr, 2, 4)
 
 
 def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
@@ -482,7 +454,7 @@ def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     array([0.7071, 0.    , 0.    , 0.7071])
     """
     (x, y, z), theta, shape = axis_and_angle(axis, angle)
-    ops = SCALAR if shape is None else ARRAY
+    ops = FLOAT if shape is None else ARRAY
     return assemble(_quaternion_of_axis_angle(x, y, z, theta, ops), shape, (4,))
 
 
@@ -534,7 +506,7 @@ def axis_angle_from_quaternion(q: ArrayLike, *, atol: float = ATOL
     """
     arr = check_unit_quaternion(q, atol=atol)
     if arr.ndim == 1:
-        x, y, z, angle = _axis_angle_of_quaternion(arr.tolist(), SCALAR)
+        x, y, z, angle = _axis_angle_of_quaternion(arr.tolist(), FLOAT)
         return np.array([x, y, z]), np.array(angle)
     *axis, angle = _axis_angle_of_quaternion(columns(arr, 1), ARRAY)
     return np.stack(axis, axis=-1), np.asarray(angle)
@@ -544,7 +516,7 @@ def _axis_angle_of_quaternion(q: list[Any], ops: Ops) -> list[Any]:
     """Unit axis (x, y, z) and angle in [0, pi] of quaternion entries (w, x, y, z)."""
     w, x, y, z = q
     s = _canonical_sign(w, x, y, z, ops)  # q and -q: the same axis and angle
-    n = ops.sqrt(x * x + y * y + z * z)
+    n = ops.sqrt0(x * x + y * y + z * z)
     angle = 2.0 * ops.atan2(n, s * w)
     zero = n <= 1e-300
     f = s / ops.where(zero, 1.0, n)

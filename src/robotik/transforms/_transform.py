@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, CHUNK, FLOAT, run_items
 from robotik.rotations._checks import (
     ATOL,
     as_float_array,
@@ -19,7 +20,6 @@ from robotik.rotations._checks import (
     rotation_defects,
 )
 from robotik.rotations._elementary import elementary, matrix_chain
-from robotik.rotations._ops import ARRAY, CHUNK, SCALAR, run_columns
 
 __all__ = [
     "apply_transform",
@@ -75,11 +75,11 @@ def check_transform(T: ArrayLike, *, atol: float = ATOL, name: str = "T") -> Flo
     if arr.ndim == 2:  # one transform: plain float arithmetic, a few microseconds
         r0, r1, r2, (b0, b1, b2, b3) = arr.tolist()
         if max(abs(b0), abs(b1), abs(b2), abs(b3 - 1.0)) <= atol:
-            err, det = rotation_defects([*r0[:3], *r1[:3], *r2[:3]], SCALAR)
+            err, det = rotation_defects([*r0[:3], *r1[:3], *r2[:3]], FLOAT)
             if err <= atol and det > 0.0:
                 return arr
     elif arr.size:  # a batch: one fused pass over chunks of whole columns
-        d = run_columns(_transform_defects, arr, 2, 3)
+        d = run_items(_transform_defects, arr, 2, 3)
         if float(d[..., 2].max()) <= atol and float(d[..., 0].max()) <= atol and float(
                 d[..., 1].min()) > 0.0:
             return arr
