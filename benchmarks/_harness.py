@@ -7,10 +7,17 @@ reference_time / robotik_time,
 so a ratio above 1 means robotik is faster. ``target`` is the ratio the issue asks for
 (e.g. 3.0 for "at least 3x faster", 1.0 for "at least as fast"); an absolute time target
 in seconds can be given as ``max_seconds`` instead (or in addition).
+
+A case may also report how its cost grows with the size of the work: ``scaling`` maps a
+work size (number of targets, map cells, graph edges, filter steps, ...) to a callable doing
+that much work, and ``sizes`` lists three sizes spanning at least 100x. The harness times
+each size and fits the exponent ``k`` of ``time ~ size^k`` by least squares on the log-log
+points (1 = linear).
 """
 
 from __future__ import annotations
 
+import math
 import timeit
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -30,6 +37,28 @@ class Case:
     per: int = 1  # number of items per call, to report time per item
     note: str = ""
     setup: Callable[[], None] | None = field(default=None, repr=False)
+    scaling: Callable[[int], Callable[[], Any]] | None = field(default=None, repr=False)
+    sizes: tuple[int, ...] = ()
+    size_unit: str = ""
+
+
+def fit_exponent(sizes: tuple[int, ...], times: list[float]) -> float:
+    """Least-squares slope of log(time) over log(size): ``time ~ size^k``."""
+    xs = [math.log(s) for s in sizes]
+    ys = [math.log(t) for t in times]
+    mx, my = sum(xs) / len(xs), sum(ys) / len(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True)) / sum(
+        (x - mx) ** 2 for x in xs)
+
+
+def measure_scaling(case: Case, *, quick: bool = False) -> tuple[list[float], float] | None:
+    """Best time at each of ``case.sizes`` and the fitted exponent (None without scaling)."""
+    if case.scaling is None or not case.sizes:
+        return None
+    min_total, repeat = (0.02, 2) if quick else (0.2, 5)
+    times = [best_time(case.scaling(size), min_total=min_total, repeat=repeat)
+             for size in case.sizes]
+    return times, fit_exponent(case.sizes, times)
 
 
 def _timer(fn: Callable[[], Any], min_total: float) -> tuple[timeit.Timer, int]:
@@ -70,9 +99,29 @@ def run_case(case: Case, *, quick: bool = False) -> dict[str, Any]:
         ok = ratio >= case.target
     if case.max_seconds is not None:
         ok = ok and (t_r / case.per) <= case.max_seconds
+    scaling = measure_scaling(case, quick=quick)
     return {"name": case.name, "robotik": t_r, "reference": t_ref, "ref_name": case.reference_name,
             "ratio": ratio, "target": case.target, "max_seconds": case.max_seconds,
-            "per": case.per, "ok": ok, "note": case.note}
+            "per": case.per, "ok": ok, "note": case.note,
+            "scaling": None if scaling is None else {
+                "sizes": list(case.sizes), "times": scaling[0], "exponent": scaling[1],
+                "unit": case.size_unit}}
+
+
+def format_scaling(rows: list[dict[str, Any]]) -> str:
+    """Markdown table of the rows that measured their scaling (empty string if none)."""
+    lines = []
+    for r in rows:
+        sc = r.get("scaling")
+        if not sc:
+            continue
+        points = ", ".join(f"{size:g} {sc['unit']}: {_fmt_time(t)}".replace("  ", " ")
+                           for size, t in zip(sc["sizes"], sc["times"], strict=True))
+        lines.append(f"| {r['name']} | {points} | {sc['exponent']:.2f} |")
+    if not lines:
+        return ""
+    return "\n".join(["| case | time at three work sizes | fitted exponent |",
+                      "|---|---|---|", *lines])
 
 
 def _fmt_time(t: float | None) -> str:

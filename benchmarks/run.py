@@ -24,7 +24,7 @@ from pathlib import Path
 if __package__ in (None, ""):
     sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from benchmarks._harness import format_markdown, format_table, run_case
+from benchmarks._harness import format_markdown, format_scaling, format_table, run_case
 
 
 def discover(filters: list[str]) -> list[str]:
@@ -59,7 +59,12 @@ def main(argv: list[str] | None = None) -> int:
         header = (f"Measured {time.strftime('%Y-%m-%d')} on {platform.machine()} with "
                   f"{os.cpu_count()} cores, Python {platform.python_version()}; load "
                   f"average at the end of the run: {load}.\n\n")
-        args.markdown.write_text(header + format_markdown(rows) + "\n")
+        scaling = format_scaling(rows)
+        text = header + format_markdown(rows) + "\n"
+        if scaling:
+            text += ("\nHow the cost grows with the work (time ~ size^k, k fitted on the "
+                     "three sizes):\n\n" + scaling + "\n")
+        args.markdown.write_text(text)
     return 0
 
 

@@ -33,3 +33,13 @@ def test_benchmark_cases_run(name: str) -> None:
         case.robotik()
         if case.reference is not None:
             case.reference()
+        if case.scaling is not None:
+            assert len(case.sizes) == 3 and case.sizes[-1] >= 100 * case.sizes[0], case.name
+            case.scaling(case.sizes[0])()
+
+
+def test_scaling_exponent_fit() -> None:
+    from benchmarks._harness import fit_exponent
+
+    assert abs(fit_exponent((10, 100, 1000), [1.0, 10.0, 100.0]) - 1.0) < 1e-12
+    assert abs(fit_exponent((10, 100, 1000), [1.0, 100.0, 1e4]) - 2.0) < 1e-12
