@@ -3,7 +3,10 @@
 - one predict + correct of a 4-state, 2-measurement filter (target: no slower than filterpy);
 - 1000 independent filters stepped as one batch, against 1000 filterpy filters in a loop
   (target: at least 20x the throughput);
-- for information: the pure functions on the batch, and one EKF / UKF localisation step.
+- the EKF localisation step of issue 19 (unicycle, 4 range-bearing landmarks, predict +
+  correct, bearing residual wrapped) against filterpy's ``ExtendedKalmanFilter`` with the same
+  models (target: at least 1.5x), with its scaling over 10, 100 and 1000 filter steps;
+- for information: the pure functions on the batch, and one UKF localisation step.
 """
 
 from __future__ import annotations
@@ -116,6 +119,12 @@ def make_cases(quick: bool) -> list[Case]:
         ekf.correct(zl)
         ekf.history.clear()
 
+    def ekf_steps(steps: int):
+        def run() -> None:
+            for _ in range(steps):
+                ekf_ours()
+        return run
+
     def ekf_ref() -> None:
         ref_ekf.F = robot.jacobian_state(ref_ekf.x, u, DT)
         ref_ekf.predict(u=u)
@@ -141,6 +150,9 @@ def make_cases(quick: bool) -> list[Case]:
         ref_ukf.update(zl)
 
     return [
+        Case("EKF localisation step, 4 landmarks", ekf_ours, ekf_ref,
+             reference_name="filterpy", target=1.5, note="analytic Jacobians",
+             scaling=ekf_steps, sizes=(10, 100, 1000), size_unit="steps"),
         Case("KF predict+correct, 4 states, 2 measurements", one_ours, one_ref,
              reference_name="filterpy", target=1.0),
         Case(f"KF {n} filters as one batch (KalmanFilter)", batch_ours, batch_ref,
@@ -148,8 +160,6 @@ def make_cases(quick: bool) -> list[Case]:
         Case(f"KF {n} filters, pure kf_predict/kf_correct (validated)", batch_pure, batch_ref,
              reference_name=f"filterpy x{n} loop", per=n,
              note="checks P, Q, R every call (eigvalsh)"),
-        Case("EKF localisation step, 4 landmarks", ekf_ours, ekf_ref,
-             reference_name="filterpy", note="analytic Jacobians"),
         Case("UKF localisation step, 4 landmarks", ukf_ours, ukf_ref,
              reference_name="filterpy", note="vectorized f and h"),
     ]

@@ -1,5 +1,12 @@
 """Mobile robots: distance transform vs scipy's Dijkstra, PRM build time, graph searches.
 
+- The rows of issue 19, each with its scaling (three work sizes spanning 100x, fitted
+  exponent): ``distance_transform`` on a 600 x 600 map with 25 % random obstacles (8-connected,
+  one goal) against ``scipy.sparse.csgraph.dijkstra`` on the graph built beforehand (robotik
+  builds whatever it needs inside the timed call; a fresh map every call, so nothing cached
+  helps), target >= 1x; ``dijkstra`` on a random weighted graph of 3,000 nodes and 15,000
+  directed edges (dict-of-dicts adjacency) against ``networkx.single_source_dijkstra``,
+  target >= 2x.
 - ``distance_transform`` on a 1000 x 1000 grid with 25 % random obstacles, against
   ``scipy.sparse.csgraph.dijkstra`` on the prebuilt 8-connected graph (the issue asks for
   at most 2x its time, i.e. a ratio >= 0.5). robotik's time includes building the graph.
@@ -37,7 +44,57 @@ def _block_map(n: int, seed: int) -> OccupancyGrid:
     return OccupancyGrid(occ)
 
 
+def _random_graph(n_nodes: int, n_edges: int, seed: int) -> tuple[nx.DiGraph, dict]:
+    """A random directed graph with uniform weights in [0.1, 10], and its dict of dicts."""
+    rng = np.random.default_rng(seed)
+    g = nx.gnm_random_graph(n_nodes, n_edges, seed=seed, directed=True)
+    for u, v in g.edges:
+        g[u][v]["weight"] = float(rng.uniform(0.1, 10.0))
+    adjacency = {u: {v: d["weight"] for v, d in nbrs.items()} for u, nbrs in g.adj.items()}
+    return g, adjacency
+
+
+def _fresh_grid(occ: np.ndarray) -> OccupancyGrid:
+    """A new map object each call: what a user's first call on a map pays."""
+    return OccupancyGrid(occ)
+
+
+def issue_cases(quick: bool) -> list[Case]:
+    """The workloads of issue 19, exactly as written there."""
+    side = 600
+    occ = _random_grid(side, 0.25, seed=5).occupied
+    goal = (side // 2, side // 2)
+    prebuilt = grid_graph(OccupancyGrid(occ))
+    index = goal[0] * side + goal[1]
+
+    def transform_of_side(cells: int):
+        s = round(cells ** 0.5)
+        o = _random_grid(s, 0.25, seed=5).occupied
+        return lambda: distance_transform(_fresh_grid(o), (s // 2, s // 2))
+
+    g, adjacency = _random_graph(3000, 15000, seed=6)
+
+    def dijkstra_of_edges(edges: int):
+        _, adj = _random_graph(edges // 5, edges, seed=6)
+        return lambda: dijkstra(adj, 0)
+
+    return [
+        Case(f"grid distance transform {side}x{side}, 25% obstacles, 8-connected",
+             robotik=lambda: distance_transform(_fresh_grid(occ), goal),
+             reference=lambda: csgraph_dijkstra(prebuilt, directed=True, indices=index),
+             reference_name="scipy csgraph.dijkstra, graph built beforehand", target=1.0,
+             note="robotik's time includes everything a first call on a new map pays",
+             scaling=transform_of_side, sizes=(3600, 36100, 360000), size_unit="cells"),
+        Case("dijkstra weighted graph, 3000 nodes / 15000 edges (dict of dicts)",
+             robotik=lambda: dijkstra(adjacency, 0),
+             reference=lambda: nx.single_source_dijkstra(g, 0),
+             reference_name="networkx single_source_dijkstra", target=2.0,
+             scaling=dijkstra_of_edges, sizes=(1500, 15000, 150000), size_unit="edges"),
+    ]
+
+
 def make_cases(quick: bool) -> list[Case]:
+    cases = issue_cases(quick)
     n = 400 if quick else 1000
     grid = _random_grid(n, 0.25, seed=1)
     goal = (n // 2, n // 2)
@@ -53,7 +110,7 @@ def make_cases(quick: bool) -> list[Case]:
         g[u][v]["weight"] = float(rng.uniform(0.1, 10.0))
     adjacency = {u: {v: d["weight"] for v, d in nbrs.items()} for u, nbrs in g.adj.items()}
 
-    cases = [
+    cases += [
         Case(f"distance_transform {n}x{n}, 25% obstacles",
              robotik=lambda: distance_transform(grid, goal),
              reference=lambda: csgraph_dijkstra(graph, directed=True, indices=index),
