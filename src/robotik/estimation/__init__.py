@@ -27,24 +27,24 @@ Examples
 
 from __future__ import annotations
 
-from robotik.estimation._consistency import consistency_bounds, nees, nis
-from robotik.estimation._ekf import ExtendedKalmanFilter
-from robotik.estimation._history import FilterRun, FilterStep
-from robotik.estimation._kalman_filter import KalmanFilter, SmoothedRun, rts_smoother
-from robotik.estimation._linear import Correction, Prediction, kf_correct, kf_predict
-from robotik.estimation._lowpass import lowpass, measure_lag
-from robotik.estimation._residuals import (
+from ._consistency import consistency_bounds, nees, nis
+from ._ekf import ExtendedKalmanFilter
+from ._history import FilterRun, FilterStep
+from ._kalman_filter import KalmanFilter, SmoothedRun, rts_smoother
+from ._linear import Correction, Prediction, kf_correct, kf_predict
+from ._lowpass import lowpass, measure_lag
+from ._residuals import (
     angle_residual,
     bearing_mean,
     bearing_residual,
     numerical_jacobian,
 )
-from robotik.estimation._tuning import (
+from ._tuning import (
     measurement_noise,
     process_noise_from_inputs,
     white_noise_acceleration,
 )
-from robotik.estimation._ukf import SigmaPoints, UnscentedKalmanFilter, merwe_sigma_points
+from ._ukf import SigmaPoints, UnscentedKalmanFilter, merwe_sigma_points
 
 __all__ = [
     "Correction",

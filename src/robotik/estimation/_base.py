@@ -8,14 +8,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.estimation._checks import (
+from ._checks import (
     check_covariance,
     check_measurement,
     check_model_output,
     check_state,
 )
-from robotik.estimation._history import FilterRun, FilterStep
-from robotik.estimation._linear import Correction, Prediction
+from ._history import FilterRun, FilterStep
+from ._linear import Correction, Prediction
 
 FloatArray = NDArray[np.float64]
 

@@ -7,7 +7,8 @@ from numpy.typing import ArrayLike, NDArray
 from scipy import stats
 
 from robotik._validation import check_array, check_scalar
-from robotik.estimation._checks import check_covariance
+
+from ._checks import check_covariance
 
 __all__ = ["consistency_bounds", "nees", "nis"]
 

@@ -9,11 +9,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_scalar
-from robotik.estimation._base import FilterBase, measurement_or_nan
-from robotik.estimation._checks import check_covariance, check_model_output
-from robotik.estimation._linalg import mm, tr
-from robotik.estimation._linear import Correction, Prediction, innovation_update
-from robotik.estimation._residuals import numerical_jacobian
+
+from ._base import FilterBase, measurement_or_nan
+from ._checks import check_covariance, check_model_output
+from ._linalg import mm, tr
+from ._linear import Correction, Prediction, innovation_update
+from ._residuals import numerical_jacobian
 
 __all__ = ["ExtendedKalmanFilter"]
 

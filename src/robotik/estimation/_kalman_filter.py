@@ -8,11 +8,11 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.estimation._base import FilterBase, measurement_or_nan, new_history
-from robotik.estimation._checks import check_covariance, check_matrix, check_state
-from robotik.estimation._history import FilterRun, FilterStep
-from robotik.estimation._linalg import mv, sandwich_matrix, solve_spd, tr
-from robotik.estimation._linear import (
+from ._base import FilterBase, measurement_or_nan, new_history
+from ._checks import check_covariance, check_matrix, check_state
+from ._history import FilterRun, FilterStep
+from ._linalg import mv, sandwich_matrix, solve_spd, tr
+from ._linear import (
     Correction,
     Prediction,
     correct_kernel,

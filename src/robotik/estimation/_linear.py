@@ -7,13 +7,13 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.estimation._checks import (
+from ._checks import (
     check_covariance,
     check_matrix,
     check_measurement,
     check_state,
 )
-from robotik.estimation._linalg import (
+from ._linalg import (
     _dposv,
     _lu_solve,
     mm,

@@ -9,10 +9,11 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_scalar
-from robotik.estimation._base import FilterBase, measurement_or_nan
-from robotik.estimation._checks import check_covariance, check_model_output, check_state
-from robotik.estimation._linalg import solve_spd
-from robotik.estimation._linear import Correction, Prediction, mask_missing
+
+from ._base import FilterBase, measurement_or_nan
+from ._checks import check_covariance, check_model_output, check_state
+from ._linalg import solve_spd
+from ._linear import Correction, Prediction, mask_missing
 
 __all__ = ["SigmaPoints", "UnscentedKalmanFilter", "merwe_sigma_points"]
 

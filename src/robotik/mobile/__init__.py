@@ -14,15 +14,16 @@ from here too; they are documented (and listed in ``__all__``) there only.
 
 from __future__ import annotations
 
-from robotik.mobile._bug import bug1, bug2, digital_line
-from robotik.mobile._distance import distance_transform, distance_transform_path, grid_graph
-from robotik.mobile._graph import astar, dijkstra, shortest_path
-from robotik.mobile._grid import OccupancyGrid
-from robotik.mobile._maps import MAP_NAMES, load_map
-from robotik.mobile._path import BugPath, Path, RRTPath
-from robotik.mobile._prm import PRM, sample_free
-from robotik.mobile._rrt import RRT, RRTTree, arc_poses
 from robotik.vehicles import Bicycle, DifferentialDrive, Unicycle  # noqa: F401 - re-exported
+
+from ._bug import bug1, bug2, digital_line
+from ._distance import distance_transform, distance_transform_path, grid_graph
+from ._graph import astar, dijkstra, shortest_path
+from ._grid import OccupancyGrid
+from ._maps import MAP_NAMES, load_map
+from ._path import BugPath, Path, RRTPath
+from ._prm import PRM, sample_free
+from ._rrt import RRT, RRTTree, arc_poses
 
 __all__ = [
     "MAP_NAMES",

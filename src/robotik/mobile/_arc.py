@@ -8,7 +8,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
-from robotik.mobile._grid import touched_range
+from ._grid import touched_range
 
 __all__ = ["arc_cells"]
 

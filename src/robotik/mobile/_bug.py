@@ -28,8 +28,9 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from robotik.errors import NoPathFoundError
-from robotik.mobile._grid import OccupancyGrid
-from robotik.mobile._path import (
+
+from ._grid import OccupancyGrid
+from ._path import (
     BugPath,
     check_budget,
     check_cell,

@@ -10,8 +10,9 @@ from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
 
 from robotik.errors import NoPathFoundError
-from robotik.mobile._grid import OccupancyGrid
-from robotik.mobile._path import Path, check_cell, make_path
+
+from ._grid import OccupancyGrid
+from ._path import Path, check_cell, make_path
 
 __all__ = ["distance_transform", "distance_transform_path", "grid_graph"]
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from numpy.typing import ArrayLike
 
-from robotik.mobile._grid import OccupancyGrid
+from ._grid import OccupancyGrid
 
 __all__ = ["MAP_NAMES", "load_map"]
 

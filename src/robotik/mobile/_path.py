@@ -15,7 +15,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_count
-from robotik.mobile._grid import OccupancyGrid
+
+from ._grid import OccupancyGrid
 
 __all__ = ["BugPath", "Path", "RRTPath"]
 

@@ -10,11 +10,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.spatial import cKDTree
 
-from robotik._validation import check_scalar, rng_from
+from robotik._validation import check_count, check_scalar, rng_from
 from robotik.errors import NoPathFoundError
-from robotik.mobile._graph import astar_search
-from robotik.mobile._grid import OccupancyGrid
-from robotik.mobile._path import Path, check_count, check_grid, check_position, make_path
+
+from ._graph import astar_search
+from ._grid import OccupancyGrid
+from ._path import Path, check_grid, check_position, make_path
 
 __all__ = ["PRM", "sample_free"]
 

@@ -9,12 +9,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar, rng_from
+from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.errors import NoPathFoundError
-from robotik.mobile._arc import arc_cells
-from robotik.mobile._grid import OccupancyGrid
-from robotik.mobile._path import RRTPath, check_count, check_grid, check_position, make_path
 from robotik.vehicles import Unicycle, wrap_angle
+
+from ._arc import arc_cells
+from ._grid import OccupancyGrid
+from ._path import RRTPath, check_grid, check_position, make_path
 
 __all__ = ["RRT", "RRTTree", "arc_poses"]
 

@@ -20,9 +20,9 @@ array([3., 0.])
 
 from __future__ import annotations
 
-from robotik.vehicles._angles import wrap_angle
-from robotik.vehicles._motion import Bicycle, DifferentialDrive, Unicycle
-from robotik.vehicles._range_bearing import range_bearing, range_bearing_jacobian
+from ._angles import wrap_angle
+from ._motion import Bicycle, DifferentialDrive, Unicycle
+from ._range_bearing import range_bearing, range_bearing_jacobian
 
 __all__ = [
     "Bicycle",

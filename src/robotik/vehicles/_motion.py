@@ -16,7 +16,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar
-from robotik.vehicles._arc import ARRAY, SCALAR, arc_partials, arc_step
+
+from ._arc import ARRAY, SCALAR, arc_partials, arc_step
 
 __all__ = ["Bicycle", "DifferentialDrive", "Unicycle"]
 

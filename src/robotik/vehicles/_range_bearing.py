@@ -6,7 +6,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
-from robotik.vehicles._angles import wrap_angle
+
+from ._angles import wrap_angle
 
 __all__ = ["range_bearing", "range_bearing_jacobian"]
 
