@@ -246,9 +246,10 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     """The one rule for the fast single-item path: ``x`` as plain floats, or None.
 
     ``x`` counts as one item if it is a numpy array of exactly ``shape`` (a real or integer
-    dtype) or, for a vector ``shape = (n,)``, a list or tuple of n numbers, and all its
-    entries are finite. The entries are returned as a flat list of Python floats (row-major),
-    ready for a kernel run with :data:`FLOAT`.
+    dtype), for a vector ``shape = (n,)`` a list or tuple of n numbers, or for a scalar
+    ``shape = ()`` a real number (not a bool), and all its entries are finite. The entries
+    are returned as a flat list of Python floats (row-major), ready for a kernel run with
+    :data:`FLOAT`.
 
     Anything else returns None: a batch, but also a wrong shape, NaN or an unusual type, so
     the caller's full validation (which raises the proper messages) runs for everything that
@@ -260,6 +261,8 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     [0.1, 2.0]
     >>> single(np.zeros((3, 2)), (2,)) is None, single([0.1, float("nan")], (2,)) is None
     (True, True)
+    >>> single(0.5, ()), single(np.zeros(1), ()) is None
+    ([0.5], True)
     """
     if type(x) is np.ndarray:
         if x.shape != shape or x.dtype.kind not in "fiu":
@@ -272,6 +275,8 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
             values = [float(v) for v in x]
         except (TypeError, ValueError):
             return None
+    elif not shape and isinstance(x, (float, int)) and not isinstance(x, bool):
+        values = [float(x)]
     else:
         return None
     # one pass: a sum of finite values is finite unless it overflows (then the batch path,

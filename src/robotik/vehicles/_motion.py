@@ -10,51 +10,36 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import FLOAT, Column, Ops, assemble, run_batch, single
 from robotik._validation import check_array, check_scalar
 
-from ._arc import ARRAY, SCALAR, arc_partials, arc_step
+from ._arc import arc_partials, arc_step
 
 __all__ = ["Bicycle", "DifferentialDrive", "Unicycle"]
 
 FloatArray = NDArray[np.float64]
-_isfinite = math.isfinite
+Columns = list[Column]
 
 
 def _check_inputs(
     state: ArrayLike, control: ArrayLike, dt: ArrayLike
-) -> tuple[FloatArray, FloatArray, FloatArray]:
+) -> tuple[FloatArray, FloatArray, FloatArray, tuple[int, ...]]:
+    """The validated arrays and their broadcast batch shape (dt gets a trailing axis)."""
     x = check_array(state, "state", (3,))
     u = check_array(control, "control", (2,))
     t = check_array(dt, "dt")
     try:
-        np.broadcast_shapes(x.shape[:-1], u.shape[:-1], t.shape)
+        batch = np.broadcast_shapes(x.shape[:-1], u.shape[:-1], t.shape)
     except ValueError:
         raise ValueError(
             f"Expected state, control and dt with broadcastable batch shapes, got "
             f"{x.shape[:-1]}, {u.shape[:-1]} and {t.shape}"
         ) from None
-    return x, u, t
-
-
-def _as_single(state: Any, control: Any, dt: Any) -> tuple[float, ...] | None:
-    """One configuration as six Python floats, or None (then the checked array path runs)."""
-    try:
-        if np.ndim(state) != 1 or np.ndim(control) != 1 or np.ndim(dt) != 0:
-            return None
-        x, y, th = (float(v) for v in state)
-        u0, u1 = (float(v) for v in control)
-        t = float(dt)
-    except (TypeError, ValueError):
-        return None
-    values = (x, y, th, u0, u1, t)
-    if not all(map(_isfinite, values)):
-        return None
-    return values
+    return x, u, t[..., None], batch
 
 
 def _set_positive(obj: object, *names: str) -> None:
@@ -63,26 +48,51 @@ def _set_positive(obj: object, *names: str) -> None:
         object.__setattr__(obj, name, check_scalar(getattr(obj, name), name, positive=True))
 
 
-def _matrix(rows: list[list[Any]]) -> FloatArray:
-    """Stack entries (scalars or broadcastable arrays) into an array (..., r, c)."""
-    shape = np.broadcast_shapes(*(np.shape(e) for row in rows for e in row))
-    return np.stack([np.stack([np.broadcast_to(e, shape) for e in row], axis=-1)
-                     for row in rows], axis=-2).astype(np.float64, copy=False)
-
-
 class _ArcVehicle:
     """Shared step and Jacobians of the models; subclasses map control -> (v, omega).
 
-    ``_vw(u0, u1, scalar)`` gives the body velocity and ``_vw_jacobian(u0, u1, scalar)`` its
-    derivative ``((dv/du0, dv/du1), (dw/du0, dw/du1))`` with plain arithmetic, on Python
-    floats (``scalar``) or on arrays.
+    ``_vw(ops, u0, u1)`` gives the body velocity and ``_vw_jacobian(ops, u0, u1)`` its
+    derivative ``(dv/du0, dv/du1, dw/du0, dw/du1)``, column kernels on Python floats
+    (:data:`~robotik._columns.FLOAT`) or numpy columns (:data:`~robotik._columns.ARRAY`).
+    Each public method runs one kernel: on floats for one configuration (a 1-D state and
+    control and a scalar dt, as :func:`robotik._columns.single` decides), else chunk by
+    chunk on the batch.
     """
 
-    def _vw(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any]:  # pragma: no cover
-        raise NotImplementedError
-
-    def _vw_jacobian(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any, Any, Any]:
+    def _vw(self, ops: Ops, u0: Column, u1: Column) -> tuple[Column, Column]:
         raise NotImplementedError  # pragma: no cover
+
+    def _vw_jacobian(self, ops: Ops, u0: Column, u1: Column
+                     ) -> tuple[Column, Column, Column, Column]:
+        raise NotImplementedError  # pragma: no cover
+
+    def _step(self, ops: Ops, s: Columns, c: Columns, t: Columns) -> Columns:
+        v, w = self._vw(ops, c[0], c[1])
+        return arc_step(ops, s[0], s[1], s[2], v, w, t[0])
+
+    def _jacobian_state(self, ops: Ops, s: Columns, c: Columns, t: Columns) -> Columns:
+        v, w = self._vw(ops, c[0], c[1])
+        a, b = arc_partials(ops, s[2], v, w, t[0], control=False)
+        return [1.0, 0.0, a, 0.0, 1.0, b, 0.0, 0.0, 1.0]
+
+    def _jacobian_control(self, ops: Ops, s: Columns, c: Columns, t: Columns) -> Columns:
+        v, w = self._vw(ops, c[0], c[1])
+        _, _, xv, yv, xw, yw, thw = arc_partials(ops, s[2], v, w, t[0])
+        j00, j01, j10, j11 = self._vw_jacobian(ops, c[0], c[1])
+        return [xv * j00 + xw * j10, xv * j01 + xw * j11,
+                yv * j00 + yw * j10, yv * j01 + yw * j11,
+                thw * j10, thw * j11]
+
+    def _run(self, kernel_name: str, state: ArrayLike, control: ArrayLike, dt: ArrayLike,
+             item: tuple[int, ...]) -> FloatArray:
+        """Run a kernel on one configuration (floats) or a batch; result (..., *item)."""
+        kernel = getattr(self, kernel_name)
+        s, c, t = single(state, (3,)), single(control, (2,)), single(dt, ())
+        if s is not None and c is not None and t is not None:
+            return assemble(kernel(FLOAT, s, c, t), None, item)
+        X, U, T, batch = _check_inputs(state, control, dt)
+        out = run_batch(kernel, [X, U, T], batch, math.prod(item))
+        return out.reshape(*batch, *item)
 
     def body_velocity(self, control: ArrayLike) -> FloatArray:
         """Body velocity ``(v, omega)`` (m/s, rad/s), shape (..., 2), from the control (..., 2).
@@ -95,8 +105,7 @@ class _ArcVehicle:
                [2. , 0. ]])
         """
         u = check_array(control, "control", (2,))
-        v, w = self._vw(u[..., 0], u[..., 1], False)
-        return np.stack(np.broadcast_arrays(v, w), axis=-1).astype(np.float64, copy=False)
+        return run_batch(lambda ops, c: self._vw(ops, c[0], c[1]), [u], u.shape[:-1], 2)
 
     def step(self, state: ArrayLike, control: ArrayLike, dt: ArrayLike) -> FloatArray:
         """Integrate the state over ``dt`` with the control held constant.
@@ -142,15 +151,7 @@ class _ArcVehicle:
         >>> Unicycle().step(np.zeros((4, 3)), [1.0, 0.0], 0.5).shape  # a batch of poses
         (4, 3)
         """
-        single = _as_single(state, control, dt)
-        if single is not None:
-            x, y, th, u0, u1, t = single
-            v, w = self._vw(u0, u1, True)
-            return np.array(arc_step(x, y, th, v, w, t, SCALAR))
-        X, U, T = _check_inputs(state, control, dt)
-        v, w = self._vw(U[..., 0], U[..., 1], False)
-        out = arc_step(X[..., 0], X[..., 1], X[..., 2], v, w, T, ARRAY)
-        return np.stack(np.broadcast_arrays(*out), axis=-1)
+        return self._run("_step", state, control, dt, (3,))
 
     def jacobian_state(self, state: ArrayLike, control: ArrayLike, dt: ArrayLike) -> FloatArray:
         """Jacobian of :meth:`step` with respect to the state.
@@ -174,16 +175,7 @@ class _ArcVehicle:
                [0., 1., 2.],
                [0., 0., 1.]])
         """
-        single = _as_single(state, control, dt)
-        if single is not None:
-            _, _, th, u0, u1, t = single
-            v, w = self._vw(u0, u1, True)
-            a, b = arc_partials(th, v, w, t, SCALAR, control=False)
-            return np.array([[1.0, 0.0, a], [0.0, 1.0, b], [0.0, 0.0, 1.0]])
-        X, U, T = _check_inputs(state, control, dt)
-        v, w = self._vw(U[..., 0], U[..., 1], False)
-        a, b = arc_partials(X[..., 2], v, w, T, ARRAY, control=False)
-        return _matrix([[1.0, 0.0, a], [0.0, 1.0, b], [0.0, 0.0, 1.0]])
+        return self._run("_jacobian_state", state, control, dt, (3, 3))
 
     def jacobian_control(
         self, state: ArrayLike, control: ArrayLike, dt: ArrayLike
@@ -209,26 +201,7 @@ class _ArcVehicle:
                [0., 2.],
                [0., 2.]])
         """
-        single = _as_single(state, control, dt)
-        th: Any
-        u0: Any
-        u1: Any
-        t: Any
-        if single is not None:
-            _, _, th, u0, u1, t = single
-            scalar = True
-        else:
-            X, U, T = _check_inputs(state, control, dt)
-            th, u0, u1, t = X[..., 2], U[..., 0], U[..., 1], T
-            scalar = False
-        ops = SCALAR if scalar else ARRAY
-        v, w = self._vw(u0, u1, scalar)
-        _, _, xv, yv, xw, yw, thw = arc_partials(th, v, w, t, ops)
-        j00, j01, j10, j11 = self._vw_jacobian(u0, u1, scalar)
-        rows = [[xv * j00 + xw * j10, xv * j01 + xw * j11],
-                [yv * j00 + yw * j10, yv * j01 + yw * j11],
-                [thw * j10, thw * j11]]
-        return np.array(rows, dtype=np.float64) if scalar else _matrix(rows)
+        return self._run("_jacobian_control", state, control, dt, (3, 2))
 
 
 @dataclass(frozen=True)
@@ -244,10 +217,11 @@ class Unicycle(_ArcVehicle):
     array([1., 0., 0.])
     """
 
-    def _vw(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any]:
+    def _vw(self, ops: Ops, u0: Column, u1: Column) -> tuple[Column, Column]:
         return u0, u1
 
-    def _vw_jacobian(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any, Any, Any]:
+    def _vw_jacobian(self, ops: Ops, u0: Column, u1: Column
+                     ) -> tuple[Column, Column, Column, Column]:
         return 1.0, 0.0, 0.0, 1.0
 
 
@@ -285,11 +259,12 @@ class DifferentialDrive(_ArcVehicle):
     def __post_init__(self) -> None:
         _set_positive(self, "wheel_radius", "track_width")
 
-    def _vw(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any]:
+    def _vw(self, ops: Ops, u0: Column, u1: Column) -> tuple[Column, Column]:
         r = self.wheel_radius
         return 0.5 * r * (u0 + u1), r * (u0 - u1) / self.track_width
 
-    def _vw_jacobian(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any, Any, Any]:
+    def _vw_jacobian(self, ops: Ops, u0: Column, u1: Column
+                     ) -> tuple[Column, Column, Column, Column]:
         r, b = self.wheel_radius, self.track_width
         return 0.5 * r, 0.5 * r, r / b, -r / b
 
@@ -344,23 +319,18 @@ class Bicycle(_ArcVehicle):
         """Smallest turning radius ``L / tan(max_steer)`` in m (of the rear-axle centre)."""
         return float(self.wheelbase / np.tan(self.max_steer))
 
-    def _steer(self, delta: Any, scalar: bool) -> Any:
+    def _steer(self, ops: Ops, delta: Column) -> Column:
         m = self.max_steer
-        return min(max(delta, -m), m) if scalar else np.clip(delta, -m, m)
+        return ops.minimum(ops.maximum(delta, -m), m)
 
-    def _vw(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any]:
-        tan = math.tan if scalar else np.tan
-        return u0, u0 * tan(self._steer(u1, scalar)) / self.wheelbase
+    def _vw(self, ops: Ops, u0: Column, u1: Column) -> tuple[Column, Column]:
+        d = self._steer(ops, u1)
+        return u0, u0 * (ops.sin(d) / ops.cos(d)) / self.wheelbase
 
-    def _vw_jacobian(self, u0: Any, u1: Any, scalar: bool) -> tuple[Any, Any, Any, Any]:
-        d = self._steer(u1, scalar)
+    def _vw_jacobian(self, ops: Ops, u0: Column, u1: Column
+                     ) -> tuple[Column, Column, Column, Column]:
+        d = self._steer(ops, u1)
         L = self.wheelbase
-        tan: Any
-        cos: Any
-        if scalar:
-            tan, cos = math.tan, math.cos
-            inside = 1.0 if abs(u1) <= self.max_steer else 0.0
-        else:
-            tan, cos = np.tan, np.cos
-            inside = (np.abs(u1) <= self.max_steer).astype(np.float64)
-        return 1.0, 0.0, tan(d) / L, inside * u0 / (L * cos(d) ** 2)
+        c = ops.cos(d)
+        inside = ops.where(ops.abs(u1) <= self.max_steer, 1.0, 0.0)
+        return 1.0, 0.0, ops.sin(d) / c / L, inside * u0 / (L * c**2)
