@@ -7,6 +7,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import central_difference
 from robotik._validation import check_array, check_scalar
 from robotik.vehicles import wrap_angle
 
@@ -191,14 +192,5 @@ def numerical_jacobian(
     True
     """
     x_ = check_array(x, "x", (None,))
-    n = x_.shape[-1]
     h = check_scalar(step, "step", positive=True) * np.maximum(1.0, np.abs(x_))  # (..., n)
-    cols = []
-    for i in range(n):
-        dx = np.zeros_like(x_)
-        dx[..., i] = h[..., i]
-        plus = np.asarray(fun(x_ + dx), dtype=np.float64)
-        minus = np.asarray(fun(x_ - dx), dtype=np.float64)
-        diff = plus - minus if residual is None else np.asarray(residual(plus, minus))
-        cols.append(diff / (2.0 * h[..., i, None]))
-    return np.stack(cols, axis=-1)
+    return central_difference(fun, x_, h, residual)
