@@ -2,23 +2,18 @@
 
 from __future__ import annotations
 
-import math
 from typing import NamedTuple
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import single
+
 from ._base import FilterBase, measurement_or_nan, new_history
 from ._checks import check_covariance, check_matrix, check_state
 from ._history import FilterRun, FilterStep
 from ._linalg import mv, sandwich_matrix, solve_spd, tr
-from ._linear import (
-    Correction,
-    Prediction,
-    correct_kernel,
-    correct_single,
-    predict_kernel,
-)
+from ._linear import Correction, Prediction, correct_kernel, predict_kernel
 
 __all__ = ["KalmanFilter", "SmoothedRun", "rts_smoother"]
 
@@ -138,16 +133,10 @@ class KalmanFilter(FilterBase):
         self._A, self._H, self._Q, self._R = (_frozen(M) for M in (A_, H_, Q_, R_))
         self._B = None if B_ is None else _frozen(B_)
         self._At, self._Ht = _frozen(tr(self._A)), _frozen(tr(self._H))
-        # one filter with unbatched model matrices: the straight-line fast path
-        self._single = len(shape) == 0
-        if self._single:  # constants and a work buffer of the Joseph form (correct_single)
-            self._E = _frozen(np.eye(n, n + m))
-            self._G = _frozen(np.hstack([self._H, -np.eye(m)]))
-            self._N = np.zeros((n + m, n + m))
-            self._N[n:, n:] = R_
         # a batch of states with one A (one H): A P A^T (H P H^T) in the Kronecker form
-        self._AA = None if self._single else sandwich_matrix(self._A)
-        self._HH = None if self._single else sandwich_matrix(self._H)
+        self._AA = sandwich_matrix(self._A) if shape else None
+        self._HH = sandwich_matrix(self._H) if shape else None
+        self._zshape = (*shape, m)
         self._n, self._m = n, m
         self._p = None if B_ is None else B_.shape[-1]
         self._x = np.broadcast_to(x, (*shape, n)).copy()
@@ -214,16 +203,8 @@ class KalmanFilter(FilterBase):
         (array([1., 2.]), array([[2., 1.],
                [1., 1.]]))
         """
-        if self._single:
-            A = self._A
-            x = A.dot(self._x)
-            Bu = None if u is None else self._Bu(u)
-            if Bu is not None:
-                x = x + Bu
-            P = A.dot(self._P).dot(self._At) + self._Q
-        else:
-            Bu = None if u is None else self._Bu(u)
-            x, P = predict_kernel(self._x, self._P, self._A, self._Q, Bu, self._At, self._AA)
+        Bu = None if u is None else self._Bu(u)
+        x, P = predict_kernel(self._x, self._P, self._A, self._Q, Bu, self._At, self._AA)
         self._x, self._P = x, P
         # tuple.__new__ skips the NamedTuples' Python-level __new__ (hot path)
         self.history.append(_tuple_new(FilterStep, ("predict", x, P, None, None, None)))
@@ -271,29 +252,30 @@ class KalmanFilter(FilterBase):
             result = correct_kernel(self._x, self._P, z_, H_, R_)
             self._record_correction(result, z_)
             return result
-        fast: Correction | None = None
-        try:
-            zf = None if z is None else np.asarray(z, dtype=np.float64)
-        except (TypeError, ValueError):  # not numeric: measurement_or_nan names z
-            zf = None
-        if zf is not None:
-            if zf.shape[-1:] == (self._m,):
-                # the common case, kept lean: a complete, finite measurement
-                if self._single and zf.ndim == 1 and all(map(math.isfinite, zf.tolist())):
-                    fast = correct_single(self._x, self._P, zf, self._H, self._R, self._Ht,
-                                          self._E, self._G, self._N)
-                elif not self._single and np.isfinite(zf).all():
-                    fast = correct_kernel(self._x, self._P, zf, self._H, self._R, self._Ht,
-                                          False, self._HH)
-        if fast is not None:
-            self._x, self._P, self.K, self.y, self.S = fast
-            self.history.append(_tuple_new(FilterStep, ("correct", *fast)))
-            return fast
+        complete = self._complete_measurement(z)
+        if complete is not None:  # the common case, kept lean: nothing is missing
+            result = correct_kernel(self._x, self._P, complete, self._H, self._R, self._Ht, False,
+                                    self._HH)
+            self._x, self._P, self.K, self.y, self.S = result
+            self.history.append(_tuple_new(FilterStep, ("correct", *result)))
+            return result
         z_ = measurement_or_nan(z, self._m, self._x.shape[:-1])
         result = correct_kernel(self._x, self._P, z_, self._H, self._R, self._Ht, None,
                                 self._HH)
         self._record_correction(result, z_)
         return result
+
+    def _complete_measurement(self, z: ArrayLike | None) -> FloatArray | None:
+        """``z`` as a float array if it is complete and finite with the filter's shape, else
+        None (then :func:`measurement_or_nan` validates it and marks missing components)."""
+        if not self._x.ndim == 1:
+            try:
+                zf = np.asarray(z, dtype=np.float64)
+            except (TypeError, ValueError):
+                return None
+            return zf if zf.shape == self._zshape and np.isfinite(zf).all() else None
+        values = single(z, self._zshape)
+        return None if values is None else np.array(values)
 
 
 class SmoothedRun(NamedTuple):

@@ -2,10 +2,16 @@
 
 numpy's batched ``matmul`` is quick for contiguous operands but slow when one operand is a
 transposed view, and ``np.linalg.solve`` on a stack of 2x2 matrices spends most of its time
-per matrix. These helpers pick the quick path: a stack times one matrix as a single BLAS
-product of the reshaped stack, contiguous transposes, LAPACK's ``dposv`` (a Cholesky solve)
-for one system, and a column-wise (structure of arrays) Cholesky solve for stacks of small
-systems. None of them inverts a matrix.
+per matrix. These helpers pick the quick path: ``ndarray.dot`` for single matrices, a stack
+times one matrix as a single BLAS product of the reshaped stack, contiguous transposes,
+LAPACK for one system, and a column-wise (structure of arrays) square-root-free Cholesky
+factorization :math:`S = L D L^T` for stacks of small systems. None of them inverts a
+matrix.
+
+The gain solves are square-root free on purpose, and divide by the diagonal last: where S is
+diagonal (a scalar measurement, or independent measurement components) every gain entry is
+one correctly rounded division, so a gain that should be 1 to within rounding is at most 1. That is what keeps the Joseph
+form accurate for diffuse priors (see docs/kalman.md, "Diffuse priors").
 """
 
 from __future__ import annotations
@@ -18,6 +24,7 @@ from robotik.errors import SingularityError
 
 FloatArray = NDArray[np.float64]
 
+_dgesv = lapack.dgesv
 _dposv = lapack.dposv
 
 
@@ -34,10 +41,13 @@ def mm(X: FloatArray, Y: FloatArray) -> FloatArray:
     For 2-D operands ``ndarray.dot`` is used: on small matrices it costs a fraction of the
     ``matmul`` gufunc's dispatch.
     """
+    out: FloatArray
     if Y.ndim == 2:
         if X.ndim == 2:
-            return X.dot(Y)  # type: ignore[no-any-return]
-        return X.reshape(-1, X.shape[-1]).dot(Y).reshape(*X.shape[:-1], Y.shape[-1])
+            out = X.dot(Y)
+        else:
+            out = X.reshape(-1, X.shape[-1]).dot(Y).reshape(*X.shape[:-1], Y.shape[-1])
+        return out
     return X @ Y
 
 
@@ -69,42 +79,57 @@ def sandwich(
             MM = sandwich_matrix(M)
         if MM is not None:
             a, n = M.shape
-            return P.reshape(-1, n * n).dot(MM).reshape(*P.shape[:-2], a, a)  # type: ignore[no-any-return]
+            out: FloatArray = P.reshape(-1, n * n).dot(MM).reshape(*P.shape[:-2], a, a)
+            return out
     return mm(mm(M, P), tr(M) if Mt is None else Mt)
 
 
 def mv(M: FloatArray, v: FloatArray) -> FloatArray:
     """``M v`` for M (..., a, b) and v (..., b)."""
+    out: FloatArray
     if M.ndim == 2:
-        return v.dot(M.T)  # type: ignore[no-any-return]
-    return np.einsum("...ij,...j->...i", M, v)
+        out = v.dot(M.T)
+    else:
+        out = np.einsum("...ij,...j->...i", M, v)
+    return out
 
 
 _S_HINT = ("the innovation covariance S = H P H^T + R", "(e.g. R = 0 and a state the "
            "measurement already determines exactly); make R positive definite")
 
 
+def _singular(what: tuple[str, str]) -> SingularityError:
+    return SingularityError(f"{what[0][0].upper()}{what[0][1:]} is singular {what[1]}")
+
+
 def _lu_solve(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> FloatArray:
     try:
         return np.asarray(np.linalg.solve(S, B), dtype=np.float64)
     except np.linalg.LinAlgError:
-        raise SingularityError(f"{what[0][0].upper()}{what[0][1:]} is singular {what[1]}"
-                               ) from None
+        raise _singular(what) from None
 
 
 def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     """``B S^-1`` for B (..., k, m) and symmetric positive definite S (..., m, m).
 
-    The gain ``K = P H^T S^-1`` of a stack of filters: for m <= 2 the square-root-free
-    Cholesky factorization :math:`S = L D L^T` solved column by column on the whole stack
-    (no transposed copies, no square roots), otherwise :func:`solve_spd` on the transposes.
+    The gain ``K = P H^T S^-1``, square-root free, so that where S is diagonal every entry
+    is one correctly rounded division: for m = 1 a division; for a stack with m = 2 the
+    factorization :math:`S = L D L^T` solved column by column on the whole stack (no
+    transposed copies), for m = 3, 4 :func:`solve_spd`; otherwise (one 2-D system, or a
+    stack with m > 4) an LU solve of S scaled to a unit diagonal, the diagonal divided out
+    last (LAPACK's triangular solves multiply by reciprocals, which a division avoids).
+    Raises :class:`robotik.errors.SingularityError` for a singular S.
     """
     m = S.shape[-1]
-    if B.ndim > 2 and m <= 2:
+    out: FloatArray
+    if m == 1:
+        if (S > 0).all():
+            out = B / S
+            return out
+        return _lu_solve(S, tr(B)).swapaxes(-1, -2)
+    if B.ndim > 2 and m == 2:
         s11 = S[..., 0, 0]
-        if m == 1 and (s11 > 0).all():
-            return B / s11[..., None, None]  # type: ignore[no-any-return]
-        if m == 2 and (s11 > 0).all():
+        if (s11 > 0).all():
             # L = [[1, 0], [l21, 1]], D = diag(s11, d); X S = B for the columns x1, x2 of X
             s21 = S[..., 1, 0]
             l21 = s21 / s11
@@ -119,66 +144,66 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
                 out[..., 0] = x1
                 out[..., 1] = x2
                 return out
-    return tr(solve_spd(S, tr(B)))
+    if B.ndim > 2 and m <= 4:
+        return tr(solve_spd(S, tr(B)))
+    # Y (D^-1 S) = B with D = diag(S), then K = Y D^-1; (D^-1 S)^T = S D^-1 (S symmetric)
+    diag = np.diagonal(S, axis1=-2, axis2=-1)[..., None, :]
+    if not (diag > 0).all():
+        return _lu_solve(S, tr(B)).swapaxes(-1, -2)
+    St = S / diag
+    if St.ndim == 2 and B.ndim == 2:
+        _, _, Yt, info = _dgesv(St, B.T)
+        if info != 0:
+            raise _singular(_S_HINT)
+        out = Yt.T / diag
+        return out
+    return _lu_solve(St, tr(B)).swapaxes(-1, -2) / diag
 
 
 def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> FloatArray:
     """``S^-1 B`` for symmetric positive definite S (..., m, m) and B (..., m, k).
 
-    A Cholesky solve; falls back to an LU solve when S is not positive definite, and raises
+    One 2-D system: a Cholesky solve (LAPACK ``dposv``). A stack with m <= 4: the
+    square-root-free Cholesky factorization :math:`S = L D L^T`, entry by entry on the whole
+    stack. Falls back to an LU solve when S is not positive definite (or m > 4), and raises
     :class:`robotik.errors.SingularityError` when S is singular.
     """
     if S.ndim == 2 and B.ndim == 2:
         _, X, info = _dposv(S, B)
         if info == 0:
-            return X  # type: ignore[no-any-return]
+            solution: FloatArray = X
+            return solution
         return _lu_solve(S, B, what)
     m = S.shape[-1]
-    if m == 1:
-        d = S[..., 0, 0]
-        if (d > 0).all():
-            return B / S[..., :1, :]  # type: ignore[no-any-return]
-    if m == 2:
-        s11, s21, s22 = S[..., 0, 0], S[..., 1, 0], S[..., 1, 1]
-        if (s11 > 0).all():
-            l11 = np.sqrt(s11)
-            l21 = s21 / l11
-            d = s22 - l21 * l21
-            if (d > 0).all():
-                l22 = np.sqrt(d)
-                # L Y = B, then L^T X = Y, on rows of B (..., k)
-                y1 = B[..., 0, :] / l11[..., None]
-                y2 = (B[..., 1, :] - l21[..., None] * y1) / l22[..., None]
-                x2 = y2 / l22[..., None]
-                x1 = (y1 - l21[..., None] * x2) / l11[..., None]
-                return np.stack(np.broadcast_arrays(x1, x2), axis=-2)
     if m > 4:
         return _lu_solve(S, B, what)
     shape = np.broadcast_shapes(S.shape[:-2], B.shape[:-2])
-    # Cholesky S = L L^T entry by entry, each entry an array over the batch
+    # S = L D L^T entry by entry (L unit lower triangular), each entry an array over the batch
     L: list[list[FloatArray]] = [[] for _ in range(m)]
+    D: list[FloatArray] = []
     for j in range(m):
-        d = S[..., j, j] - sum((L[j][k] ** 2 for k in range(j)), start=np.zeros(()))
+        d = S[..., j, j] - sum((L[j][k] ** 2 * D[k] for k in range(j)), start=np.zeros(()))
         if not (d > 0).all():
             return _lu_solve(np.broadcast_to(S, (*shape, m, m)),
                              np.broadcast_to(B, (*shape, *B.shape[-2:])), what)
-        ljj = np.sqrt(d)
-        L[j].append(ljj)
+        D.append(d)
         for i in range(j + 1, m):
-            s = S[..., i, j] - sum((L[i][k] * L[j][k] for k in range(j)), start=np.zeros(()))
-            L[i].append(s / ljj)
-    # forward: L Y = B, then back: L^T X = Y (rows are (..., k) arrays)
+            s = S[..., i, j] - sum((L[i][k] * L[j][k] * D[k] for k in range(j)),
+                                   start=np.zeros(()))
+            L[i].append(s / d)
+        L[j].append(np.ones(()))
+    # forward L Y = B, scale by D, back L^T X = Y (rows are (..., k) arrays)
     Y: list[FloatArray] = []
     for i in range(m):
         r = B[..., i, :]
         for k in range(i):
             r = r - L[i][k][..., None] * Y[k]
-        Y.append(r / L[i][i][..., None])
+        Y.append(r)
     rows: list[FloatArray] = [np.zeros(())] * m
     for i in range(m - 1, -1, -1):
-        r = Y[i]
+        r = Y[i] / D[i][..., None]
         for k in range(i + 1, m):
             r = r - L[k][i][..., None] * rows[k]
-        rows[i] = r / L[i][i][..., None]
+        rows[i] = r
     out = np.stack(rows, axis=-2)
     return np.broadcast_to(out, (*shape, *out.shape[-2:])) if out.shape[:-2] != shape else out

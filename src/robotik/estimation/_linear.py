@@ -14,8 +14,6 @@ from ._checks import (
     check_state,
 )
 from ._linalg import (
-    _dposv,
-    _lu_solve,
     mm,
     mv,
     sandwich,
@@ -104,15 +102,22 @@ def gain_update(
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Gain, mean and Joseph-form covariance update from innovation y with covariance S.
 
-    ``K = P H^T S^-1`` is computed as ``solve(S, (P H^T)^T)^T`` (S symmetric positive
-    definite: a Cholesky solve), never by inverting S.
+    The one correction kernel of the linear KF and the EKF, for one filter (2-D matrices)
+    and for a stack alike. ``K = P H^T S^-1`` is solved (:func:`solve_right_spd`, square-root
+    free: one division per entry where S is diagonal), never by inverting S; the covariance
+    is the Joseph form, symmetrized,
+
+    .. math::
+
+        P^+ = \\tfrac12 (M + M^T), \\quad M = (I - K H) P (I - K H)^T + K R K^T,
+
+    which is positive semi-definite for any gain.
     """
     K = solve_right_spd(PHt, S)
     x = x + mv(K, y)
     I_KH = mm(K, H)
     np.subtract(np.eye(x.shape[-1]), I_KH, out=I_KH)
-    P = mm(mm(I_KH, P), tr(I_KH))
-    P = add_to(P, mm(mm(K, R), tr(K)))
+    P = add_to(sandwich(I_KH, P), sandwich(K, R))
     P_sym = P + _T(P)
     P_sym *= 0.5
     return K, x, P_sym
@@ -160,45 +165,6 @@ def innovation_update(
     Hm, ym, Sm, Rm, PHtm = mask_missing(np.asarray(missing, dtype=bool), H, y, S, R, PHt)
     K, x_new, P_new = gain_update(x, P, ym, Hm, PHtm, Sm, Rm)
     return Correction(x_new, P_new, K, y, S)
-
-
-def correct_single(
-    x: FloatArray,
-    P: FloatArray,
-    z: FloatArray,
-    H: FloatArray,
-    R: FloatArray,
-    Ht: FloatArray,
-    E: FloatArray,
-    G: FloatArray,
-    N: FloatArray,
-) -> Correction:
-    """The correction of one filter with a complete measurement, as straight-line code.
-
-    The same arithmetic as :func:`correct_kernel` (Cholesky solve of S, Joseph form,
-    symmetrized), without the dispatch for stacks and missing values: this is the hot path
-    of ``KalmanFilter.correct``. ``Ht`` is H transposed; the Joseph form is written as one
-    product,
-
-        (I - K H) P (I - K H)^T + K R K^T = M blockdiag(P, R) M^T,  M = [I - K H, K],
-
-    with ``M = E - K G`` from the constants ``E = [I, 0]`` (n, n+m) and ``G = [H, -I]``
-    (m, n+m), and ``N`` a work buffer (n+m, n+m) holding R in its lower right block and
-    zeros off the diagonal blocks (P is written into its upper left block).
-    """
-    # ndarray.dot: for small 2-D operands several times quicker than the matmul gufunc
-    n = x.shape[0]
-    PHt = P.dot(Ht)
-    S = H.dot(PHt) + R
-    y = z - H.dot(x)
-    _, Kt, info = _dposv(S, PHt.T)
-    if info != 0:  # S not positive definite: LU solve (raises if S is singular)
-        Kt = _lu_solve(S, PHt.T)
-    K = Kt.T
-    M = E - K.dot(G)
-    N[:n, :n] = P
-    P = M.dot(N).dot(M.T)
-    return tuple.__new__(Correction, (x + K.dot(y), 0.5 * (P + P.T), K, y, S))  # type: ignore
 
 
 def mask_missing(
