@@ -160,3 +160,76 @@ def test_astar_is_optimal_with_an_admissible_but_inconsistent_heuristic(rng):
                  for v in g.nodes}
         path = astar(m, 0, 7, lambda u, t, guess=guess: guess[u])
         assert path_cost(g, path) == pytest.approx(to_target[0])
+
+
+def test_weight_attribute_name_and_callable_equal_networkx(rng):
+    """``weight`` as networkx takes it: an attribute name or ``(u, v, data) -> float | None``;
+    the distances equal networkx's exactly (the same float sums)."""
+    for _ in range(10):
+        g = random_graph(rng, n=30, p=0.15)
+        for u, v in g.edges:
+            g[u][v]["time"] = float(rng.uniform(0.0, 5.0))
+        source = int(rng.integers(30))
+
+        def toll(u, v, data):
+            return None if (u + v) % 3 == 0 else data["weight"] + data["time"]
+
+        for weight in ("time", toll):
+            ref = nx.single_source_dijkstra_path_length(g, source, weight=weight)
+            dist, _ = dijkstra(g, source, weight=weight)
+            assert {v: d for v, d in dist.items() if not math.isinf(d)} == ref
+            for target in ref:
+                ours = shortest_path(g, source, target, weight=weight)
+                assert ours[0] == source and ours[-1] == target
+                expect = nx.dijkstra_path_length(g, source, target, weight=weight)
+                cost = nx.path_weight(g, ours, weight="time") if weight == "time" else sum(
+                    toll(u, v, g[u][v]) for u, v in itertools.pairwise(ours))
+                assert cost == pytest.approx(expect, rel=1e-12)
+                assert astar(g, source, target, weight=weight)[-1] == target
+        # on a plain mapping the callable gets the stored weight as its data
+        m = as_mapping(g)
+        hide_odd = lambda u, v, w: None if v % 2 else 2.0 * w  # noqa: E731
+        ref = nx.single_source_dijkstra_path_length(
+            g, source, weight=lambda u, v, d: None if v % 2 else 2.0 * d["weight"])
+        dist, _ = dijkstra(m, source, weight=hide_odd)
+        assert {v: d for v, d in dist.items() if not math.isinf(d)} == ref
+
+
+def test_hidden_edges_and_multigraph_callable():
+    roads = {"A": {"B": 1.0, "C": 5.0}, "B": {"C": 1.0}}
+    assert dijkstra(roads, "A")[0]["C"] == 2.0
+    closed = dijkstra(roads, "A", weight=lambda u, v, w: None if (u, v) == ("B", "C") else w)
+    assert closed[0]["C"] == 5.0 and closed[1]["C"] == "A"
+    with pytest.raises(NoPathFoundError, match="No path from 'A' to 'C'"):
+        shortest_path(roads, "A", "C", weight=lambda u, v, w: None if v == "C" else w)
+    multi = nx.MultiDiGraph()
+    multi.add_edge("a", "b", weight=3.0, lanes=2)
+    multi.add_edge("a", "b", weight=1.0, lanes=1)
+    # networkx hands a multigraph's callable the dict of keyed edges
+    widest = lambda u, v, keyed: min(d["weight"] for d in keyed.values() if d["lanes"] > 1)  # noqa: E731
+    assert dijkstra(multi, "a", weight=widest)[0]["b"] == 3.0
+    assert nx.single_source_dijkstra_path_length(multi, "a", weight=widest)["b"] == 3.0
+    assert dijkstra(multi, "a", weight="lanes")[0]["b"] == 1.0
+
+
+@pytest.mark.parametrize("func", [dijkstra, lambda g, s, **kw: shortest_path(g, s, "b", **kw),
+                                  lambda g, s, **kw: astar(g, s, "b", **kw)])
+@pytest.mark.parametrize("weight", [1, None, 2.5, ["weight"]])
+def test_weight_of_a_wrong_type_raises_type_error(func, weight):
+    """Never a silent fallback to unit weights."""
+    graph = nx.DiGraph()
+    graph.add_edge("a", "b", weight=4.0)
+    for g in (graph, {"a": {"b": 4.0}}):
+        with pytest.raises(TypeError, match=r"Expected weight to be an edge-attribute name "
+                                            r"\(str\) or a callable \(u, v, data\)"):
+            func(g, "a", weight=weight)
+
+
+def test_zero_weights_and_nodes_only_seen_as_neighbours():
+    graph = {"a": {"b": 0.0, "c": 2.0}, "b": {"d": 0.0}}  # c, d are not keys
+    dist, prev = dijkstra(graph, "a")
+    assert dist == {"a": 0.0, "b": 0.0, "c": 2.0, "d": 0.0}
+    assert prev == {"a": None, "b": "a", "c": "a", "d": "b"}
+    assert dijkstra({"x": {"y": 1.0}, "a": {}}, "a")[0] == {"x": math.inf, "a": 0.0,
+                                                            "y": math.inf}
+    assert shortest_path(graph, "a", "d") == ["a", "b", "d"]

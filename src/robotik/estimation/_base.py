@@ -10,6 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._checks import (
     check_covariance,
+    check_not_column,
     check_measurement,
     check_model_output,
     check_state,
@@ -139,6 +140,7 @@ class FilterBase:
 
     def _init_state(self, x0: ArrayLike, P0: ArrayLike, record_history: bool = True) -> int:
         x = check_state(x0, "x0")
+        check_not_column(x, "x0", P0, "P0")
         n = x.shape[-1]
         P = check_covariance(P0, "P0", n)
         try:

@@ -42,6 +42,21 @@ def check_state(x: ArrayLike, name: str = "x", n: int | None = None) -> FloatArr
     return arr
 
 
+def check_not_column(x: FloatArray, name: str, model: ArrayLike, model_name: str) -> None:
+    """Reject a state given as a column (n, 1) for a model of n > 1 states, naming ``name``.
+
+    A column would otherwise read as a batch of n one-state filters, and the error would
+    name the model matrix instead of the state.
+    """
+    n = x.shape[-2] if x.ndim >= 2 else 0
+    if x.shape[-1] == 1 and n > 1 and np.shape(model)[-2:] == (n, n):
+        raise ValueError(
+            f"Expected {name} with shape (..., {n}) to match {model_name} of shape "
+            f"{np.shape(model)}, got shape {x.shape} (a column vector); pass the state as a "
+            f"1-D array, e.g. np.ravel({name}) (leading axes are a batch of filters)"
+        )
+
+
 def check_matrix(M: ArrayLike, name: str, rows: int | None, cols: int | None) -> FloatArray:
     """A model matrix (stack), shape (..., rows, cols)."""
     return check_array(M, name, (rows, cols), what="matrix")

@@ -50,7 +50,8 @@ class ExtendedKalmanFilter(FilterBase):
     R : array_like, shape (..., m, m)
         Measurement noise covariance.
     x0 : array_like, shape (..., n)
-        Initial state; leading axes are a batch of filters (then f, h and the Jacobians must
+        Initial state, a 1-D vector (an (n, 1) column raises a ``ValueError`` naming
+        ``x0``); leading axes are a batch of filters (then f, h and the Jacobians must
         broadcast over them).
     P0 : array_like, shape (..., n, n)
         Initial covariance.

@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 from robotik._columns import single
 
 from ._base import FilterBase, measurement_or_nan, new_history
-from ._checks import check_covariance, check_matrix, check_state
+from ._checks import check_covariance, check_matrix, check_not_column, check_state
 from ._history import FilterRun, FilterStep
 from ._linalg import mv, sandwich_matrix, solve_spd, tr
 from ._linear import Correction, Prediction, correct_kernel, predict_kernel
@@ -50,8 +50,9 @@ class KalmanFilter(FilterBase):
     R : array_like, shape (..., m, m)
         Measurement noise covariance (symmetric positive semi-definite).
     x0 : array_like, shape (..., n)
-        Initial state estimate. Leading axes make a batch of independent filters that are
-        stepped together (all arrays broadcast).
+        Initial state estimate, a 1-D vector (not a column: an (n, 1) array raises a
+        ``ValueError`` naming ``x0``). Leading axes make a batch of independent filters that
+        are stepped together (all arrays broadcast).
     P0 : array_like, shape (..., n, n)
         Initial covariance (symmetric positive semi-definite).
     B : array_like, shape (..., n, p), optional
@@ -76,7 +77,8 @@ class KalmanFilter(FilterBase):
     ------
     ValueError
         At construction, on any inconsistent shape, non-finite entry, or a Q, R or P0 that
-        is not symmetric positive semi-definite (the message names the matrix).
+        is not symmetric positive semi-definite (the message names the argument, the expected
+        and the actual value), and for an ``x0`` given as a column (n, 1).
 
     Notes
     -----
@@ -113,6 +115,7 @@ class KalmanFilter(FilterBase):
         record_history: bool = True,
     ) -> None:
         x = check_state(x0, "x0")
+        check_not_column(x, "x0", A, "A")
         n = x.shape[-1]
         A_ = check_matrix(A, "A", n, n)
         H_ = check_matrix(H, "H", None, n)

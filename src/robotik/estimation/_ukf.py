@@ -150,7 +150,8 @@ class UnscentedKalmanFilter(FilterBase):
     R : array_like, shape (..., m, m)
         Measurement noise covariance.
     x0 : array_like, shape (..., n)
-        Initial state; leading axes are a batch of filters.
+        Initial state, a 1-D vector (an (n, 1) column raises a ``ValueError`` naming
+        ``x0``); leading axes are a batch of filters.
     P0 : array_like, shape (..., n, n)
         Initial covariance (positive definite).
     alpha, beta, kappa : float

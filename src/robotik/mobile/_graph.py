@@ -1,8 +1,16 @@
-"""Topological maps: Dijkstra (the sheet's pseudocode with a binary heap) and A*.
+"""Topological maps: Dijkstra and A* (the sheet's pseudocode).
+
+:func:`dijkstra` and :func:`shortest_path` run scipy's compiled Dijkstra
+(``scipy.sparse.csgraph``) on the graph in compressed sparse row form; :func:`astar` runs the
+sheet's loop in Python with a binary heap (``heapq``), because its heuristic is a Python
+callable.
 
 A graph is a mapping ``node -> {neighbour: weight}`` (directed; list both directions for an
-undirected map) or a networkx graph (its ``weight`` edge attribute, default 1). Nodes are any
-hashable objects.
+undirected map) or a networkx graph. Nodes are any hashable objects. ``weight`` is taken the
+way networkx takes it: an edge-attribute name (networkx graphs; a missing attribute counts
+1, as in networkx) or a callable ``weight(u, v, data) -> float | None`` (``data`` is the
+networkx edge-attribute dict, or for a mapping the stored value; None hides the edge).
+Anything else raises ``TypeError``: nothing falls back to unit weights.
 """
 
 from __future__ import annotations
@@ -10,79 +18,202 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
-from collections.abc import Callable, Hashable, Mapping
-from typing import Any
+from collections.abc import Callable, Hashable, Iterable, Mapping
+from typing import Any, TypeAlias
+
+import numpy as np
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
 
 from robotik.errors import NoPathFoundError
 
 __all__ = ["astar", "dijkstra", "shortest_path"]
 
-Graph = Mapping[Hashable, Mapping[Hashable, float]]
+Graph = Mapping[Hashable, Mapping[Hashable, Any]]
+#: ``weight(u, v, data)``: the weight of an edge, or None to hide it.
+WeightFunction = Callable[[Hashable, Hashable, Any], Any]
+Weight: TypeAlias = "str | WeightFunction"
+
+_NO_EDGES: Mapping[Hashable, Any] = {}
 
 
-def as_adjacency(graph: Any, weight: str = "weight") -> dict[Hashable, dict[Hashable, float]]:
-    """A plain ``{u: {v: w}}`` dict of a mapping or a networkx graph; weights checked.
+def successors(graph: Any, weight: Weight) -> tuple[Graph, WeightFunction | None]:
+    """The successor mapping ``u -> {v: data}`` and the weight function of ``(graph, weight)``.
 
-    Raises
-    ------
-    ValueError
-        For a negative, NaN or non-numeric weight, or an object that is neither a mapping nor
-        a graph.
+    The weight function is None when the stored values are the weights themselves (a
+    mapping with an attribute name: its values are the weights). Raises ``TypeError`` for
+    a ``weight`` that is neither a string nor callable, ``ValueError`` for a graph that is
+    neither a mapping nor a networkx graph.
     """
-    adj: dict[Hashable, dict[Hashable, float]] = {}
+    if not (isinstance(weight, str) or callable(weight)):
+        raise TypeError(
+            "Expected weight to be an edge-attribute name (str) or a callable "
+            f"(u, v, data) -> float | None, as in networkx, got {type(weight).__name__} "
+            f"{weight!r}"
+        )
     if hasattr(graph, "adj") and hasattr(graph, "is_directed"):  # networkx, duck-typed
-        multi = bool(getattr(graph, "is_multigraph", lambda: False)())
-        for u, nbrs in graph.adj.items():
-            row = adj.setdefault(u, {})
-            for v, data in nbrs.items():
-                if multi:
-                    row[v] = min(_weight(d.get(weight, 1.0), u, v) for d in data.values())
-                else:
-                    row[v] = _weight(data.get(weight, 1.0), u, v)
-    elif isinstance(graph, Mapping):
+        if callable(weight):
+            return graph.adj, weight
+        name = weight
+
+        def attribute(u: Hashable, v: Hashable, data: Any) -> Any:
+            w = data.get(name, 1)
+            if w is None:  # an attribute set to None is no weight (only a callable hides)
+                raise bad_weight(w, u, v)
+            return w
+
+        if bool(getattr(graph, "is_multigraph", lambda: False)()):
+            return graph.adj, lambda u, v, keyed: min(attribute(u, v, d)
+                                                      for d in keyed.values())
+        return graph.adj, attribute
+    if isinstance(graph, Mapping):
         for u, nbrs in graph.items():
             if not isinstance(nbrs, Mapping):
                 raise ValueError(
                     f"Expected graph[{u!r}] to be a mapping neighbour -> weight, "
                     f"got {type(nbrs).__name__}"
                 )
-            try:
-                adj[u] = {v: float(w) for v, w in nbrs.items()}
-            except (TypeError, ValueError):  # name the bad edge (slow path, errors only)
-                adj[u] = {v: _weight(w, u, v) for v, w in nbrs.items()}
-    else:
-        raise ValueError(
-            "Expected graph as a mapping node -> {neighbour: weight} or a networkx graph, "
-            f"got {type(graph).__name__}"
-        )
-    for u, nbrs in list(adj.items()):
-        for v, w in nbrs.items():
-            if not w >= 0:
-                raise ValueError(f"Expected edge weights >= 0, got {w} on edge {u!r} -> {v!r}")
-            adj.setdefault(v, {})
-    return adj
+        return graph, (weight if callable(weight) else None)
+    raise ValueError(
+        "Expected graph as a mapping node -> {neighbour: weight} or a networkx graph, "
+        f"got {type(graph).__name__}"
+    )
 
 
-def _weight(w: Any, u: Hashable, v: Hashable) -> float:
+def bad_weight(w: Any, u: Hashable, v: Hashable) -> ValueError:
+    """The error for an edge weight that is not a number >= 0."""
     try:
-        return float(w)
+        value = float(w)
     except (TypeError, ValueError):
-        raise ValueError(f"Expected edge weights to be numbers, got {w!r} on edge {u!r} -> "
-                         f"{v!r}") from None
+        return ValueError(f"Expected edge weights to be numbers, got {w!r} on edge {u!r} -> "
+                          f"{v!r}")
+    return ValueError(f"Expected edge weights >= 0, got {value} on edge {u!r} -> {v!r}")
 
 
-def _check_node(adj: Mapping[Hashable, Any], node: Hashable, name: str) -> None:
-    if node not in adj:
-        raise ValueError(f"{name} {node!r} is not a node of the graph")
+def weighted_edges(nbrs: Mapping[Hashable, Any], wf: WeightFunction, u: Hashable
+                   ) -> list[tuple[Hashable, Any]]:
+    """``(v, w)`` for the edges out of u that ``wf`` does not hide (weights unchecked)."""
+    return [(v, w) for v, e in nbrs.items() if (w := wf(u, v, e)) is not None]
 
 
-def dijkstra(graph: Any, source: Hashable, *, weight: str = "weight",
+class CompressedGraph:
+    """A graph's nodes (in order: the keys, then nodes seen only as a neighbour), their
+    index, and its weighted edges as a scipy CSR matrix; every weight checked (>= 0)."""
+
+    def __init__(self, succ: Graph, wf: WeightFunction | None) -> None:
+        nodes = list(succ)
+        index = {v: i for i, v in enumerate(nodes)}
+        if wf is None:
+            values: Iterable[Mapping[Hashable, Any]] = succ.values()
+        else:  # the weights the function gives, hidden edges left out
+            values = [dict(weighted_edges(nbrs, wf, u)) for u, nbrs in succ.items()]
+        try:
+            cols = [index[v] for nbrs in values for v in nbrs]
+        except KeyError:
+            cols = []
+        if len(cols) != sum(map(len, succ.values())):  # nodes seen only as a neighbour
+            for nbrs in succ.values():
+                for v in nbrs:
+                    if v not in index:
+                        index[v] = len(nodes)
+                        nodes.append(v)
+            cols = [index[v] for nbrs in values for v in nbrs]
+        counts = [len(nbrs) for nbrs in values]
+        try:
+            data = np.array([w for nbrs in values for w in nbrs.values()], dtype=np.float64)
+            ok = bool((data >= 0).all())
+        except (TypeError, ValueError):
+            ok = False
+        if not ok:  # negative, NaN or not a number: name the first such edge
+            for u, nbrs in zip(nodes, values, strict=False):
+                for v, w in nbrs.items():
+                    try:
+                        valid = float(w) >= 0
+                    except (TypeError, ValueError):
+                        valid = False
+                    if not valid:
+                        raise bad_weight(w, u, v)
+        n = len(nodes)
+        indptr = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(counts, out=indptr[1 : len(counts) + 1])
+        indptr[len(counts) + 1 :] = indptr[len(counts)]
+        self.nodes = nodes
+        self.index = index
+        self.matrix = csr_matrix((data, np.array(cols, dtype=np.int64), indptr), shape=(n, n))
+
+    def shortest(self, source: Hashable
+                 ) -> tuple[dict[Hashable, float], dict[Hashable, Hashable | None]]:
+        """Distances and predecessors from ``source`` (scipy's compiled Dijkstra)."""
+        dist, pred = csgraph_dijkstra(self.matrix, directed=True, indices=self.index[source],
+                                      return_predecessors=True)
+        nodes = self.nodes
+        prev = [None if p < 0 else nodes[p] for p in pred.tolist()]
+        return dict(zip(nodes, dist.tolist(), strict=True)), dict(zip(nodes, prev, strict=True))
+
+
+def _is_node(succ: Graph, node: Hashable) -> bool:
+    return node in succ or any(node in nbrs for nbrs in succ.values())
+
+
+def search(succ: Graph, wf: WeightFunction | None, source: Hashable,
+           target: Hashable | None = None,
+           heuristic: Callable[[Hashable], float] | None = None,
+           ) -> tuple[dict[Hashable, float], dict[Hashable, Hashable | None], int]:
+    """The heap search of Dijkstra and A*: (costs of the settled nodes, predecessors, expanded).
+
+    Nodes leave the heap in order of ``g(v) + h(v)`` (``h = 0`` without a heuristic, which
+    is Dijkstra); a node whose ``g`` drops is pushed again and stale heap entries are skipped
+    (lazy deletion); with a ``target`` the search stops when it leaves the heap. Every edge
+    the search relaxes is checked (a number >= 0). With a heuristic a settled node is
+    reopened when a shorter way to it turns up (an admissible but inconsistent h).
+    """
+    g: dict[Hashable, float] = {source: 0.0}  # best cost found (final once settled)
+    settled: dict[Hashable, float] = {}
+    prev: dict[Hashable, Hashable | None] = {source: None}
+    tie = itertools.count(1)  # nodes need not be comparable
+    heap: list[tuple[float, int, float, Hashable]] = [
+        (0.0 if heuristic is None else heuristic(source), 0, 0.0, source)]
+    push, pop, get, g_get = heapq.heappush, heapq.heappop, succ.get, g.get
+    inf = math.inf
+    expanded = 0
+    while heap:
+        _, _, g_u, u = pop(heap)
+        if g_u > g[u]:
+            continue  # stale: a shorter way to u turned up after this entry was pushed
+        settled[u] = g_u
+        if u == target:
+            break
+        expanded += 1
+        nbrs = get(u, _NO_EDGES)
+        edges = nbrs.items() if wf is None else weighted_edges(nbrs, wf, u)
+        try:
+            for v, w in edges:
+                if not w >= 0:
+                    raise bad_weight(w, u, v)
+                alt = g_u + w
+                if alt < g_get(v, inf):
+                    g[v] = alt
+                    prev[v] = u
+                    push(heap, (alt if heuristic is None else alt + heuristic(v),
+                                next(tie), alt, v))
+        except TypeError:  # a weight that is not a number: name the edge
+            for v, w in (nbrs.items() if wf is None else weighted_edges(nbrs, wf, u)):
+                try:
+                    float(w)
+                except (TypeError, ValueError):
+                    raise bad_weight(w, u, v) from None
+            raise
+    return settled, prev, expanded
+
+
+def dijkstra(graph: Any, source: Hashable, *, weight: Weight = "weight",
              ) -> tuple[dict[Hashable, float], dict[Hashable, Hashable | None]]:
     """Shortest distances from ``source`` to every node, and the predecessor of each.
 
     The sheet's algorithm (``dist``, ``prev``, take the unvisited node of smallest ``dist``,
-    relax its neighbours) with the queue ``Q`` as a binary heap (``heapq``): a node whose
-    ``dist`` drops is pushed again and stale heap entries are skipped (lazy deletion).
+    relax its neighbours), compiled: the graph goes into compressed sparse row form (nodes
+    numbered in order, every weight checked) and scipy's ``csgraph.dijkstra`` (a Fibonacci
+    heap) runs on it. :func:`astar` is the same loop in Python (``heapq``).
 
     Parameters
     ----------
@@ -90,8 +221,12 @@ def dijkstra(graph: Any, source: Hashable, *, weight: str = "weight",
         ``node -> {neighbour: weight}`` with weights >= 0 (directed), or a networkx graph.
     source : hashable
         The start node.
-    weight : str
-        Edge attribute used as the weight for networkx graphs (missing: 1).
+    weight : str or callable
+        As in networkx: for a networkx graph the edge attribute holding the weight (a
+        missing attribute counts 1), for a mapping its values are the weights; or a
+        callable ``weight(u, v, data) -> float | None`` (``data``: the edge-attribute dict,
+        the dict of keyed edges of a multigraph, or the mapping's value), where None hides
+        the edge.
 
     Returns
     -------
@@ -104,7 +239,10 @@ def dijkstra(graph: Any, source: Hashable, *, weight: str = "weight",
     Raises
     ------
     ValueError
-        Negative (or NaN) weights, or a source that is not in the graph.
+        A negative, NaN or non-numeric weight on any edge, or a source that is not in the
+        graph.
+    TypeError
+        A ``weight`` that is neither an attribute name nor callable.
 
     Notes
     -----
@@ -116,8 +254,11 @@ def dijkstra(graph: Any, source: Hashable, *, weight: str = "weight",
         \\mathrm{alt} < \\mathrm{dist}[v] \\Rightarrow
         \\mathrm{dist}[v] \\leftarrow \\mathrm{alt},\\ \\mathrm{prev}[v] \\leftarrow u
 
-    With the heap the cost is :math:`O((V + E) \\log V)` instead of the sheet's
-    :math:`O(V^2)` linear search for the minimum.
+    With the heap the cost is :math:`O(E + V \\log V)` instead of the sheet's
+    :math:`O(V^2)` linear search for the minimum. Every distance is the same float sum
+    along a shortest path as networkx's (both reach the unique fixed point of
+    :math:`\\mathrm{dist}[v] = \\min_u (\\mathrm{dist}[u] + w(u, v))`); among equally
+    short paths the predecessor may differ.
 
     References
     ----------
@@ -133,29 +274,13 @@ def dijkstra(graph: Any, source: Hashable, *, weight: str = "weight",
     [('A', 0.0), ('B', 3.0), ('C', 1.0), ('D', 4.0)]
     >>> prev["D"], prev["B"]
     ('B', 'C')
+    >>> dijkstra(roads, "A", weight=lambda u, v, w: None if v == "B" else w)[0]["D"]
+    8.0
     """
-    adj = as_adjacency(graph, weight)
-    _check_node(adj, source, "source")
-    dist: dict[Hashable, float] = dict.fromkeys(adj, math.inf)
-    prev: dict[Hashable, Hashable | None] = dict.fromkeys(adj)
-    dist[source] = 0.0
-    done: set[Hashable] = set()
-    tie = itertools.count()  # nodes need not be comparable
-    heap: list[tuple[float, int, Hashable]] = [(0.0, next(tie), source)]
-    while heap:
-        d_u, _, u = heapq.heappop(heap)
-        if u in done:
-            continue  # a stale entry (lazy deletion)
-        done.add(u)
-        for v, w in adj[u].items():
-            if v in done:
-                continue
-            alt = d_u + w
-            if alt < dist[v]:
-                dist[v] = alt
-                prev[v] = u
-                heapq.heappush(heap, (alt, next(tie), v))
-    return dist, prev
+    succ, wf = successors(graph, weight)
+    if not _is_node(succ, source):
+        raise ValueError(f"source {source!r} is not a node of the graph")
+    return CompressedGraph(succ, wf).shortest(source)
 
 
 def _walk_back(prev: Mapping[Hashable, Hashable | None], source: Hashable,
@@ -169,7 +294,7 @@ def _walk_back(prev: Mapping[Hashable, Hashable | None], source: Hashable,
 
 
 def shortest_path(graph: Any, source: Hashable, target: Hashable, *,
-                  weight: str = "weight") -> list[Hashable]:
+                  weight: Weight = "weight") -> list[Hashable]:
     """The nodes of a shortest path from ``source`` to ``target`` (Dijkstra).
 
     Parameters
@@ -190,6 +315,8 @@ def shortest_path(graph: Any, source: Hashable, target: Hashable, *,
         If ``target`` cannot be reached from ``source``.
     ValueError
         Negative weights, or source or target not in the graph.
+    TypeError
+        A ``weight`` that is neither an attribute name nor callable.
 
     Examples
     --------
@@ -197,50 +324,38 @@ def shortest_path(graph: Any, source: Hashable, target: Hashable, *,
     >>> shortest_path({"A": {"B": 4, "C": 1}, "C": {"B": 2}}, "A", "B")
     ['A', 'C', 'B']
     """
-    adj = as_adjacency(graph, weight)
-    _check_node(adj, target, "target")
-    dist, prev = dijkstra(adj, source)
+    succ, wf = successors(graph, weight)
+    for node, name in ((target, "target"), (source, "source")):
+        if not _is_node(succ, node):
+            raise ValueError(f"{name} {node!r} is not a node of the graph")
+    dist, prev = CompressedGraph(succ, wf).shortest(source)
     if math.isinf(dist[target]):
         raise NoPathFoundError(f"No path from {source!r} to {target!r}: not connected")
     return _walk_back(prev, source, target)
 
 
-def astar_search(adj: Mapping[Hashable, Mapping[Hashable, float]], source: Hashable,
+def astar_search(succ: Graph, wf: WeightFunction | None, source: Hashable,
                  target: Hashable, heuristic: Callable[[Hashable, Hashable], float] | None,
                  ) -> tuple[list[Hashable], float, int]:
-    """A* on a checked adjacency dict: (path, cost, number of expanded nodes)."""
-    def h(u: Hashable, t: Hashable) -> float:
-        if heuristic is None:
-            return 0.0
-        value = float(heuristic(u, t))
-        if math.isnan(value):
-            raise ValueError(f"Expected heuristic({u!r}, {t!r}) to be a number, got nan")
-        return value
+    """A* (Dijkstra without a heuristic) on a graph's successors: (path, cost, expanded)."""
+    h: Callable[[Hashable], float] | None = None
+    if heuristic is not None:
+        def h(u: Hashable) -> float:
+            value = float(heuristic(u, target))
+            if math.isnan(value):
+                raise ValueError(f"Expected heuristic({u!r}, {target!r}) to be a number, "
+                                 "got nan")
+            return value
 
-    g: dict[Hashable, float] = {source: 0.0}
-    prev: dict[Hashable, Hashable | None] = {source: None}
-    tie = itertools.count()
-    heap: list[tuple[float, int, float, Hashable]] = [(h(source, target), next(tie), 0.0, source)]
-    expanded = 0
-    while heap:
-        _, _, g_u, u = heapq.heappop(heap)
-        if g_u > g[u]:
-            continue  # stale: a shorter way to u turned up after this entry was pushed
-        if u == target:
-            return _walk_back(prev, source, target), g_u, expanded + 1
-        expanded += 1
-        for v, w in adj[u].items():
-            alt = g_u + w
-            if alt < g.get(v, math.inf):  # also reopens an expanded v (inconsistent h)
-                g[v] = alt
-                prev[v] = u
-                heapq.heappush(heap, (alt + h(v, target), next(tie), alt, v))
-    raise NoPathFoundError(f"No path from {source!r} to {target!r}: not connected")
+    settled, prev, expanded = search(succ, wf, source, target, h)
+    if target not in settled:
+        raise NoPathFoundError(f"No path from {source!r} to {target!r}: not connected")
+    return _walk_back(prev, source, target), settled[target], expanded + 1
 
 
 def astar(graph: Any, source: Hashable, target: Hashable,
           heuristic: Callable[[Hashable, Hashable], float] | None = None, *,
-          weight: str = "weight") -> list[Hashable]:
+          weight: Weight = "weight") -> list[Hashable]:
     """A shortest path by A*: Dijkstra ordered by ``g(v) + h(v, target)``.
 
     Parameters
@@ -265,6 +380,8 @@ def astar(graph: Any, source: Hashable, target: Hashable,
         If ``target`` cannot be reached.
     ValueError
         Negative weights, source or target not in the graph, or a NaN heuristic value.
+    TypeError
+        A ``weight`` that is neither an attribute name nor callable.
 
     Notes
     -----
@@ -289,7 +406,8 @@ def astar(graph: Any, source: Hashable, target: Hashable,
     >>> astar(roads, "A", "D", straight)
     ['A', 'B', 'D']
     """
-    adj = as_adjacency(graph, weight)
-    _check_node(adj, source, "source")
-    _check_node(adj, target, "target")
-    return astar_search(adj, source, target, heuristic)[0]
+    succ, wf = successors(graph, weight)
+    for node, name in ((source, "source"), (target, "target")):
+        if not _is_node(succ, node):
+            raise ValueError(f"{name} {node!r} is not a node of the graph")
+    return astar_search(succ, wf, source, target, heuristic)[0]

@@ -260,7 +260,7 @@ class PRM:
             return float(math.hypot(d[0], d[1]))
 
         try:
-            nodes, cost, expanded = astar_search(adj, START, GOAL, straight_line)
+            nodes, cost, expanded = astar_search(adj, None, START, GOAL, straight_line)
         except NoPathFoundError:
             raise NoPathFoundError(
                 f"No path: the roadmap does not connect start {s.tolist()} and goal "
