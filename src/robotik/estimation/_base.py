@@ -10,9 +10,9 @@ from numpy.typing import ArrayLike, NDArray
 
 from ._checks import (
     check_covariance,
-    check_not_column,
     check_measurement,
     check_model_output,
+    check_not_column,
     check_state,
 )
 from ._history import FilterRun, FilterStep

@@ -13,7 +13,7 @@ from ._base import FilterBase, measurement_or_nan, new_history
 from ._checks import check_covariance, check_matrix, check_not_column, check_state
 from ._history import FilterRun, FilterStep
 from ._linalg import mv, sandwich_matrix, solve_spd, tr
-from ._linear import Correction, Prediction, correct_kernel, predict_kernel
+from ._linear import Correction, JosephForm, Prediction, correct_kernel, predict_kernel
 
 __all__ = ["KalmanFilter", "SmoothedRun", "rts_smoother"]
 
@@ -140,6 +140,7 @@ class KalmanFilter(FilterBase):
         self._AA = sandwich_matrix(self._A) if shape else None
         self._HH = sandwich_matrix(self._H) if shape else None
         self._zshape = (*shape, m)
+        self._joseph = JosephForm(self._H, self._R, shape)
         self._n, self._m = n, m
         self._p = None if B_ is None else B_.shape[-1]
         self._x = np.broadcast_to(x, (*shape, n)).copy()
@@ -258,13 +259,13 @@ class KalmanFilter(FilterBase):
         complete = self._complete_measurement(z)
         if complete is not None:  # the common case, kept lean: nothing is missing
             result = correct_kernel(self._x, self._P, complete, self._H, self._R, self._Ht, False,
-                                    self._HH)
+                                    self._HH, self._joseph)
             self._x, self._P, self.K, self.y, self.S = result
             self.history.append(_tuple_new(FilterStep, ("correct", *result)))
             return result
         z_ = measurement_or_nan(z, self._m, self._x.shape[:-1])
         result = correct_kernel(self._x, self._P, z_, self._H, self._R, self._Ht, None,
-                                self._HH)
+                                self._HH, self._joseph)
         self._record_correction(result, z_)
         return result
 
@@ -278,7 +279,9 @@ class KalmanFilter(FilterBase):
                 return None
             return zf if zf.shape == self._zshape and np.isfinite(zf).all() else None
         values = single(z, self._zshape)
-        return None if values is None else np.array(values)
+        if values is None:
+            return None
+        return z if type(z) is np.ndarray and z.dtype == np.float64 else np.array(values)
 
 
 class SmoothedRun(NamedTuple):

@@ -10,8 +10,9 @@ matrix.
 
 The gain solves are square-root free on purpose, and divide by the diagonal last: where S is
 diagonal (a scalar measurement, or independent measurement components) every gain entry is
-one correctly rounded division, so a gain that should be 1 to within rounding is at most 1. That is what keeps the Joseph
-form accurate for diffuse priors (see docs/kalman.md, "Diffuse priors").
+one correctly rounded division, so a gain that should be 1 to within rounding is at most 1.
+That is what keeps the Joseph form accurate for diffuse priors (see docs/kalman.md,
+"Diffuse priors").
 """
 
 from __future__ import annotations
@@ -113,15 +114,40 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     """``B S^-1`` for B (..., k, m) and symmetric positive definite S (..., m, m).
 
     The gain ``K = P H^T S^-1``, square-root free, so that where S is diagonal every entry
-    is one correctly rounded division: for m = 1 a division; for a stack with m = 2 the
-    factorization :math:`S = L D L^T` solved column by column on the whole stack (no
-    transposed copies), for m = 3, 4 :func:`solve_spd`; otherwise (one 2-D system, or a
-    stack with m > 4) an LU solve of S scaled to a unit diagonal, the diagonal divided out
-    last (LAPACK's triangular solves multiply by reciprocals, which a division avoids).
+    is one correctly rounded division: for m = 1 a division; for m = 2 the factorization
+    :math:`S = L D L^T` (on Python floats for one filter, column by column on a whole stack,
+    the same formulas); for a stack with m = 3, 4 :func:`solve_spd`; otherwise an LU solve of
+    S scaled to a unit diagonal, the diagonal divided out last (LAPACK's triangular solves
+    multiply by reciprocals, which a division avoids).
     Raises :class:`robotik.errors.SingularityError` for a singular S.
     """
     m = S.shape[-1]
     out: FloatArray
+    if S.ndim == 2 and B.ndim == 2:  # one filter
+        if m == 1:
+            if S[0, 0] > 0:
+                out = B / S
+                return out
+        elif m == 2:  # S = L D L^T on Python floats, the stack's formulas below row by row
+            (s11, _), (s21, s22) = S.tolist()
+            if s11 > 0:
+                l21 = s21 / s11
+                d = s22 - l21 * s21
+                if d > 0:
+                    rows = []
+                    for b1, b2 in B.tolist():
+                        x2 = (b2 - l21 * b1) / d
+                        rows.append(((b1 - s21 * x2) / s11, x2))
+                    return np.array(rows)
+        else:  # LU of S scaled to a unit diagonal
+            diag = S.diagonal()
+            if min(diag.tolist()) > 0:  # (a Python min: numpy's reductions cost microseconds)
+                _, _, Yt, info = _dgesv(S / diag, B.T)
+                if info != 0:
+                    raise _singular(_S_HINT)
+                out = Yt.T / diag
+                return out
+        return _lu_solve(S, B.T).T
     if m == 1:
         if (S > 0).all():
             out = B / S
@@ -147,17 +173,11 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     if B.ndim > 2 and m <= 4:
         return tr(solve_spd(S, tr(B)))
     # Y (D^-1 S) = B with D = diag(S), then K = Y D^-1; (D^-1 S)^T = S D^-1 (S symmetric)
-    diag = np.diagonal(S, axis1=-2, axis2=-1)[..., None, :]
-    if not (diag > 0).all():
+    scale = S.diagonal(axis1=-2, axis2=-1)[..., None, :]
+    if not (scale > 0).all():
         return _lu_solve(S, tr(B)).swapaxes(-1, -2)
-    St = S / diag
-    if St.ndim == 2 and B.ndim == 2:
-        _, _, Yt, info = _dgesv(St, B.T)
-        if info != 0:
-            raise _singular(_S_HINT)
-        out = Yt.T / diag
-        return out
-    return _lu_solve(St, tr(B)).swapaxes(-1, -2) / diag
+    out = _lu_solve(S / scale, tr(B)).swapaxes(-1, -2) / scale
+    return out
 
 
 def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> FloatArray:

@@ -62,6 +62,10 @@ def _T(M: FloatArray) -> FloatArray:
     return M.swapaxes(-1, -2)
 
 
+#: tuple.__new__ skips the NamedTuples' Python-level __new__ (the filters' hot path)
+_new_correction = tuple.__new__
+
+
 def predict_kernel(
     x: FloatArray,
     P: FloatArray,
@@ -76,10 +80,14 @@ def predict_kernel(
     ``At`` (A transposed) and ``AA`` (its :func:`sandwich_matrix`) are optional
     precomputations of a filter whose A does not change.
     """
-    x = mv(A, x)
+    if A.ndim == 2 and P.ndim == 2 and At is not None:  # one filter: ndarray.dot
+        x = A.dot(x)
+        P = A.dot(P).dot(At)
+    else:
+        x = mv(A, x)
+        P = sandwich(A, P, At, AA)
     if Bu is not None:
         x = x + Bu
-    P = sandwich(A, P, At, AA)
     return x, add_to(P, Q)
 
 
@@ -91,6 +99,51 @@ def add_to(P: FloatArray, D: FloatArray) -> FloatArray:
     return P + D
 
 
+class JosephForm:
+    """Work arrays of the Joseph-form covariance update for one H and R.
+
+    With :math:`M = [I - K H,\\ K]` (n, n+m) the update is one congruence,
+
+    .. math::
+
+        (I - K H) P (I - K H)^T + K R K^T = M \\begin{bmatrix} P & 0 \\\\ 0 & R
+        \\end{bmatrix} M^T, \\qquad M = E - K G,
+
+    with the constants ``E = [I, 0]`` (n, n+m) and ``G = [H, -I]`` (..., m, n+m), and ``N``
+    a buffer (..., n+m, n+m) holding R in its lower right block (P is written into its upper
+    left block at each update). A filter keeps one and reuses it while H and R stay.
+    """
+
+    def __init__(self, H: FloatArray, R: FloatArray, batch: tuple[int, ...]) -> None:
+        m, n = H.shape[-2:]
+        self.H, self.R, self.n = H, R, n
+        self.E = np.eye(n, n + m)
+        self.G = np.empty((*H.shape[:-2], m, n + m))
+        self.G[..., n:] = -np.eye(m)
+        self.G[..., :n] = H
+        shape = np.broadcast_shapes(batch, R.shape[:-2], H.shape[:-2])
+        self.N = np.zeros((*shape, n + m, n + m))
+        self.N[..., n:, n:] = R
+        self.P_block = self.N[..., :n, :n]
+
+    def fits(self, H: FloatArray, R: FloatArray, P: FloatArray) -> bool:
+        """Whether this form serves an update with H, R and a prior P."""
+        return R is self.R and H.shape == self.H.shape and P.shape[:-2] == self.N.shape[:-2]
+
+    def covariance(self, K: FloatArray, H: FloatArray, P: FloatArray) -> FloatArray:
+        """The symmetrized Joseph form for gain K, measurement matrix H and prior P."""
+        n = self.n
+        if H is not self.H:
+            self.G[..., :n] = H
+            self.H = H
+        M = self.E - mm(K, self.G)
+        self.P_block[...] = P
+        out = mm(mm(M, self.N), tr(M))
+        out = out + _T(out)
+        out *= 0.5
+        return out
+
+
 def gain_update(
     x: FloatArray,
     P: FloatArray,
@@ -99,13 +152,15 @@ def gain_update(
     PHt: FloatArray,
     S: FloatArray,
     R: FloatArray,
+    joseph: JosephForm | None = None,
 ) -> tuple[FloatArray, FloatArray, FloatArray]:
     """Gain, mean and Joseph-form covariance update from innovation y with covariance S.
 
     The one correction kernel of the linear KF and the EKF, for one filter (2-D matrices)
     and for a stack alike. ``K = P H^T S^-1`` is solved (:func:`solve_right_spd`, square-root
     free: one division per entry where S is diagonal), never by inverting S; the covariance
-    is the Joseph form, symmetrized,
+    is the Joseph form (:class:`JosephForm`, built here unless the filter passes its own),
+    symmetrized,
 
     .. math::
 
@@ -115,12 +170,9 @@ def gain_update(
     """
     K = solve_right_spd(PHt, S)
     x = x + mv(K, y)
-    I_KH = mm(K, H)
-    np.subtract(np.eye(x.shape[-1]), I_KH, out=I_KH)
-    P = add_to(sandwich(I_KH, P), sandwich(K, R))
-    P_sym = P + _T(P)
-    P_sym *= 0.5
-    return K, x, P_sym
+    if joseph is None or not joseph.fits(H, R, P):
+        joseph = JosephForm(H, R, np.broadcast_shapes(P.shape[:-2], K.shape[:-2]))
+    return K, x, joseph.covariance(K, H, P)
 
 
 def correct_kernel(
@@ -132,9 +184,10 @@ def correct_kernel(
     Ht: FloatArray | None = None,
     missing: NDArray[np.bool_] | bool | None = None,
     HH: FloatArray | None = None,
+    joseph: JosephForm | None = None,
 ) -> Correction:
     """Unchecked linear correction; NaN components of z are treated as missing."""
-    return innovation_update(x, P, z - mv(H, x), H, R, Ht, missing, HH)
+    return innovation_update(x, P, z - mv(H, x), H, R, Ht, missing, HH, joseph)
 
 
 def innovation_update(
@@ -146,11 +199,13 @@ def innovation_update(
     Ht: FloatArray | None = None,
     missing: NDArray[np.bool_] | bool | None = None,
     HH: FloatArray | None = None,
+    joseph: JosephForm | None = None,
 ) -> Correction:
     """Unchecked correction from an innovation y (linear KF and EKF); NaN in y = missing.
 
     ``missing`` may be passed when already known (False: nothing is missing); ``Ht`` and
-    ``HH`` are H transposed and its :func:`sandwich_matrix`, optional precomputations.
+    ``HH`` are H transposed and its :func:`sandwich_matrix`, ``joseph`` the filter's
+    :class:`JosephForm`, optional precomputations.
     """
     PHt = mm(P, tr(H) if Ht is None else Ht)
     if HH is None and H.ndim == 2 and P.ndim > 2:
@@ -160,11 +215,12 @@ def innovation_update(
     if missing is None:
         missing = np.isnan(y)
     if missing is False or not np.any(missing):
-        K, x_new, P_new = gain_update(x, P, y, H, PHt, S, R)
-        return Correction(x_new, P_new, K, y, S)
-    Hm, ym, Sm, Rm, PHtm = mask_missing(np.asarray(missing, dtype=bool), H, y, S, R, PHt)
-    K, x_new, P_new = gain_update(x, P, ym, Hm, PHtm, Sm, Rm)
-    return Correction(x_new, P_new, K, y, S)
+        K, x_new, P_new = gain_update(x, P, y, H, PHt, S, R, joseph)
+    else:
+        Hm, ym, Sm, Rm, PHtm = mask_missing(np.asarray(missing, dtype=bool), H, y, S, R,
+                                            PHt)
+        K, x_new, P_new = gain_update(x, P, ym, Hm, PHtm, Sm, Rm)
+    return _new_correction(Correction, (x_new, P_new, K, y, S))
 
 
 def mask_missing(

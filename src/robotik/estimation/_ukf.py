@@ -262,8 +262,9 @@ class UnscentedKalmanFilter(FilterBase):
         """
         return _points(self._x, self._P, self.Wm, self._n)
 
-    def _map(self, fun: Callable[..., ArrayLike], X: FloatArray, *u: Any) -> FloatArray:
-        """Apply f (with u) or h to sigma points X (..., N, n)."""
+    def _map(self, fun: Callable[..., ArrayLike], X: FloatArray, width: int, *u: Any
+             ) -> FloatArray:
+        """Apply f (with u) or h (``width`` outputs) to sigma points X (..., N, n)."""
         batched_u = bool(u) and u[0] is not None and np.ndim(u[0]) > 1
         if self.vectorized:
             args = (np.asarray(u[0])[..., None, :],) if batched_u else u
@@ -278,6 +279,8 @@ class UnscentedKalmanFilter(FilterBase):
             uf = [u[0] if u else None] * Xf.shape[0]
         out = [[np.asarray(fun(p, ub) if u else fun(p), dtype=np.float64) for p in pts]
                for pts, ub in zip(Xf, uf, strict=True)]
+        if not out:  # an empty batch: no point to call the model on
+            return np.empty((*batch, N, width))
         return np.asarray(out, dtype=np.float64).reshape(*batch, N, -1)
 
     def predict(self, u: Any = None) -> Prediction:
@@ -295,7 +298,7 @@ class UnscentedKalmanFilter(FilterBase):
         """
         X = self.sigma_points()
         Q = self._process_noise(self._x, u)
-        Y = self._map(self.f, X, u)
+        Y = self._map(self.f, X, self._n, u)
         if Y.shape != X.shape:
             raise ValueError(f"Expected f to return the state's shape {X.shape[-1:]}, got "
                              f"{Y.shape[X.ndim - 1:]}")
@@ -334,7 +337,7 @@ class UnscentedKalmanFilter(FilterBase):
         m = R_.shape[-1]
         z_ = measurement_or_nan(z, m, self._x.shape[:-1])
         X = self.sigma_points()
-        Z = self._map(self.h if h is None else h, X)
+        Z = self._map(self.h if h is None else h, X, m)
         if Z.shape[-1] != m:
             raise ValueError(f"Expected h to return shape (..., {m}), got {Z.shape}")
         check_model_output(Z, "h(x)")  # NaN here would pass for a dropped sample

@@ -7,7 +7,6 @@ import math
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
 
 from robotik.errors import NoPathFoundError
 
@@ -85,13 +84,69 @@ def grid_graph(grid: OccupancyGrid, *, corner_cutting: bool = False) -> csr_matr
     return csr_matrix((data, indices, indptr), shape=(n, n))
 
 
+def _wavefront(free: NDArray[np.bool_], goal: tuple[int, int], corner_cutting: bool
+               ) -> FloatArray:
+    """Dijkstra from the goal, settling the cells in rounds of one unit of distance.
+
+    Every step costs at least 1, so once the smallest tentative cost on the frontier is
+    ``d``, every frontier cell below ``d + 1`` is final (nothing settled later can reach it
+    more cheaply): a whole band of the wavefront is settled and relaxed at once, with numpy
+    on index arrays (Dial's bucket variant of Dijkstra). A relaxation computes
+    ``D(q) + step`` exactly as a graph Dijkstra does, so the result is the same floating-point
+    fixed point as scipy's ``csgraph.dijkstra`` on :func:`grid_graph`, bit for bit.
+    """
+    n_rows, n_cols = free.shape
+    width = n_cols + 2  # a border of obstacle cells: no bounds checks
+    padded = np.zeros((n_rows + 2, width), dtype=bool)
+    padded[1:-1, 1:-1] = free
+    flat = padded.ravel()
+    offsets = np.array([dr * width + dc for dr, dc in MOVES], dtype=np.intp)[:, None]
+    steps = np.array([1.0] * 4 + [SQRT2] * 4)[:, None]
+    D = np.where(flat, np.inf, -np.inf)  # -inf: obstacles are never improved
+    diagonal_ok = None
+    if not corner_cutting:  # a diagonal step needs both orthogonal neighbours free
+        lo, hi = width + 1, flat.size - width - 1
+        diagonal_ok = np.zeros((4, flat.size), dtype=bool)
+        for k, (dr, dc) in enumerate(MOVES[4:]):
+            diagonal_ok[k, lo:hi] = (flat[lo + dr * width : hi + dr * width]
+                                     & flat[lo + dc : hi + dc])
+    start = (goal[0] + 1) * width + goal[1] + 1
+    D[start] = 0.0
+    stamp = np.empty(flat.size, dtype=np.intp)
+    frontier = np.array([start], dtype=np.intp)
+    while frontier.size:
+        d_frontier = D[frontier]
+        band = d_frontier < d_frontier.min() + 1.0
+        settled = frontier[band]
+        frontier = frontier[~band]
+        targets = settled + offsets  # (8, k): the neighbours of the settled band
+        before = D[targets]
+        cost = d_frontier[band] + steps
+        better = cost < before
+        if diagonal_ok is not None:
+            better[4:] &= diagonal_ok[:, settled]
+        reached = targets[better]
+        if reached.size:
+            np.minimum.at(D, reached, cost[better])
+            new = reached[before[better] == np.inf]  # first reached: join the frontier
+            if new.size:
+                order = np.arange(new.size)
+                stamp[new] = order
+                frontier = np.concatenate((frontier, new[stamp[new] == order]))
+    out = D.reshape(n_rows + 2, width)[1:-1, 1:-1]
+    out[~free] = np.inf
+    return out
+
+
 def distance_transform(grid: OccupancyGrid, goal: ArrayLike, *,
                        corner_cutting: bool = False) -> FloatArray:
     """Cost to the goal of every cell: +1 per orthogonal, +sqrt(2) per diagonal step.
 
     The sheet's distance transform computed to its exact fixed point: Dijkstra from the goal
-    over the 8-connected free cells (scipy's compiled ``csgraph.dijkstra`` on the graph of
-    :func:`grid_graph`), not a fixed number of sweeps.
+    over the 8-connected free cells, not a fixed number of sweeps. Because every step costs
+    at least 1, the cells are settled in bands of one unit of cost at a time, each band
+    relaxed with numpy at once; the result equals scipy's ``csgraph.dijkstra`` on the graph
+    of :func:`grid_graph` bit for bit (no graph is built).
 
     Parameters
     ----------
@@ -123,7 +178,9 @@ def distance_transform(grid: OccupancyGrid, goal: ArrayLike, *,
         D(p) = \\min_{q \\in N(p)} \\big( D(q) + \\lVert q - p \\rVert \\big)
 
     with :math:`\\lVert q - p \\rVert \\in \\{1, \\sqrt{2}\\}` over the allowed neighbours
-    :math:`N(p)`.
+    :math:`N(p)`. Once the smallest tentative cost on the wavefront is :math:`d`, every cell
+    below :math:`d + 1` is final (Dial's bucket form of Dijkstra), so the map is settled in
+    about :math:`\\max D` rounds, each vectorized over its band of cells.
 
     Examples
     --------
@@ -141,9 +198,7 @@ def distance_transform(grid: OccupancyGrid, goal: ArrayLike, *,
     np.float64(3.414)
     """
     r, c = check_cell(grid, goal, "goal")
-    graph = grid_graph(grid, corner_cutting=corner_cutting)
-    dist = csgraph_dijkstra(graph, directed=True, indices=r * grid.shape[1] + c)
-    return np.asarray(dist, dtype=np.float64).reshape(grid.shape)
+    return _wavefront(grid.free, (r, c), bool(corner_cutting))
 
 
 def distance_transform_path(grid: OccupancyGrid, start: ArrayLike, goal: ArrayLike, *,
