@@ -103,13 +103,6 @@ def _wavefront(free: NDArray[np.bool_], goal: tuple[int, int], corner_cutting: b
     offsets = np.array([dr * width + dc for dr, dc in MOVES], dtype=np.intp)[:, None]
     steps = np.array([1.0] * 4 + [SQRT2] * 4)[:, None]
     D = np.where(flat, np.inf, -np.inf)  # -inf: obstacles are never improved
-    diagonal_ok = None
-    if not corner_cutting:  # a diagonal step needs both orthogonal neighbours free
-        lo, hi = width + 1, flat.size - width - 1
-        diagonal_ok = np.zeros((4, flat.size), dtype=bool)
-        for k, (dr, dc) in enumerate(MOVES[4:]):
-            diagonal_ok[k, lo:hi] = (flat[lo + dr * width : hi + dr * width]
-                                     & flat[lo + dc : hi + dc])
     start = (goal[0] + 1) * width + goal[1] + 1
     D[start] = 0.0
     stamp = np.empty(flat.size, dtype=np.intp)
@@ -123,12 +116,17 @@ def _wavefront(free: NDArray[np.bool_], goal: tuple[int, int], corner_cutting: b
         before = D[targets]
         cost = d_frontier[band] + steps
         better = cost < before
-        if diagonal_ok is not None:
-            better[4:] &= diagonal_ok[:, settled]
-        reached = targets[better]
-        if reached.size:
-            np.minimum.at(D, reached, cost[better])
-            new = reached[before[better] == np.inf]  # first reached: join the frontier
+        if not corner_cutting:  # a diagonal step needs both orthogonal neighbours free
+            free_e, free_n, free_w, free_s = before[:4] > -np.inf
+            better[4] &= free_n & free_e  # the order of MOVES
+            better[5] &= free_n & free_w
+            better[6] &= free_s & free_e
+            better[7] &= free_s & free_w
+        pos = np.flatnonzero(better)  # (one compaction, then cheap gathers)
+        if pos.size:
+            reached = targets.reshape(-1)[pos]
+            np.minimum.at(D, reached, cost.reshape(-1)[pos])
+            new = reached[before.reshape(-1)[pos] == np.inf]  # first reached: join
             if new.size:
                 order = np.arange(new.size)
                 stamp[new] = order
