@@ -41,6 +41,7 @@ from robotik.rotations._quaternion import (
     quaternion_wxyz_from_xyzw,
     quaternion_xyzw_from_wxyz,
 )
+from robotik.rotations._rotation_vector import matrix_from_rotation_vector
 
 __all__ = [
     "GIMBAL_LOCK_TOLERANCE",
@@ -56,6 +57,7 @@ __all__ = [
     "matrix_from_axis_angle",
     "matrix_from_euler",
     "matrix_from_quaternion",
+    "matrix_from_rotation_vector",
     "normalize_quaternion",
     "project_to_rotation",
     "quaternion_conjugate",
