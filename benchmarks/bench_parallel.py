@@ -30,8 +30,9 @@ STEWART = StewartPlatform.hexagonal(0.5, 0.3, np.deg2rad(20.0), np.deg2rad(20.0)
 def _delta_fsolve(theta: np.ndarray, guess: np.ndarray) -> np.ndarray:
     """Naive Delta FK: fsolve on the three forearm-length equations, one pose at a time."""
     out = np.empty_like(guess)
+    radial = DELTA.base_joints / DELTA.base_radius  # unit vectors u_i
     for k in range(len(theta)):
-        centres = DELTA._sphere_centres(theta[k])
+        centres = DELTA.elbows(theta[k]) - DELTA.effector_radius * radial  # C_i = E_i - r u_i
 
         def eqs(p: np.ndarray, c: np.ndarray = centres) -> np.ndarray:
             return np.sum((p - c) ** 2, axis=1) - DELTA.forearm**2

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import pytest
@@ -14,6 +15,32 @@ from robotik.parallel import DeltaRobot
 
 ROBOT = DeltaRobot(base_radius=0.2, effector_radius=0.05, upper_arm=0.3, forearm=0.8)
 LO, HI = np.deg2rad(-30.0), np.deg2rad(75.0)
+
+
+def arm_terms(robot: DeltaRobot, p: np.ndarray) -> tuple[np.ndarray, ...]:
+    """The arm equation a cos(t) - c sin(t) = k of each arm (..., 3), transcribed from the
+    documented geometry: effector joint relative to the motor axis, radial a, tangential b,
+    vertical c."""
+    phi = np.deg2rad([0.0, 120.0, 240.0])
+    x, y, z = p[..., 0:1], p[..., 1:2], p[..., 2:3]
+    a = x * np.cos(phi) + y * np.sin(phi) + robot.effector_radius - robot.base_radius
+    b = y * np.cos(phi) - x * np.sin(phi)
+    c = np.broadcast_to(z, a.shape)
+    k = (a * a + b * b + c * c + robot.upper_arm**2 - robot.forearm**2) / (2 * robot.upper_arm)
+    return a, c, k
+
+
+def assert_same_angles(single: np.ndarray, batch: np.ndarray) -> None:
+    """A single call and a batch run the same kernel, on Python floats (math) and on numpy
+    columns: math.atan2 and numpy's vectorised arctan2 may round differently in the last
+    bit, so the angles agree to 2 ulp (not always bit for bit)."""
+    np.testing.assert_array_max_ulp(single, batch, maxulp=2)
+
+
+def assert_same_positions(single: np.ndarray, batch: np.ndarray) -> None:
+    """The same for positions and Jacobian factors (sin, cos and sqrt only): bit for bit
+    where math and numpy round sin and cos alike (as here), within 1e-15 m in any case."""
+    np.testing.assert_allclose(single, batch, rtol=0, atol=1e-15)
 
 
 def regular_samples(robot: DeltaRobot, n: int, rng: np.random.Generator,
@@ -50,29 +77,39 @@ def test_elbow_out_branch_has_larger_radial_elbow(rng: np.random.Generator) -> N
     elbows = ROBOT.elbows(theta)
     radial = np.linalg.norm(elbows[..., :2], axis=-1)
     # the other root: reflect the elbow about the line motor axis -> effector joint
-    a, c, k = ROBOT._ik_terms(p)
+    a, c, k = arm_terms(ROBOT, p)
     psi = np.arctan2(-c, a)
     other = 2.0 * psi - theta
     other_radial = ROBOT.base_radius + ROBOT.upper_arm * np.cos(other)
     assert np.all(radial >= other_radial - 1e-12)
     # both roots satisfy the arm equation a cos - c sin = k
     np.testing.assert_allclose(a * np.cos(other) - c * np.sin(other), k, atol=1e-12)
+    # and the other root is what the elbow-in mode returns, where it is reachable
+    inward = ROBOT.inverse_kinematics(p, elbow="in", strict=False)
+    ok = ~np.isnan(inward[:, 0])
+    assert ok.sum() > 100
+    np.testing.assert_allclose(np.cos(inward[ok]), np.cos(other[ok]), atol=1e-9)
+    np.testing.assert_allclose(np.sin(inward[ok]), np.sin(other[ok]), atol=1e-9)
 
 
-def test_elbow_out_above_the_motor_plane(rng: np.random.Generator) -> None:
-    # effector joints above the motor axes (c > 0): the other sign of the root is elbow out
+def test_points_above_the_base_plane_are_unreachable(rng: np.random.Generator) -> None:
+    # The effector works below the base (z < 0). Above it the arm equations can still
+    # have real roots (a mirror image of the workspace exists mathematically), but the
+    # robot cannot put its effector there: reachable is False and IK raises, saying why.
     p = np.column_stack([rng.uniform(-0.3, 0.3, 2000), rng.uniform(-0.3, 0.3, 2000),
-                         rng.uniform(0.05, 0.6, 2000)])
-    p = p[ROBOT.reachable(p)]
-    assert len(p) > 100
-    theta = ROBOT.inverse_kinematics(p)
-    a, c, k = ROBOT._ik_terms(p)
-    assert np.all(c > 0.0)
-    np.testing.assert_allclose(a * np.cos(theta) - c * np.sin(theta), k, atol=1e-12)
-    other = 2.0 * np.arctan2(-c, a) - theta  # the second root of the arm equation
-    assert np.all(np.cos(theta) >= np.cos(other) - 1e-12)
-    fore = np.linalg.norm(ROBOT.effector_joints(p) - ROBOT.elbows(theta), axis=-1)
-    np.testing.assert_allclose(fore, ROBOT.forearm, atol=1e-12)
+                         rng.uniform(0.0, 0.6, 2000)])
+    p[0] = [0.0, 0.0, 0.0]  # the base plane itself is not below it
+    a, c, k = arm_terms(ROBOT, p)
+    roots = np.all(k * k <= a * a + c * c, axis=-1)
+    assert roots.sum() > 100  # the mirror image: every arm equation solvable
+    for elbow in ("out", "in"):
+        assert not np.any(ROBOT.reachable(p, elbow=elbow))
+        assert np.all(np.isnan(ROBOT.inverse_kinematics(p, strict=False, elbow=elbow)))
+    with pytest.raises(UnreachablePoseError, match=r"expected p below the base plane "
+                                                   r"\(z < 0.*got z = 0\.0"):
+        ROBOT.inverse_kinematics(p[0])
+    with pytest.raises(UnreachablePoseError, match=r"at index \(0,\).*below the base plane"):
+        ROBOT.inverse_kinematics(p[roots])
 
 
 def test_geometry_lengths_hold(rng: np.random.Generator) -> None:
@@ -118,6 +155,82 @@ def test_fk_of_ik_property(x: float, y: float, z: float) -> None:
     both = ROBOT.forward_kinematics(theta, both=True)
     # p is one of the two assembly modes (the lower one unless p is above the centres)
     assert min(np.max(np.abs(both[0] - p)), np.max(np.abs(both[1] - p))) < 1e-9
+
+
+# ------------------------------------------- reachable <=> IK succeeds <=> FK(IK) = p
+@pytest.mark.parametrize("elbow", ["out", "in"])
+def test_dense_sweep_reachable_iff_ik_succeeds_iff_fk_reproduces(elbow: str) -> None:
+    """A 61 x 61 x 41 grid over and beyond the workspace, for both elbow modes.
+
+    reachable(p) is exactly where IK succeeds (non-NaN, and the strict single call does not
+    raise), and there FK(IK(p)) = p within the stated tolerance. The verdicts are checked
+    against an independent transcription of the arm equation: every reachable point has
+    real roots, lies below the base and is the lower FK branch of its roots; every point
+    with real roots below the base that is reported unreachable is the *upper* branch
+    (the other assembly mode) or a direct-kinematics singularity.
+    """
+    robot = DeltaRobot(0.2, 0.05, 0.3, 0.8, elbow=elbow)
+    other = "in" if elbow == "out" else "out"
+    assert DeltaRobot(0.2, 0.05, 0.3, 0.8, elbow=other).inverse_kinematics(
+        [0.0, 0.0, -0.7], elbow=elbow).tolist() == robot.inverse_kinematics(
+        [0.0, 0.0, -0.7]).tolist()  # the keyword overrides the robot's mode
+    xy, z = np.linspace(-1.2, 1.2, 61), np.linspace(-1.3, 0.3, 41)
+    p = np.stack(np.meshgrid(xy, xy, z, indexing="ij"), axis=-1).reshape(-1, 3)
+    mask = robot.reachable(p)
+    theta = robot.inverse_kinematics(p, strict=False)
+    valid = ~np.isnan(theta).any(axis=-1)
+    np.testing.assert_array_equal(mask, valid)
+    assert 15_000 < mask.sum() < 25_000
+    tol = 1e-9 * (0.2 + 0.3 + 0.8)  # the default tol times the robot size (m)
+    assert np.abs(robot.forward_kinematics(theta[mask]) - p[mask]).max() <= tol
+    # the independent verdict
+    a, c, k = arm_terms(robot, p)
+    rho2 = a * a + c * c
+    roots = np.all(k * k < rho2 * (1.0 - 1e-9), axis=-1)
+    no_roots = np.any(k * k > rho2 * (1.0 + 1e-9), axis=-1)
+    assert not np.any(~roots & ~no_roots)  # no grid point on the boundary within 1e-9
+    below = p[:, 2] < 0.0
+    assert not np.any(mask & (no_roots | ~below))
+    sign = 1.0 if elbow == "out" else -1.0
+    t = np.arctan2(-c, a) - sign * np.arccos(np.clip(k / np.sqrt(rho2), -1.0, 1.0))
+    cand = roots & below
+    branches = robot.forward_kinematics(t[cand], both=True, strict=False)
+    lower = np.abs(branches[:, 0] - p[cand]).max(axis=-1)
+    upper = np.abs(branches[:, 1] - p[cand]).max(axis=-1)
+    ok = mask[cand]
+    assert lower[ok].max() <= 1e-12
+    singular = np.isnan(upper)
+    assert (~ok).sum() > 50 and np.all(upper[~ok & ~singular] <= 1e-12)
+    for th in t[cand][~ok & singular]:
+        with pytest.raises(SingularityError, match="centres on one line"):
+            robot.forward_kinematics(th)
+    # strict single calls raise exactly where the batch says unreachable
+    rng = np.random.default_rng(5)
+    picks = np.concatenate([rng.choice(np.flatnonzero(mask), 40),
+                            rng.choice(np.flatnonzero(cand & ~mask), 20),
+                            rng.choice(np.flatnonzero(~cand), 20)])
+    for i in picks:
+        if mask[i]:
+            assert_same_angles(robot.inverse_kinematics(p[i]), theta[i])
+        else:
+            with pytest.raises(UnreachablePoseError, match="outside the Delta workspace"):
+                robot.inverse_kinematics(p[i])
+
+
+def test_other_assembly_mode_is_reported_with_its_reason() -> None:
+    # the upper FK branch of angles whose two branches both lie below the base
+    theta = np.deg2rad([70.0, 70.0, 70.0])
+    robot = DeltaRobot(0.2, 0.05, 0.3, 0.3)
+    lower, upper = robot.forward_kinematics(theta, both=True)
+    assert upper[2] < 0.0 and lower[2] < upper[2]
+    assert robot.reachable(lower) and not robot.reachable(upper)
+    with pytest.raises(UnreachablePoseError,
+                       match=r"in the elbow-out mode: the forward kinematics of the solved "
+                             r"angles misses p by more than 1e-09 m \(p is in the other "
+                             r"assembly mode"):
+        robot.inverse_kinematics(upper)
+    with pytest.raises(UnreachablePoseError, match=r"at index \(1,\).*other assembly mode"):
+        robot.inverse_kinematics([lower, upper])
 
 
 # ---------------------------------------------------------- reference values
@@ -267,8 +380,8 @@ def test_batch_equals_loop(shape: tuple[int, ...], rng: np.random.Generator) -> 
     d, i = ROBOT.singularity_measures(theta)
     assert p.shape == (*shape, 3) and J.shape == (*shape, 3, 3) and d.shape == shape
     for idx in np.ndindex(*shape):
-        np.testing.assert_array_equal(p[idx], ROBOT.forward_kinematics(theta[idx]))
-        np.testing.assert_array_equal(t[idx], ROBOT.inverse_kinematics(p[idx]))
+        assert_same_positions(ROBOT.forward_kinematics(theta[idx]), p[idx])
+        assert_same_angles(ROBOT.inverse_kinematics(p[idx]), t[idx])
         np.testing.assert_allclose(J[idx], ROBOT.jacobian(theta[idx]), atol=1e-15)
         np.testing.assert_allclose(i[idx], ROBOT.singularity_measures(theta[idx])[1])
 
@@ -301,19 +414,20 @@ def test_collinear_sphere_centres_raise_singularity_error() -> None:
 
 
 def test_single_pose_path_equals_batch_path(rng: np.random.Generator) -> None:
-    """One pose runs on Python floats, a batch on numpy columns: the same numbers, bit for
-    bit, for both branches, and the same NaN rows and errors outside the workspace."""
+    """One pose runs the kernel on Python floats, a batch on numpy columns: the same
+    numbers (to the last bit of math's and numpy's sin, cos and atan2), for both branches,
+    and the same NaN rows and errors outside the workspace."""
     theta = np.vstack([rng.uniform(0.1, 0.8, size=(20, 3)), [[0.0, 0.0, 0.0]]])
     both = ROBOT.forward_kinematics(theta, both=True)
     p = both[:, 0]
     back = ROBOT.inverse_kinematics(p)
     A, B = ROBOT.jacobian_factors(theta)
     for k in range(len(theta)):
-        np.testing.assert_array_equal(ROBOT.forward_kinematics(theta[k], both=True), both[k])
-        np.testing.assert_array_equal(ROBOT.inverse_kinematics(list(p[k])), back[k])
+        assert_same_positions(ROBOT.forward_kinematics(theta[k], both=True), both[k])
+        assert_same_angles(ROBOT.inverse_kinematics(list(p[k])), back[k])
         A1, B1 = ROBOT.jacobian_factors(theta[k])
-        np.testing.assert_array_equal(A1, A[k])
-        np.testing.assert_array_equal(B1, B[k])
+        assert_same_positions(A1, A[k])
+        assert_same_positions(B1, B[k])
     short = DeltaRobot(0.2, 0.05, 0.3, 0.1)  # cannot close at theta = 0
     assert short.forward_kinematics([0.0, 0.0, 0.0], both=True, strict=False).shape == (2, 3)
     assert np.all(np.isnan(short.forward_kinematics([0.0, 0.0, 0.0], strict=False)))
@@ -387,3 +501,28 @@ def test_workspace_samples_the_given_angle_range() -> None:
     assert cloud.shape == (50, 3)
     np.testing.assert_allclose(cloud, np.broadcast_to(ROBOT.forward_kinematics([0.3] * 3),
                                                       (50, 3)), atol=1e-8)
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda: DeltaRobot(0.2, 0.05, 0.3, 0.8, elbow="up"), ValueError,
+     r"Expected elbow 'out' or 'in', got 'up'"),
+    (lambda: DeltaRobot(0.0, 0.05, 0.3, 0.8), ValueError, r"Expected base_radius > 0, got 0\.0"),
+    (lambda: DeltaRobot(0.2, 0.05, 0.3, "long"), ValueError,
+     r"Expected forearm to be a number, got 'long'"),
+    (lambda: ROBOT.inverse_kinematics([0.0, 0.0, -0.7], elbow="down"), ValueError,
+     r"Expected elbow 'out', 'in' or None \(the robot's mode\), got 'down'"),
+    (lambda: ROBOT.reachable([0.0, 0.0, -0.7], tol=0.0), ValueError,
+     r"Expected tol > 0, got 0\.0"),
+    (lambda: ROBOT.forward_kinematics([0.1, 0.2, 0.3], tol=np.inf), ValueError,
+     r"Expected tol to be finite, got inf"),
+    (lambda: ROBOT.inverse_kinematics([[0.0, 0.0, -0.7], [0.0, 0.0, -3.0]]),
+     UnreachablePoseError, r"Position at index \(1,\) is outside the Delta workspace: arm 0 "
+                           r"cannot reach it"),
+    (lambda: ROBOT.jacobian(np.array([[0.1, 0.2, 0.3], [2.0, 2.0, -2.0]]) * [[1], [np.pi / 3]]),
+     SingularityError, r"Actuator angles at index \(1,\) put the three forearm spheres' "
+                       r"centres on one line"),
+])
+def test_bad_input_messages_name_argument_expected_and_actual(
+        call: Callable[[], object], error: type[Exception], match: str) -> None:
+    with pytest.raises(error, match=match):
+        call()

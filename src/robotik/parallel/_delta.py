@@ -22,79 +22,273 @@ triangle sides instead of radii (``f = 2 sqrt(3) base_radius``, ``e = 2 sqrt(3)
 effector_radius``, ``rf = upper_arm``, ``re = forearm``) and puts its first arm on the
 ``-y`` axis; robotik's first arm is on ``+x``: rotate by +90 degrees about ``z`` to
 compare.
+
+Every computation is a column kernel (:mod:`robotik._columns`): written once, it runs on
+Python floats for one pose and on numpy columns for a batch.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar, rng_from
+from robotik._columns import FLOAT, Column, Ops, run_batch, single
+from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.errors import SingularityError, UnreachablePoseError
-from robotik.parallel._checks import check_count, single_vector
 
 __all__ = ["DeltaRobot"]
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
+Elbow = Literal["out", "in"]
 
 #: Azimuths of the three actuators about z (rad).
-ACTUATOR_ANGLES = np.array([0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0])
-_COS = np.cos(ACTUATOR_ANGLES)
-_SIN = np.sin(ACTUATOR_ANGLES)
-_COS.setflags(write=False)
-_SIN.setflags(write=False)
+_AZIMUTHS = (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0)
+_COS = tuple(math.cos(phi) for phi in _AZIMUTHS)
+_SIN = tuple(math.sin(phi) for phi in _AZIMUTHS)
+ACTUATOR_ANGLES: FloatArray = np.array(_AZIMUTHS)
+#: Radial unit vectors u_i and motor axes t_i of the actuators, rows i = 0, 1, 2.
+_RADIAL: FloatArray = np.array([[c, s, 0.0] for c, s in zip(_COS, _SIN, strict=True)])
+_TANGENT: FloatArray = np.array([[-s, c, 0.0] for c, s in zip(_COS, _SIN, strict=True)])
 ACTUATOR_ANGLES.setflags(write=False)
-#: The same cosines and sines as Python floats, for the single-pose paths.
-_COS_T: tuple[float, float, float] = tuple(_COS.tolist())  # type: ignore[assignment]
-_SIN_T: tuple[float, float, float] = tuple(_SIN.tolist())  # type: ignore[assignment]
+_RADIAL.setflags(write=False)
+_TANGENT.setflags(write=False)
 
-#: Normalised |det| below which the forearm triangle counts as degenerate in FK.
+#: Normalised |n|^2 below which the forearm triangle counts as degenerate in FK.
 _DEGENERATE = 1e-14
 #: Relative rounding allowance at the workspace boundary (stretched arm, h = 0 in FK).
 _EDGE = 1e-12
+#: Default tolerance of the final checks, relative to max(1, robot size) (see ``tol``).
+TOL = 1e-9
 
 
-def _arm_reaches(a: Any, c: Any, k: Any) -> Any:
-    """Whether ``a cos(t) - c sin(t) = k`` has a real root, ``|k| <= rho`` (with a relative
-    rounding allowance at the boundary); floats or arrays."""
-    rho2 = a * a + c * c
-    return (rho2 > 0.0) & (k * k <= rho2 * (1.0 + _EDGE))
+
+@dataclass(frozen=True, slots=True)
+class _Geometry:
+    """The robot's dimensions as the float constants the kernels use."""
+
+    offset: float  # effector_radius - base_radius (IK: radial offset of the effector joint)
+    d0: float  # base_radius - effector_radius (FK: radial position of the sphere centres)
+    rf: float
+    mrf: float  # -rf
+    half_inv_rf: float  # 1 / (2 rf)
+    re: float
+    re2: float  # re^2
+    kk: float  # rf^2 - re^2
+    degenerate: float  # |n|^2 below which the sphere centres count as collinear
+    tol: float  # absolute tolerance unit: max(1, robot size) (m)
 
 
-def _arm_angle_terms(a: Any, c: Any, k: Any, sqrt: Any) -> tuple[Any, Any]:
-    """``(y, x)`` with ``atan2(y, x)`` the elbow-out root of ``a cos(t) - c sin(t) = k``.
+# ------------------------------------------------------------------------ kernels
+def _sphere_centres(ops: Ops, g: _Geometry, theta: Sequence[Column]
+                    ) -> tuple[list[Column], list[Column], list[tuple[Column, Column, Column]]]:
+    """cos, sin of the actuator angles and the sphere centres ``C_i = E_i - r u_i`` (arm 0
+    lies on the x axis: its centre has y = 0)."""
+    t0, t1, t2 = theta
+    c = [ops.cos(t0), ops.cos(t1), ops.cos(t2)]
+    s = [ops.sin(t0), ops.sin(t1), ops.sin(t2)]
+    r1, r2 = g.d0 + g.rf * c[1], g.d0 + g.rf * c[2]
+    centres = [(g.d0 + g.rf * c[0], 0.0, g.mrf * s[0]),
+               (r1 * _COS[1], r1 * _SIN[1], g.mrf * s[1]),
+               (r2 * _COS[2], r2 * _SIN[2], g.mrf * s[2])]
+    return c, s, centres
 
-    Plain arithmetic on Python floats (with ``math.sqrt``) or numpy arrays (``np.sqrt``):
-    one formula for a single pose and a batch. With ``rho^2 = a^2 + c^2`` and
-    ``s = sqrt(rho^2 - k^2)`` (0 at the workspace boundary), the roots ``psi -+ alpha`` of
-    ``cos(t - psi) = k / rho`` are ``atan2(-c k -+ a s, a k -+ c s)``; elbow out is ``-``
-    for ``c <= 0`` and ``+`` otherwise.
+
+def _intersect(ops: Ops, g: _Geometry, centres: Sequence[tuple[Column, Column, Column]],
+               tol: float, both: bool, *, check: bool = True, reasons: bool = False
+               ) -> list[Column]:
+    """The three-sphere intersection: below (x, y, z), above (x, y, z) if ``both``, and
+    whether it is valid (1.0 or 0.0; with ``reasons`` also whether the centres are not
+    collinear and whether the spheres meet).
+
+    Valid means the centres are not collinear and (unless ``check`` is False) the final
+    check holds: every returned point reproduces the three forearm lengths, the root sum
+    of squares of ``|p - C_i|^2 - r_e^2`` is at most ``2 r_e tol`` (so ``| |p - C_i| - r_e
+    | <= tol`` to first order).
     """
-    d = a * a + c * c - k * k
-    s = sqrt(0.5 * (d + abs(d)))  # max(d, 0): rounding at the boundary gives s = 0
-    sign = 1 - 2 * (c > 0)
-    return -c * k - sign * a * s, a * k - sign * c * s
+    (x1, _, z1), (x2, y2, z2), (x3, y3, z3) = centres  # y1 = 0
+    ax, ay, az = x2 - x1, y2, z2 - z1
+    bx, by, bz = x3 - x1, y3, z3 - z1
+    nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
+    nn = nx * nx + ny * ny + nz * nz
+    aa = ax * ax + ay * ay + az * az
+    bb = bx * bx + by * by + bz * bz
+    # 2 |n|^2 (O - C1) = |b|^2 n x a + |a|^2 b x n (the circumcentre O; this form keeps
+    # the forearm lengths to a few ulp, unlike solving the 2x2 Gram system for O)
+    ox = bb * (ny * az - nz * ay) + aa * (by * nz - bz * ny)
+    oy = bb * (nz * ax - nx * az) + aa * (bz * nx - bx * nz)
+    oz = bb * (nx * ay - ny * ax) + aa * (bx * ny - by * nx)
+    regular = nn > g.degenerate
+    w = 0.5 / ops.where(regular, nn, 1.0)
+    ox, oy, oz = ox * w, oy * w, oz * w
+    h2 = g.re2 - (ox * ox + oy * oy + oz * oz)
+    h = ops.sqrt0(h2 * w * 2.0)  # along n (not unit): sqrt(h2) / |n|
+    h = ops.where(nz > 0.0, -h, h)  # so that +h n points down (-z)
+    out: list[Column] = []
+    valid = regular
+    bound = 4.0 * g.re2 * tol * tol
+    for sign in ((1.0, -1.0) if both else (1.0,)):
+        hs = h * sign
+        qx, qy, qz = ox + hs * nx, oy + hs * ny, oz + hs * nz  # p - C1
+        out += [x1 + qx, qy, z1 + qz]
+        if not check:
+            continue
+        # |p - C_i|^2 - r_e^2 for i = 1, 2, 3 (|p - C2|^2 = |q|^2 - 2 q.a + |a|^2, ...)
+        e1 = qx * qx + qy * qy + qz * qz - g.re2
+        e2 = e1 - 2.0 * (qx * ax + qy * ay + qz * az) + aa
+        e3 = e1 - 2.0 * (qx * bx + qy * by + qz * bz) + bb
+        valid = valid & (e1 * e1 + e2 * e2 + e3 * e3 <= bound)
+    out.append(ops.where(valid, 1.0, 0.0))
+    if reasons:
+        out += [ops.where(regular, 1.0, 0.0), ops.where(h2 >= -_EDGE * g.re2, 1.0, 0.0)]
+    return out
 
 
-def _outside_message(where: str, arm: int) -> str:
-    return (f"Position{where} is outside the Delta workspace: arm {arm} cannot reach it "
-            f"(the forearm sphere misses the arm's circle)")
+def _forward_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float,
+                    both: bool, *, check: bool = True, reasons: bool = False) -> list[Column]:
+    """:meth:`DeltaRobot.forward_kinematics`: below (3), above (3, if ``both``), valid
+    (and the reasons), see :func:`_intersect`."""
+    _, _, centres = _sphere_centres(ops, g, theta)
+    return _intersect(ops, g, centres, tol, both, check=check, reasons=reasons)
 
 
-def _collinear_message(where: str) -> str:
-    return (f"Actuator angles{where} put the three forearm spheres' centres on one line: "
+def _inverse_kernel(ops: Ops, g: _Geometry, p: Sequence[Column], elbow_out: bool,
+                    tol: float, reasons: bool = False) -> list[Column]:
+    """:meth:`DeltaRobot.inverse_kinematics`: theta (3) and whether it is valid (1.0 or
+    0.0; theta is meaningful only where valid), with ``reasons`` also whether ``p`` is
+    below the base and whether arm 0, 1, 2 reaches it.
+
+    The final check runs the forward kinematics on the angles: valid only if it gives
+    ``p`` back within ``tol`` (and every arm reaches ``p``, below the base). The forward
+    kinematics' own check of the forearm lengths is implied (the roots close every arm at
+    ``p``), so it is skipped.
+    """
+    x, y, z = p
+    zz = z * z
+    theta, reach = [], []
+    for i in range(3):
+        if i == 0:  # the arm on the x axis
+            a, b = x + g.offset, y
+        else:
+            a = x * _COS[i] + y * _SIN[i] + g.offset
+            b = y * _COS[i] - x * _SIN[i]
+        aa = a * a
+        k = (aa + b * b + zz + g.kk) * g.half_inv_rf
+        rho2, kk = aa + zz, k * k
+        root = ops.sqrt0(rho2 - kk)  # 0 at the workspace boundary (and outside)
+        ar, zr = a * root, z * root
+        if elbow_out:  # the root with the larger cos(theta) (for z < 0)
+            theta.append(ops.atan2(-z * k - ar, a * k - zr))
+        else:
+            theta.append(ops.atan2(ar - z * k, a * k + zr))
+        reach.append((rho2 > 0.0) & (kk <= rho2 * (1.0 + _EDGE)))
+    below = z < 0.0
+    back = _forward_kernel(ops, g, theta, tol, False, check=False)
+    close = ((ops.abs(back[0] - x) <= tol) & (ops.abs(back[1] - y) <= tol)
+             & (ops.abs(back[2] - z) <= tol))
+    valid = below & reach[0] & reach[1] & reach[2] & (back[3] > 0.5) & close
+    out = [*theta, ops.where(valid, 1.0, 0.0)]
+    if reasons:
+        out += [ops.where(flag, 1.0, 0.0) for flag in (below, *reach)]
+    return out
+
+
+def _factors_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float
+                    ) -> list[Column]:
+    """:meth:`DeltaRobot.jacobian_factors`: A (9, rows s_i), the diagonal of B (3), and
+    whether the forward kinematics is valid."""
+    c, s, centres = _sphere_centres(ops, g, theta)
+    px, py, pz, valid = _intersect(ops, g, centres, tol, False)
+    rows: list[Column] = []
+    diagonal: list[Column] = []
+    for i, (qx, qy, qz) in enumerate(centres):
+        sx, sy, sz = px - qx, py - qy, pz - qz  # s_i = P_i - E_i = p - C_i
+        rows += [sx, sy, sz]
+        # s_i . dE_i/dtheta_i = -rf (sin(theta_i) s_i . u_i + cos(theta_i) s_iz)
+        diagonal.append(g.mrf * (s[i] * (sx * _COS[i] + sy * _SIN[i]) + c[i] * sz))
+    return [*rows, *diagonal, valid]
+
+
+def _jacobian_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float
+                     ) -> list[Column]:
+    """:meth:`DeltaRobot.jacobian`: J = A^-1 B (9, row-major), det A, and whether the
+    forward kinematics is valid.
+
+    Column j of A^-1 is (a_k x a_l) / det A with (j, k, l) cyclic and a_i the rows of A,
+    so column j of J is that vector times B_jj.
+    """
+    f = _factors_kernel(ops, g, theta, tol)
+    a = (f[0:3], f[3:6], f[6:9])
+    cols = []
+    for j in range(3):
+        (ux, uy, uz), (vx, vy, vz) = a[(j + 1) % 3], a[(j + 2) % 3]
+        cols.append((uy * vz - uz * vy, uz * vx - ux * vz, ux * vy - uy * vx))
+    det = a[0][0] * cols[0][0] + a[0][1] * cols[0][1] + a[0][2] * cols[0][2]
+    inv = 1.0 / ops.where(det != 0.0, det, 1.0)
+    scale = [f[9] * inv, f[10] * inv, f[11] * inv]
+    J = [cols[j][r] * scale[j] for r in range(3) for j in range(3)]
+    return [*J, det, f[12]]
+
+
+# ------------------------------------------------------------------ messages
+_TYPE_TWO = ("Delta at a direct-kinematics (type II) singularity: the forearms are coplanar, "
+             "the effector velocity is not determined by the actuator rates")
+
+
+def _where(batch: tuple[int, ...], index: tuple[int, ...]) -> str:
+    return f" at index {index}" if batch else ""
+
+
+def _ik_error(g: _Geometry, p: Sequence[float], elbow: str, tol: float, where: str
+              ) -> UnreachablePoseError:
+    """Why the inverse kinematics of ``p`` (one item) is not valid."""
+    *_, below, reach0, reach1, reach2 = _inverse_kernel(FLOAT, g, p, elbow == "out", tol,
+                                                        reasons=True)
+    if not below:
+        return UnreachablePoseError(
+            f"Position{where} is outside the Delta workspace: expected p below the base "
+            f"plane (z < 0, the effector works under the base), got z = {p[2]!r}")
+    for arm, reaches in enumerate((reach0, reach1, reach2)):
+        if not reaches:
+            return UnreachablePoseError(
+                f"Position{where} is outside the Delta workspace: arm {arm} cannot reach it "
+                f"(the forearm sphere misses the arm's circle)")
+    return UnreachablePoseError(
+        f"Position{where} is outside the Delta workspace in the elbow-{elbow} mode: the "
+        f"forward kinematics of the solved angles misses p by more than {tol:.3g} m (p is "
+        f"in the other assembly mode, above the plane of the elbows, or at a "
+        f"direct-kinematics singularity)")
+
+
+def _fk_error(g: _Geometry, theta: Sequence[float], where: str, tol: float
+              ) -> SingularityError | UnreachablePoseError:
+    """Why the forward kinematics of ``theta`` (one item) is not valid."""
+    *_, regular, meets = _forward_kernel(FLOAT, g, theta, tol, False, reasons=True)
+    if not regular:
+        return SingularityError(
+            f"Actuator angles{where} put the three forearm spheres' centres on one line: "
             f"the effector position is not unique")
-
-
-def _unassembled_message(where: str) -> str:
-    return (f"Actuator angles{where} cannot be assembled: the three forearm spheres have no "
+    if not meets:
+        return UnreachablePoseError(
+            f"Actuator angles{where} cannot be assembled: the three forearm spheres have no "
             f"common point")
+    return SingularityError(
+        f"Actuator angles{where} are too close to a direct-kinematics (type II) "
+        f"singularity: the closed form reproduces the forearm lengths only to more than "
+        f"{tol:.3g} m")
+
+
+def _first_invalid(valid: FloatArray) -> tuple[int, ...] | None:
+    """The index of the first item whose validity flag (1.0 or 0.0) is not set."""
+    if valid.all():
+        return None
+    return tuple(int(i) for i in np.argwhere(valid == 0.0)[0])
 
 
 @dataclass(frozen=True)
@@ -111,6 +305,20 @@ class DeltaRobot:
         Length of each actuated upper arm (> 0).
     forearm : float
         Length of each parallelogram forearm (> 0).
+    elbow : {"out", "in"}, keyword-only
+        The assembly mode of the arms, the root of each arm's equation that
+        :meth:`inverse_kinematics` returns. ``"out"`` (default) is the configuration Delta
+        robots are built and run in: each elbow lies farther from the central axis than
+        the other root's (larger :math:`\\cos\\theta_i`, the arms hang outwards and down,
+        as in Clavel's design and the tutorial). ``"in"`` is the other root: the upper
+        arm folds back under the base, usually through the other arms; it is there to
+        show the second solution of the arm equation.
+
+    Raises
+    ------
+    ValueError
+        A dimension that is not a finite number of the right sign, or an unknown
+        ``elbow``.
 
     Notes
     -----
@@ -118,6 +326,11 @@ class DeltaRobot:
     (positive = arm turns downwards) are described in the module docstring of
     ``robotik.parallel._delta`` and on the docs page *Parallel robots*. Geometry for
     plotting: :attr:`base_joints`, :meth:`elbows`, :meth:`effector_joints`.
+
+    The robot's working mode is ``elbow`` together with the effector hanging below the
+    plane of the elbows (the default branch of :meth:`forward_kinematics`): a position is
+    :meth:`reachable` if and only if :meth:`inverse_kinematics` finds angles in this mode
+    whose forward kinematics gives the position back within ``tol``.
 
     References
     ----------
@@ -132,12 +345,27 @@ class DeltaRobot:
     >>> p = robot.forward_kinematics(np.deg2rad([20.0, 30.0, 40.0]))
     >>> np.degrees(robot.inverse_kinematics(p)).round(9)
     array([20., 30., 40.])
+
+    The two elbow modes at the same position: elbow out (default), each elbow 0.498 m
+    from the axis; elbow in, the upper arms folded back past the axis, 0.087 m on the
+    other side:
+
+    >>> p = [0.0, 0.0, -0.7]
+    >>> inward = DeltaRobot(0.2, 0.05, 0.3, 0.8, elbow="in")
+    >>> np.degrees(robot.inverse_kinematics(p)).round(2)
+    array([7.09, 7.09, 7.09])
+    >>> np.degrees(inward.inverse_kinematics(p)).round(2)
+    array([-162.9, -162.9, -162.9])
+    >>> (robot.elbows(robot.inverse_kinematics(p))[0].round(3) + 0.0,
+    ...  inward.elbows(inward.inverse_kinematics(p))[0].round(3) + 0.0)
+    (array([ 0.498,  0.   , -0.037]), array([-0.087,  0.   ,  0.088]))
     """
 
     base_radius: float
     effector_radius: float
     upper_arm: float
     forearm: float
+    elbow: Elbow = field(default="out", kw_only=True)
 
     def __post_init__(self) -> None:
         for name in ("base_radius", "upper_arm", "forearm"):
@@ -146,6 +374,22 @@ class DeltaRobot:
         object.__setattr__(self, "effector_radius",
                            check_scalar(self.effector_radius, "effector_radius",
                                         nonnegative=True))
+        if self.elbow not in ("out", "in"):
+            raise ValueError(f"Expected elbow 'out' or 'in', got {self.elbow!r}")
+
+    @cached_property
+    def _geometry(self) -> _Geometry:
+        rf, re = self.upper_arm, self.forearm
+        size = self.base_radius + rf + re
+        return _Geometry(self.effector_radius - self.base_radius,
+                         self.base_radius - self.effector_radius, rf, -rf, 0.5 / rf, re,
+                         re * re, rf * rf - re * re, _DEGENERATE * size**4, max(1.0, size))
+
+    def _tolerance(self, tol: float) -> float:
+        """The absolute tolerance (m) of the final checks for the relative ``tol``."""
+        if not (type(tol) is float and 0.0 < tol < math.inf):  # else a clean float already
+            tol = check_scalar(tol, "tol", positive=True)
+        return tol * self._geometry.tol
 
     # ----------------------------------------------------------------- geometry
     @property
@@ -156,15 +400,14 @@ class DeltaRobot:
     @property
     def base_joints(self) -> FloatArray:
         """Positions of the three motor axes in the base frame, shape (3, 3) (row i = arm i)."""
-        out = np.zeros((3, 3))
-        out[:, 0] = self.base_radius * _COS
-        out[:, 1] = self.base_radius * _SIN
+        out: FloatArray = self.base_radius * _RADIAL
         return out
 
     @property
     def actuator_axes(self) -> FloatArray:
         """Unit motor axes ``t_i = (-sin phi_i, cos phi_i, 0)``, shape (3, 3)."""
-        return np.stack([-_SIN, _COS, np.zeros(3)], axis=-1)
+        out: FloatArray = _TANGENT.copy()
+        return out
 
     def elbows(self, theta: ArrayLike) -> FloatArray:
         """Elbow positions (upper-arm ends) for actuator angles ``theta``.
@@ -179,14 +422,20 @@ class DeltaRobot:
         ndarray, shape (..., 3, 3)
             ``[..., i, :]`` is the elbow of arm ``i`` in the base frame.
 
+        Raises
+        ------
+        ValueError
+            Wrong shape or NaN/inf in ``theta``.
+
         Examples
         --------
         >>> DeltaRobot(0.2, 0.05, 0.3, 0.8).elbows([0.0, 0.0, np.pi / 2])[2].round(12) + 0.0
         array([-0.1   , -0.1732, -0.3   ])
         """
         th = check_array(theta, "theta", (3,))
-        radial = self.base_radius + self.upper_arm * np.cos(th)
-        return np.stack([radial * _COS, radial * _SIN, -self.upper_arm * np.sin(th)], axis=-1)
+        out: FloatArray = (self.base_radius + self.upper_arm * np.cos(th))[..., None] * _RADIAL
+        out[..., 2] = -self.upper_arm * np.sin(th)
+        return out
 
     def effector_joints(self, p: ArrayLike) -> FloatArray:
         """Positions of the three forearm joints on the effector at position ``p``.
@@ -201,6 +450,11 @@ class DeltaRobot:
         ndarray, shape (..., 3, 3)
             ``[..., i, :] = p + effector_radius * u_i``.
 
+        Raises
+        ------
+        ValueError
+            Wrong shape or NaN/inf in ``p``.
+
         Examples
         --------
         >>> DeltaRobot(0.2, 0.05, 0.3, 0.8).effector_joints([0.0, 0.0, -0.7]).round(4)
@@ -209,48 +463,73 @@ class DeltaRobot:
                [-0.025 , -0.0433, -0.7   ]])
         """
         pa = check_array(p, "p", (3,))
-        offsets = self.effector_radius * np.stack([_COS, _SIN, np.zeros(3)], axis=-1)
-        return pa[..., None, :] + offsets
+        out: FloatArray = pa[..., None, :] + self.effector_radius * _RADIAL
+        return out
 
     # ------------------------------------------------------- inverse kinematics
-    def _arm_terms(self, x: Any, y: Any, z: Any, cphi: Any, sphi: Any) -> tuple[Any, Any]:
-        """a (radial) of the effector joint relative to the motor axis at azimuth phi, and
-        k = (a^2 + b^2 + z^2 + rf^2 - re^2) / (2 rf): the arm equation is
-        a cos(th) - z sin(th) = k. Plain arithmetic (floats or broadcasting arrays)."""
-        rf = self.upper_arm
-        a = x * cphi + y * sphi + (self.effector_radius - self.base_radius)
-        b = y * cphi - x * sphi
-        k = (a * a + b * b + z * z + (rf * rf - self.forearm * self.forearm)) / (2.0 * rf)
-        return a, k
+    def _elbow_sign(self, elbow: str | None) -> tuple[float, str]:
+        mode = self.elbow if elbow is None else elbow
+        if mode not in ("out", "in"):
+            raise ValueError(f"Expected elbow 'out', 'in' or None (the robot's mode), got "
+                             f"{elbow!r}")
+        return (1.0 if mode == "out" else -1.0), mode
 
-    def _ik_terms(self, pa: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """a, c (= z) and k of every arm, each (..., 3) (see :meth:`_arm_terms`)."""
-        z = pa[..., 2:3]
-        a, k = self._arm_terms(pa[..., 0:1], pa[..., 1:2], z, _COS, _SIN)
-        return a, np.broadcast_to(z, a.shape), k
+    def _inverse(self, p: ArrayLike, elbow: str | None, tol: float
+                 ) -> tuple[list[Column] | FloatArray, list[float] | FloatArray, str, float]:
+        """The IK kernel's output (see :func:`_inverse_kernel`) and the checked ``p``, for
+        one position (Python floats) or a batch (arrays of shape (..., 4) and (..., 3))."""
+        mode = self.elbow if elbow is None else elbow
+        if mode not in ("out", "in"):
+            raise ValueError(f"Expected elbow 'out', 'in' or None (the robot's mode), got "
+                             f"{elbow!r}")
+        out_mode, tol_abs, g = mode == "out", self._tolerance(tol), self._geometry
+        values = single(p, (3,))
+        if values is not None:
+            return _inverse_kernel(FLOAT, g, values, out_mode, tol_abs), values, mode, tol_abs
+        pa = check_array(p, "p", (3,))
+        out = run_batch(lambda ops, c: _inverse_kernel(ops, g, c, out_mode, tol_abs), [pa],
+                        pa.shape[:-1], 4)
+        return out, pa, mode, tol_abs
 
-    def reachable(self, p: ArrayLike) -> BoolArray:
-        """Whether each position has a real solution for all three arms.
+    def reachable(self, p: ArrayLike, *, elbow: Elbow | None = None,
+                  tol: float = TOL) -> np.bool_ | BoolArray:
+        """Whether each position is reachable: exactly where :meth:`inverse_kinematics`
+        succeeds.
 
         Parameters
         ----------
         p : array_like, shape (..., 3)
+            Effector positions in the base frame (m).
+        elbow : {"out", "in"} or None
+            Elbow mode (default: the robot's :attr:`elbow`).
+        tol : float
+            As in :meth:`inverse_kinematics`.
 
         Returns
         -------
-        ndarray of bool, shape (...)
+        numpy.bool_ or ndarray of bool, shape (...)
+            True where every arm reaches ``p``, ``p`` lies below the base plane and the
+            forward kinematics of the solved angles gives ``p`` back.
+
+        Raises
+        ------
+        ValueError
+            Wrong shape or NaN/inf in ``p``, a bad ``elbow`` or ``tol``.
 
         Examples
         --------
         >>> robot = DeltaRobot(0.2, 0.05, 0.3, 0.8)
-        >>> robot.reachable([[0.0, 0.0, -0.7], [0.0, 0.0, -2.0]])
-        array([ True, False])
+        >>> robot.reachable([[0.0, 0.0, -0.7], [0.0, 0.0, -2.0], [0.0, 0.0, 0.5]])
+        array([ True, False, False])
         """
-        a, c, k = self._ik_terms(check_array(p, "p", (3,)))
-        return np.all(_arm_reaches(a, c, k), axis=-1)
+        out, _, _, _ = self._inverse(p, elbow, tol)
+        if isinstance(out, list):
+            return np.bool_(out[3])
+        return np.asarray(out[..., 3] != 0.0)
 
-    def inverse_kinematics(self, p: ArrayLike, *, strict: bool = True) -> FloatArray:
-        """Actuator angles that put the effector centre at ``p`` (closed form, elbow out).
+    def inverse_kinematics(self, p: ArrayLike, *, strict: bool = True,
+                           elbow: Elbow | None = None, tol: float = TOL) -> FloatArray:
+        """Actuator angles that put the effector centre at ``p`` (closed form).
 
         Parameters
         ----------
@@ -258,8 +537,14 @@ class DeltaRobot:
             Effector positions in the base frame (m); the workspace lies below the base.
         strict : bool
             If True (default), raise :class:`~robotik.errors.UnreachablePoseError` when any
-            position is outside the workspace; if False, return NaN rows there (the mask of
-            valid rows is ``~np.isnan(theta[..., 0])``, or :meth:`reachable`).
+            position is not reachable; if False, return NaN rows there (the mask of
+            valid rows is ``~np.isnan(theta[..., 0])``, the same as :meth:`reachable`).
+        elbow : {"out", "in"} or None
+            Which root of each arm's equation (default: the robot's :attr:`elbow`).
+        tol : float
+            Tolerance of the final check, relative: a row is valid only if the forward
+            kinematics of its angles gives ``p`` back, ``max_k |FK(theta)_k - p_k| <= tol
+            * max(1, L)`` with ``L`` = base_radius + upper_arm + forearm (m).
 
         Returns
         -------
@@ -269,9 +554,13 @@ class DeltaRobot:
         Raises
         ------
         UnreachablePoseError
-            ``strict`` and a position out of reach of some arm.
+            ``strict`` and a position out of reach: an arm cannot reach it, it is not
+            below the base plane (``z >= 0``), or the forward kinematics does not give it
+            back (it belongs to the other assembly mode, the effector above the plane of
+            the elbows, or lies at a direct-kinematics singularity). The message says
+            which.
         ValueError
-            Wrong shape or NaN/inf in ``p``.
+            Wrong shape or NaN/inf in ``p``, a bad ``elbow`` or ``tol``.
 
         Notes
         -----
@@ -287,13 +576,12 @@ class DeltaRobot:
         so :math:`\\theta = \\psi \\pm \\arccos(k/\\rho)` with :math:`\\rho = \\sqrt{a^2 +
         c^2}`, :math:`\\psi = \\operatorname{atan2}(-c, a)`; a solution exists iff
         :math:`|k| \\le \\rho`. Of the two roots (the tangent half-angle quadratic of the
-        tutorial) robotik takes the **elbow-out** one, whose elbow lies farther from the
-        central axis (larger :math:`\\cos\\theta`), as the classic tutorial does. It is
-        evaluated without an arccos, from :math:`s = \\sqrt{\\rho^2 - k^2}`:
-        :math:`\\theta = \\operatorname{atan2}(-c k - a s, a k - c s)` for :math:`c \\le 0`
-        (:math:`\\psi - \\alpha`), with the signs of the :math:`s` terms flipped otherwise.
-        This is the sheet's point about parallel robots: the inverse kinematics is easy and
-        closed-form.
+        tutorial) the **elbow-out** one has its elbow farther from the central axis
+        (larger :math:`\\cos\\theta`), as in the tutorial; ``elbow="in"`` takes the
+        other. They are evaluated without an arccos, from :math:`s = \\sqrt{\\rho^2 -
+        k^2}`: :math:`\\theta = \\operatorname{atan2}(-c k \\mp a s, a k \\mp c s)`, upper
+        signs elbow out (:math:`\\psi - \\alpha` for :math:`c < 0`). This is the sheet's
+        point about parallel robots: the inverse kinematics is easy and closed-form.
 
         References
         ----------
@@ -307,39 +595,42 @@ class DeltaRobot:
         >>> robot.inverse_kinematics([0.0, 0.0, -2.0], strict=False)
         array([nan, nan, nan])
         """
-        single = single_vector(p, 3)
-        if single is not None:  # one position on Python floats: no numpy call overhead
-            x, y, z = single.tolist()
-            ys, xs = [], []
-            for i in range(3):
-                a, k = self._arm_terms(x, y, z, _COS_T[i], _SIN_T[i])
-                if not _arm_reaches(a, z, k):
-                    if strict:
-                        raise UnreachablePoseError(_outside_message("", i))
-                    return np.full(3, np.nan)
-                yi, xi = _arm_angle_terms(a, z, k, math.sqrt)
-                ys.append(yi)
-                xs.append(xi)
-            return np.arctan2(ys, xs)  # numpy's atan2, bit-equal to the batch path
-        pa = check_array(p, "p", (3,))
-        a, c, k = self._ik_terms(pa)
-        ok = _arm_reaches(a, c, k)
-        rows_ok = np.all(ok, axis=-1)
-        if strict and not np.all(rows_ok):
-            bad = np.argwhere(~ok)[0]
-            where = "" if pa.ndim == 1 else f" at index {tuple(int(i) for i in bad[:-1])}"
-            raise UnreachablePoseError(_outside_message(where, int(bad[-1])))
-        th = np.arctan2(*_arm_angle_terms(a, c, k, np.sqrt))
-        return np.where(rows_ok[..., None], th, np.nan)
+        out, pa, mode, tol_abs = self._inverse(p, elbow, tol)
+        if isinstance(out, list):
+            if out[3]:
+                return np.array(out[:3])
+            if strict:
+                raise _ik_error(self._geometry, cast(list[float], pa), mode, tol_abs, "")
+            return np.full(3, np.nan)
+        valid = out[..., 3]
+        bad = _first_invalid(valid) if strict else None
+        if bad is not None:
+            raise _ik_error(self._geometry, np.asarray(pa)[bad].tolist(), mode, tol_abs,
+                            _where(valid.shape, bad))
+        return np.where((valid != 0.0)[..., None], out[..., :3], np.nan)
 
     # ------------------------------------------------------- forward kinematics
-    def _sphere_centres(self, th: FloatArray) -> FloatArray:
-        """Elbows moved inwards by the effector radius: p is at distance r_e from each."""
-        radial = self.base_radius - self.effector_radius + self.upper_arm * np.cos(th)
-        return np.stack([radial * _COS, radial * _SIN, -self.upper_arm * np.sin(th)], axis=-1)
+    def _run(self, theta: ArrayLike, kernel: Callable[[Ops, Sequence[Column]], list[Column]],
+             n_out: int) -> tuple[list[Column] | FloatArray, tuple[int, ...] | None]:
+        """A kernel on one angle triple (floats, batch None) or a batch (array of shape
+        (*batch, n_out)); the last entry is the validity flag. Strict: invalid angles
+        raise (see :meth:`forward_kinematics`)."""
+        values = single(theta, (3,))
+        if values is not None:
+            out = kernel(FLOAT, values)
+            if not out[-1]:
+                raise _fk_error(self._geometry, values, "", self._tolerance(TOL))
+            return out, None
+        th = check_array(theta, "theta", (3,))
+        arr = run_batch(kernel, [th], th.shape[:-1], n_out)
+        bad = _first_invalid(arr[..., -1])
+        if bad is not None:
+            raise _fk_error(self._geometry, th[bad].tolist(), _where(th.shape[:-1], bad),
+                            self._tolerance(TOL))
+        return arr, th.shape[:-1]
 
     def forward_kinematics(self, theta: ArrayLike, *, both: bool = False,
-                           strict: bool = True) -> FloatArray:
+                           strict: bool = True, tol: float = TOL) -> FloatArray:
         """Effector position from the actuator angles (closed-form three-sphere intersection).
 
         Parameters
@@ -352,8 +643,12 @@ class DeltaRobot:
             hangs below the arms); if True, return both, ``[..., 0, :]`` below and
             ``[..., 1, :]`` above.
         strict : bool
-            If True (default), raise when the spheres do not meet; if False, return NaN
-            there.
+            If True (default), raise where there is no valid position; if False, return
+            NaN there.
+        tol : float
+            Tolerance of the final check, relative: a position is valid only if it
+            reproduces all three forearm lengths, ``| |P_i - E_i| - r_e | <= tol * max(1,
+            L)`` with ``L`` = base_radius + upper_arm + forearm (m).
 
         Returns
         -------
@@ -365,9 +660,10 @@ class DeltaRobot:
             ``strict`` and the three forearm spheres have no common point (the angles
             cannot be assembled).
         SingularityError
-            ``strict`` and the three sphere centres are collinear (no unique solution).
+            ``strict`` and the three sphere centres are collinear (no unique solution), or
+            so close to a direct-kinematics singularity that the final check fails.
         ValueError
-            Wrong shape or NaN/inf in ``theta``.
+            Wrong shape or NaN/inf in ``theta``, or a bad ``tol``.
 
         Notes
         -----
@@ -393,93 +689,25 @@ class DeltaRobot:
         >>> robot.forward_kinematics([0.0, 0.0, 0.0], both=True)[:, 2].round(4)
         array([-0.6614,  0.6614])
         """
-        single = single_vector(theta, 3)
-        if single is not None:  # one pose on Python floats: no numpy call overhead
-            return self._forward_single(single, both, strict)
-        th = check_array(theta, "theta", (3,))
-        # columns (structure of arrays): c[i], s[i] are the (...) cos and sin of arm i
-        c, s = np.moveaxis(np.cos(th), -1, 0), np.moveaxis(np.sin(th), -1, 0)
-        x1, y1, z1, ox, oy, oz, nx, ny, nz, nn = self._intersection(c, s)
-        re = self.forearm
-        regular = np.asarray(nn > self._degenerate)
-        w = 0.5 / np.where(regular, nn, 1.0)
-        ox, oy, oz = ox * w, oy * w, oz * w
-        h2 = re * re - (ox * ox + oy * oy + oz * oz)
-        meets = regular & (h2 >= -_EDGE * re * re)
-        if strict and not np.all(meets):
-            idx = tuple(int(i) for i in np.argwhere(~meets)[0])
-            where = f" at index {idx}" if idx else ""
-            if not regular[idx]:
-                raise SingularityError(_collinear_message(where))
-            raise UnreachablePoseError(_unassembled_message(where))
-        # h along the unit normal that points down (-z)
-        h = np.sqrt(np.where(meets, np.maximum(h2, 0.0), 0.0) * w * 2.0)
-        h = np.where(nz > 0.0, -h, h)
-        centre = np.stack([x1 + ox, y1 + oy, z1 + oz], axis=-1)
-        down = np.stack([h * nx, h * ny, h * nz], axis=-1)
-        bad = ~meets[..., None]
-        below = np.where(bad, np.nan, centre + down)
-        if not both:
-            return below
-        above = np.where(bad, np.nan, centre - down)
-        return np.stack([below, above], axis=-2)
-
-    def _forward_single(self, th: FloatArray, both: bool, strict: bool) -> FloatArray:
-        """:meth:`forward_kinematics` of one pose, the same steps on Python floats (the
-        cosines and sines from numpy, so that the result equals the batch path's bit for
-        bit)."""
-        x1, y1, z1, ox, oy, oz, nx, ny, nz, nn = self._intersection(np.cos(th).tolist(),
-                                                                    np.sin(th).tolist())
-        re = self.forearm
-        h2 = -1.0
-        if nn > self._degenerate:
-            w = 0.5 / nn
-            ox, oy, oz = ox * w, oy * w, oz * w
-            h2 = re * re - (ox * ox + oy * oy + oz * oz)
-        elif strict:
-            raise SingularityError(_collinear_message(""))
-        if not h2 >= -_EDGE * re * re:
+        g, tol_abs, both = self._geometry, self._tolerance(tol), bool(both)
+        values = single(theta, (3,))
+        if values is not None:  # one triple on Python floats
+            out = _forward_kernel(FLOAT, g, values, tol_abs, both)
+            if out[-1]:
+                return np.array(out[:6]).reshape(2, 3) if both else np.array(out[:3])
             if strict:
-                raise UnreachablePoseError(_unassembled_message(""))
+                raise _fk_error(g, values, "", tol_abs)
             return np.full((2, 3) if both else 3, np.nan)
-        h = math.sqrt(max(h2, 0.0) * w * 2.0)
-        if nz > 0.0:
-            h = -h
-        cx, cy, cz = x1 + ox, y1 + oy, z1 + oz
-        below = [cx + h * nx, cy + h * ny, cz + h * nz]
-        if not both:
-            return np.array(below)
-        return np.array([below, [cx - h * nx, cy - h * ny, cz - h * nz]])
-
-    def _intersection(self, c: Any, s: Any) -> tuple[Any, ...]:
-        """The three-sphere intersection's terms from the cosines ``c`` and sines ``s`` of
-        the three actuator angles (sequences of floats or arrays; plain arithmetic, so one
-        code path serves a single pose and a batch).
-
-        Returns the first sphere centre ``C1``, ``2 |n|^2 (O - C1)`` (the circumcentre
-        offset before its division), the normal ``n`` and ``|n|^2``, as scalars or
-        columns: ``x1, y1, z1, ox, oy, oz, nx, ny, nz, nn``.
-        """
-        rf = self.upper_arm
-        d0 = self.base_radius - self.effector_radius
-        r0, r1, r2 = d0 + rf * c[0], d0 + rf * c[1], d0 + rf * c[2]
-        x1, y1, z1 = r0 * _COS_T[0], r0 * _SIN_T[0], -rf * s[0]
-        ax, ay, az = r1 * _COS_T[1] - x1, r1 * _SIN_T[1] - y1, -rf * s[1] - z1
-        bx, by, bz = r2 * _COS_T[2] - x1, r2 * _SIN_T[2] - y1, -rf * s[2] - z1
-        nx, ny, nz = ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx
-        nn = nx * nx + ny * ny + nz * nz
-        aa = ax * ax + ay * ay + az * az
-        bb = bx * bx + by * by + bz * bz
-        # 2 |n|^2 (O - C1) = |b|^2 n x a + |a|^2 b x n
-        ox = bb * (ny * az - nz * ay) + aa * (by * nz - bz * ny)
-        oy = bb * (nz * ax - nx * az) + aa * (bz * nx - bx * nz)
-        oz = bb * (nx * ay - ny * ax) + aa * (bx * ny - by * nx)
-        return x1, y1, z1, ox, oy, oz, nx, ny, nz, nn
-
-    @cached_property
-    def _degenerate(self) -> float:
-        """|n|^2 below which the sphere centres count as collinear (scaled to the robot)."""
-        return _DEGENERATE * (self.base_radius + self.upper_arm + self.forearm) ** 4
+        th = check_array(theta, "theta", (3,))
+        batch, n = th.shape[:-1], 6 if both else 3
+        arr = run_batch(lambda ops, c: _forward_kernel(ops, g, c, tol_abs, both), [th],
+                        batch, n + 1)
+        valid = arr[..., n]
+        bad = _first_invalid(valid) if strict else None
+        if bad is not None:
+            raise _fk_error(g, th[bad].tolist(), _where(batch, bad), tol_abs)
+        result = np.where((valid != 0.0)[..., None], arr[..., :n], np.nan)
+        return result.reshape(*batch, 2, 3) if both else result
 
     # ---------------------------------------------------------------- velocities
     def jacobian_factors(self, theta: ArrayLike) -> tuple[FloatArray, FloatArray]:
@@ -504,6 +732,8 @@ class DeltaRobot:
         ------
         UnreachablePoseError, SingularityError
             As :meth:`forward_kinematics`.
+        ValueError
+            Wrong shape or NaN/inf in ``theta``.
 
         Notes
         -----
@@ -531,32 +761,16 @@ class DeltaRobot:
         >>> np.linalg.norm(A, axis=-1).round(12), np.diag(B).round(4)   # |s_i| = r_e
         (array([0.8, 0.8, 0.8]), array([0.2386, 0.2374, 0.2391]))
         """
-        single = single_vector(theta, 3)
-        if single is not None:  # one pose on Python floats, as forward_kinematics
-            rows, diagonal = self._factors_single(single)
-            return np.array(rows), np.diag(diagonal)
-        th = check_array(theta, "theta", (3,))
-        p = self.forward_kinematics(th)
-        # s_i = P_i - E_i = p - C_i with C_i the elbow moved inwards by the effector radius
-        s = p[..., None, :] - self._sphere_centres(th)
-        # s_i . dE_i/dtheta_i = -rf (sin(theta_i) s_i . u_i + cos(theta_i) s_iz)
-        radial = s[..., 0] * _COS + s[..., 1] * _SIN
-        diagonal = -self.upper_arm * (np.sin(th) * radial + np.cos(th) * s[..., 2])
-        return s, diagonal[..., None] * np.eye(3)
-
-    def _factors_single(self, th: FloatArray) -> tuple[list[list[float]], list[float]]:
-        """:meth:`jacobian_factors` of one pose on Python floats: the rows ``s_i`` of A and
-        the diagonal of B, by the same operations as the batch path."""
-        px, py, pz = self._forward_single(th, False, True).tolist()
-        c, sn = np.cos(th).tolist(), np.sin(th).tolist()
-        rf, d0 = self.upper_arm, self.base_radius - self.effector_radius
-        rows, diagonal = [], []
-        for i in range(3):
-            radial = d0 + rf * c[i]
-            sx, sy, sz = px - radial * _COS_T[i], py - radial * _SIN_T[i], pz - -rf * sn[i]
-            rows.append([sx, sy, sz])
-            diagonal.append(-rf * (sn[i] * (sx * _COS_T[i] + sy * _SIN_T[i]) + c[i] * sz))
-        return rows, diagonal
+        g, tol = self._geometry, self._tolerance(TOL)
+        f, batch = self._run(theta, lambda ops, c: _factors_kernel(ops, g, c, tol), 13)
+        if batch is None:
+            A = np.array(f[:9]).reshape(3, 3)
+            B = np.zeros((3, 3))
+            B[0, 0], B[1, 1], B[2, 2] = f[9:12]
+            return A, B
+        arr = cast(FloatArray, f)
+        return (np.ascontiguousarray(arr[..., :9]).reshape(*batch, 3, 3),
+                arr[..., 9:12, None] * np.eye(3))
 
     def singularity_measures(self, theta: ArrayLike) -> tuple[FloatArray, FloatArray]:
         """Normalised determinants of the two Jacobian factors (0 = singular, 1 = best).
@@ -564,6 +778,7 @@ class DeltaRobot:
         Parameters
         ----------
         theta : array_like, shape (..., 3)
+            Actuator angles (rad).
 
         Returns
         -------
@@ -572,6 +787,13 @@ class DeltaRobot:
         inverse : ndarray, shape (...)
             :math:`|\\det B| / (r_e r_f)^3` (type I: an arm stretched or folded when 0).
 
+        Raises
+        ------
+        UnreachablePoseError, SingularityError
+            As :meth:`forward_kinematics`.
+        ValueError
+            Wrong shape or NaN/inf in ``theta``.
+
         Examples
         --------
         >>> robot = DeltaRobot(0.2, 0.05, 0.3, 0.8)
@@ -579,24 +801,38 @@ class DeltaRobot:
         >>> bool(direct > 0.1 and inverse > 0.1)
         True
         """
-        A, B = self.jacobian_factors(theta)
-        direct = np.abs(np.linalg.det(A)) / self.forearm**3
-        # B is diagonal: its determinant is the product of the diagonal
-        inverse = np.abs(np.prod(np.diagonal(B, axis1=-2, axis2=-1), axis=-1))
-        return direct, inverse / (self.forearm * self.upper_arm) ** 3
+        g, tol = self._geometry, self._tolerance(TOL)
+        out, _ = self._run(theta, lambda ops, c: _factors_kernel(ops, g, c, tol), 13)
+        f = np.asarray(out)
+        s = f[..., :9]
+        # det A = s_0 . (s_1 x s_2); B is diagonal: its determinant is the diagonal's product
+        det = (s[..., 0] * (s[..., 4] * s[..., 8] - s[..., 5] * s[..., 7])
+               + s[..., 1] * (s[..., 5] * s[..., 6] - s[..., 3] * s[..., 8])
+               + s[..., 2] * (s[..., 3] * s[..., 7] - s[..., 4] * s[..., 6]))
+        inverse = np.abs(f[..., 9] * f[..., 10] * f[..., 11])
+        return (np.abs(det) / self.forearm**3,
+                inverse / (self.forearm * self.upper_arm) ** 3)
 
-    def is_singular(self, theta: ArrayLike, *, tol: float = 1e-6) -> BoolArray:
+    def is_singular(self, theta: ArrayLike, *, tol: float = 1e-6) -> np.bool_ | BoolArray:
         """Whether either normalised determinant of :meth:`singularity_measures` is < ``tol``.
 
         Parameters
         ----------
         theta : array_like, shape (..., 3)
+            Actuator angles (rad).
         tol : float
             Threshold on the normalised determinants (dimensionless, > 0).
 
         Returns
         -------
-        ndarray of bool, shape (...)
+        numpy.bool_ or ndarray of bool, shape (...)
+
+        Raises
+        ------
+        UnreachablePoseError, SingularityError
+            As :meth:`forward_kinematics`.
+        ValueError
+            Wrong shape or NaN/inf in ``theta``, or ``tol`` not > 0.
 
         Examples
         --------
@@ -620,8 +856,8 @@ class DeltaRobot:
         Returns
         -------
         ndarray, shape (..., 3, 3)
-            :math:`J = A^{-1} B` (m/rad), computed by a linear solve, never an inverse;
-            the inverse relation is :math:`\\dot\\theta = B^{-1} A\\,\\dot p`.
+            :math:`J = A^{-1} B` (m/rad); the inverse relation is :math:`\\dot\\theta =
+            B^{-1} A\\,\\dot p`.
 
         Raises
         ------
@@ -631,10 +867,16 @@ class DeltaRobot:
             deficient; check :meth:`singularity_measures`.
         UnreachablePoseError
             The angles cannot be assembled.
+        ValueError
+            Wrong shape or NaN/inf in ``theta``.
 
         Notes
         -----
-        See :meth:`jacobian_factors` for :math:`A\\,\\dot p = B\\,\\dot\\theta`.
+        See :meth:`jacobian_factors` for :math:`A\\,\\dot p = B\\,\\dot\\theta`. With the
+        rows :math:`a_i` of :math:`A`, column :math:`j` of :math:`A^{-1}` is
+        :math:`a_k \\times a_l / \\det A` (:math:`(j, k, l)` cyclic, :math:`\\det A = a_0
+        \\cdot (a_1 \\times a_2)`), so column :math:`j` of :math:`J` is that vector times
+        :math:`B_{jj}`: no general linear solve is needed for the 3x3 system.
 
         Examples
         --------
@@ -645,15 +887,17 @@ class DeltaRobot:
         >>> bool(np.allclose(robot.jacobian(th) @ dth, fd, atol=1e-12))
         True
         """
-        A, B = self.jacobian_factors(theta)
-        direct = np.abs(np.linalg.det(A)) / self.forearm**3
-        if np.any(direct < 1e-12):
-            raise SingularityError(
-                "Delta at a direct-kinematics (type II) singularity: the forearms are "
-                "coplanar, the effector velocity is not determined by the actuator rates"
-            )
-        J = np.asarray(np.linalg.solve(A, B), dtype=np.float64)
-        return J
+        g, tol = self._geometry, self._tolerance(TOL)
+        out, batch = self._run(theta, lambda ops, c: _jacobian_kernel(ops, g, c, tol), 11)
+        limit = 1e-12 * self.forearm**3
+        if batch is None:
+            if abs(cast(list[float], out)[9]) < limit:
+                raise SingularityError(_TYPE_TWO)
+            return np.array(out[:9]).reshape(3, 3)
+        arr = cast(FloatArray, out)
+        if np.any(np.abs(arr[..., 9]) < limit):
+            raise SingularityError(_TYPE_TWO)
+        return np.ascontiguousarray(arr[..., :9]).reshape(*batch, 3, 3)
 
     # ----------------------------------------------------------------- workspace
     def workspace(self, samples: int = 20000, rng: np.random.Generator | int | None = None,
@@ -675,14 +919,23 @@ class DeltaRobot:
         Returns
         -------
         ndarray, shape (m, 3)
-            Effector positions (default assembly mode) of the ``m <= samples`` triples that
-            can be assembled.
+            The effector positions (default branch of :meth:`forward_kinematics`) of the
+            ``m <= samples`` triples that are the robot's own configuration there: the
+            position is :meth:`reachable` and :meth:`inverse_kinematics` (the robot's
+            elbow mode) gives the sampled angles back. Triples that cannot be assembled,
+            or that put an arm in the other elbow mode, are dropped.
+
+        Raises
+        ------
+        ValueError
+            ``samples`` not a count >= 1, or a bad ``angle_range``.
 
         Examples
         --------
-        >>> cloud = DeltaRobot(0.2, 0.05, 0.3, 0.8).workspace(1000, rng=0)
-        >>> cloud.shape[1], bool(np.all(cloud[:, 2] < 0))
-        (3, True)
+        >>> robot = DeltaRobot(0.2, 0.05, 0.3, 0.8)
+        >>> cloud = robot.workspace(1000, rng=0)
+        >>> cloud.shape[1], bool(np.all(cloud[:, 2] < 0)), bool(robot.reachable(cloud).all())
+        (3, True, True)
         """
         n = check_count(samples, "samples", minimum=1)
         try:
@@ -697,4 +950,9 @@ class DeltaRobot:
         gen = rng_from(rng)
         th = gen.uniform(lo, hi, size=(n, 3))
         p = self.forward_kinematics(th, strict=False)
-        return p[~np.isnan(p[:, 0])]
+        assembled = ~np.isnan(p[:, 0])
+        p, th = p[assembled], th[assembled]
+        back = self.inverse_kinematics(p, strict=False)
+        # the robot's own configuration: the same angles come back (NaN where unreachable)
+        same = np.all(np.abs(back - th) <= 1e-6, axis=-1)
+        return np.ascontiguousarray(p[same])
