@@ -484,3 +484,52 @@ def test_two_legs_between_the_same_points_rejected() -> None:
         StewartPlatform(b, a)
     # a 3-3 layout shares joints pairwise on one body only: allowed
     StewartPlatform.hexagonal(0.5, 0.3, 0.0, np.deg2rad(20.0))
+
+
+# ------------------------------------------------------- "valid" is always verified
+def test_fk_success_is_the_inverse_kinematics_of_the_returned_pose(
+        rng: np.random.Generator) -> None:
+    """From poor starts (random orientations, few steps) some items converge and some do
+    not; success is exactly where the public IK of the returned pose (which also checks
+    that T is a rigid transform) gives the lengths back, and the residual is IK's error."""
+    n = 400
+    T = random_poses(SP, n, rng)
+    lengths = SP.inverse_kinematics(T, strict=False)
+    guess = tf.transform_from(matrix_from_axis_angle(rng.normal(size=(n, 3)),
+                                                     rng.uniform(0.0, 2.5, n)),
+                              SP.home_pose()[:3, 3] + rng.uniform(-0.3, 0.3, (n, 3)))
+    res = SP.forward_kinematics(lengths, T_guess=guess, max_iterations=6)
+    assert 50 < res.success.sum() < n - 50
+    error = np.abs(SP.inverse_kinematics(res.T, strict=False) - lengths).max(axis=-1)
+    np.testing.assert_array_equal(res.residual, error)
+    np.testing.assert_array_equal(res.success, error <= 1e-12 * np.maximum(1.0,
+                                                                           lengths.max(-1)))
+    for k in np.flatnonzero(~res.success)[:5]:  # the single call agrees
+        one = SP.forward_kinematics(lengths[k], T_guess=guess[k], max_iterations=6)
+        assert one.success is False and one.residual == res.residual[k]
+        assert f"not converged after {one.iterations} iterations" in one.message
+    # every pose all_solutions reports is verified the same way
+    modes = SP.all_solutions(lengths[0], 200, rng=1)
+    assert len(modes) > 0
+    assert np.abs(SP.inverse_kinematics(modes, strict=False) - lengths[0]).max() <= 1e-12
+
+
+def test_length_and_broadcast_errors_name_the_argument() -> None:
+    with pytest.raises(ValueError, match=r"Expected lengths > 0, got 0\.0 for leg 2$"):
+        SP.forward_kinematics([0.6, 0.6, 0.0, 0.6, 0.6, 0.6])
+    with pytest.raises(ValueError, match=r"Expected lengths > 0, got -0\.1 for leg 4 at "
+                                         r"index \(1,\)"):
+        SP.forward_kinematics([[0.6] * 6, [0.6] * 4 + [-0.1, 0.6]])
+    with pytest.raises(ValueError, match=r"Expected lengths with shape \(6,\), got shape "
+                                         r"\(2, 6\)"):
+        SP.all_solutions(np.full((2, 6), 0.6), 10, rng=0)
+    with pytest.raises(ValueError, match=r"Expected T \(\.\.\., 4, 4\) and wrench \(\.\.\., 6\) "
+                                         r"with broadcastable batch shapes, got \(2, 4, 4\) "
+                                         r"and \(3, 6\)"):
+        SP.actuator_forces(np.stack([SP.home_pose()] * 2), np.zeros((3, 6)))
+    with pytest.raises(ValueError, match=r"Expected tol > 0, got -1\.0"):
+        SP.forward_kinematics([0.6] * 6, tol=-1.0)
+    with pytest.raises(UnreachablePoseError, match=r"Pose at index \(1,\) needs leg 0 at "
+                                                   r"length 1\.5\d*, outside leg_range "
+                                                   r"\(0\.45, 0\.85\)"):
+        SP.inverse_kinematics(np.stack([SP.home_pose(), tf.trans_z(1.5)]))

@@ -21,8 +21,8 @@ array([ 0.05, -0.02, -0.7 ])
 
 from __future__ import annotations
 
-from robotik.parallel._delta import DeltaRobot
-from robotik.parallel._stewart import StewartForwardResult, StewartPlatform
+from ._delta import DeltaRobot
+from ._stewart import StewartForwardResult, StewartPlatform
 
 __all__ = [
     "DeltaRobot",

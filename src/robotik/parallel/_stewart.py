@@ -17,26 +17,26 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import cached_property
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar, rng_from
+from robotik._columns import FLOAT, run_batch, single
+from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.errors import SingularityError, UnreachablePoseError
-from robotik.parallel._checks import check_count, single_vector
-from robotik.parallel._stewart_newton import (
-    StewartForwardResult,
-    distinct_poses,
-    leg_jacobian,
-    legs,
-    legs_single,
-    newton,
-    newton_single,
-    unit_legs,
-    unit_quaternions,
-)
 from robotik.rotations import matrix_from_quaternion
 from robotik.transforms import check_transform
+
+from ._stewart_kernels import (
+    Geometry,
+    StewartForwardResult,
+    distinct_poses,
+    forward_kernel,
+    jacobian_kernel,
+    lengths_kernel,
+    unit_quaternions,
+)
 
 __all__ = ["StewartForwardResult", "StewartPlatform"]
 
@@ -67,6 +67,30 @@ def _check_distinct_legs(base: FloatArray, platform: FloatArray) -> None:
                 raise ValueError(
                     f"Expected six different legs (degenerate geometry), got legs {j} and {i} "
                     f"joining the same base_points and platform_points")
+
+
+def _check_lengths(lengths: FloatArray | list[float]) -> None:
+    """Leg lengths must be positive (Newton divides by them)."""
+    arr = np.asarray(lengths)
+    bad = np.argwhere(arr <= 0.0)
+    if len(bad):
+        idx = tuple(int(i) for i in bad[0])
+        where = f" at index {idx[:-1]}" if len(idx) > 1 else ""
+        raise ValueError(f"Expected lengths > 0, got {float(arr[idx])!r} for leg {idx[-1]}{where}")
+
+
+def _range_message(where: str, leg: int, length: float, lo: float, hi: float) -> str:
+    return (f"Pose{where} needs leg {leg} at length {length:.6g}, outside leg_range "
+            f"({lo:g}, {hi:g})")
+
+
+def _poses(out: FloatArray) -> FloatArray:
+    """Transforms (..., 4, 4) from the kernels' R (9) and p (3) entries."""
+    T = np.zeros((*out.shape[:-1], 4, 4))
+    T[..., :3, :3] = out[..., :9].reshape(*out.shape[:-1], 3, 3)
+    T[..., :3, 3] = out[..., 9:12]
+    T[..., 3, 3] = 1.0
+    return T
 
 
 @dataclass(frozen=True, eq=False)
@@ -194,6 +218,14 @@ class StewartPlatform:
         a = self.platform_points
         return float(np.mean(np.linalg.norm(a - a.mean(axis=0), axis=1)))
 
+    @cached_property
+    def _geometry(self) -> Geometry:
+        """Base and platform points as tuples of float triples, for the kernels."""
+        def triples(points: FloatArray) -> tuple[tuple[float, float, float], ...]:
+            return tuple((float(x), float(y), float(z)) for x, y, z in points.tolist())
+
+        return triples(self.base_points), triples(self.platform_points)
+
     def home_pose(self) -> FloatArray:
         """A pure translation along ``z`` with mean squared leg length at mid-stroke.
 
@@ -258,15 +290,10 @@ class StewartPlatform:
         >>> q.shape, bool(np.allclose(q[:, 2], sp.home_pose()[2, 3]))
         ((6, 3), True)
         """
-        return np.stack(self._attachment_columns(check_transform(T)), axis=-1)
-
-    def _attachment_columns(self, Ta: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
-        """q_i = p + R a_i as three (..., 6) columns (plain products, no einsum)."""
-        ax, ay, az = self.platform_points.T
-        row = Ta[..., :3, :, None]  # (..., 3, 4, 1): R entries and p, broadcast over legs
-        qx, qy, qz = (row[..., k, 0, :] * ax + row[..., k, 1, :] * ay + row[..., k, 2, :] * az
-                      + row[..., k, 3, :] for k in range(3))
-        return qx, qy, qz
+        Ta = check_transform(T)
+        out: FloatArray = (np.einsum("...ij,kj->...ki", Ta[..., :3, :3], self.platform_points)
+                           + Ta[..., None, :3, 3])
+        return out
 
     def leg_vectors(self, T: ArrayLike) -> FloatArray:
         """Leg vectors ``d_i = p + R a_i - b_i`` (base joint to platform joint), (..., 6, 3).
@@ -306,7 +333,8 @@ class StewartPlatform:
         """
         ln = check_array(lengths, "lengths", (6,))
         lo, hi = self.leg_range
-        return np.all((ln >= lo) & (ln <= hi), axis=-1)
+        out: BoolArray = np.all((ln >= lo) & (ln <= hi), axis=-1)
+        return out
 
     def inverse_kinematics(self, T: ArrayLike, *, strict: bool = True) -> FloatArray:
         """Leg lengths for platform poses (closed form).
@@ -345,31 +373,24 @@ class StewartPlatform:
         array([0.6857, 0.6857, 0.6857, 0.6857, 0.6857, 0.6857])
         """
         Ta = check_transform(T)
-        if Ta.ndim == 2:  # one pose on Python floats: no numpy call overhead
-            values = legs_single(self._rows, Ta[:3, :3].ravel().tolist(),
-                                 *Ta[:3, 3].tolist())[2]
-            lo, hi = self.leg_range
+        g = self._geometry
+        lo, hi = self.leg_range
+        if Ta.ndim == 2:  # one pose on Python floats
+            values = cast(list[float], lengths_kernel(FLOAT, g, Ta.ravel().tolist()))
             if strict:
                 for i, li in enumerate(values):
                     if not lo <= li <= hi:
-                        raise UnreachablePoseError(
-                            f"Pose needs leg {i} at length {li:.6g}, outside leg_range "
-                            f"({lo:g}, {hi:g})")
+                        raise UnreachablePoseError(_range_message("", i, li, lo, hi))
             return np.array(values)
-        qx, qy, qz = self._attachment_columns(Ta)
-        bx, by, bz = self.base_points.T
-        dx, dy, dz = qx - bx, qy - by, qz - bz
-        lengths = np.sqrt(dx * dx + dy * dy + dz * dz)
+        lengths = run_batch(lambda ops, t: lengths_kernel(ops, g, t),
+                            [Ta.reshape(*Ta.shape[:-2], 16)], Ta.shape[:-2], 6)
         if strict:
-            lo, hi = self.leg_range
-            bad = (lengths < lo) | (lengths > hi)
-            if np.any(bad):
-                idx = tuple(int(i) for i in np.argwhere(bad)[0])
+            bad = np.argwhere((lengths < lo) | (lengths > hi))
+            if len(bad):
+                idx = tuple(int(i) for i in bad[0])
                 where = f" at index {idx[:-1]}" if len(idx) > 1 else ""
-                raise UnreachablePoseError(
-                    f"Pose{where} needs leg {idx[-1]} at length {lengths[idx]:.6g}, outside "
-                    f"leg_range ({lo:g}, {hi:g})"
-                )
+                raise UnreachablePoseError(_range_message(where, idx[-1], float(lengths[idx]),
+                                                          lo, hi))
         return lengths
 
     # ------------------------------------------------------------------ Jacobian
@@ -413,10 +434,15 @@ class StewartPlatform:
         array([0.0943, 0.0943, 0.0943, 0.0943, 0.0943, 0.0943])
         """
         Ta = check_transform(T)
-        r, d, n = legs(self.base_points, self.platform_points, Ta[..., :3, 3], Ta[..., :3, :3])
-        if np.any(n <= 0.0):
+        g = self._geometry
+        if Ta.ndim == 2:
+            out = np.array(jacobian_kernel(FLOAT, g, Ta.ravel().tolist()))
+        else:
+            out = run_batch(lambda ops, t: jacobian_kernel(ops, g, t),
+                            [Ta.reshape(*Ta.shape[:-2], 16)], Ta.shape[:-2], 37)
+        if np.any(out[..., 36] <= 0.0):
             raise ValueError("Expected T with legs of nonzero length, got a leg of length 0")
-        return leg_jacobian(r, unit_legs(d, n))
+        return np.ascontiguousarray(out[..., :36]).reshape(*Ta.shape[:-2], 6, 6)
 
     def condition_number(self, T: ArrayLike) -> FloatArray:
         """Singularity measure: condition number of the dimensionless Jacobian.
@@ -474,6 +500,9 @@ class StewartPlatform:
         ------
         SingularityError
             At a singular pose (some wrench cannot be balanced).
+        ValueError
+            ``T`` not rigid transforms, ``wrench`` of the wrong shape or not finite, or
+            batch shapes of ``T`` and ``wrench`` that do not broadcast.
 
         Notes
         -----
@@ -497,7 +526,12 @@ class StewartPlatform:
         J = self.jacobian(T)
         w = check_array(wrench, "wrench", (6,))
         Jt = np.swapaxes(J, -1, -2)
-        shape = np.broadcast_shapes(Jt.shape[:-2], w.shape[:-1])
+        try:
+            shape = np.broadcast_shapes(Jt.shape[:-2], w.shape[:-1])
+        except ValueError as exc:
+            raise ValueError(
+                f"Expected T (..., 4, 4) and wrench (..., 6) with broadcastable batch shapes, "
+                f"got {(*J.shape[:-2], 4, 4)} and {w.shape}") from exc
         Jt = np.broadcast_to(Jt, (*shape, 6, 6))
         w = np.broadcast_to(w, (*shape, 6))
         sv = np.linalg.svd(Jt, compute_uv=False)
@@ -530,12 +564,18 @@ class StewartPlatform:
         -------
         StewartForwardResult
             ``T`` (..., 4, 4), ``success``, ``iterations``, ``residual``, ``message``;
-            scalars for one length vector, arrays for a batch.
+            scalars for one length vector, arrays for a batch. ``success`` is the final
+            check on the returned pose: its inverse kinematics (the leg lengths of ``T``)
+            reproduces ``lengths`` within the tolerance, and ``residual`` is that check's
+            largest error. Whether the lengths lie in ``leg_range`` is not part of it (see
+            :meth:`within_range`).
 
         Raises
         ------
         ValueError
-            Bad shapes, NaN/inf, or non-positive lengths.
+            Bad shapes, NaN/inf, non-positive lengths (the message names the leg), a bad
+            ``T_guess``, ``tol`` or ``max_iterations``, or batch shapes of ``lengths`` and
+            ``T_guess`` that do not broadcast.
 
         Notes
         -----
@@ -572,16 +612,12 @@ class StewartPlatform:
         """
         tol = check_scalar(tol, "tol", positive=True)
         n_iter = check_count(max_iterations, "max_iterations", minimum=0)
-        single = single_vector(lengths, 6)
-        if single is not None and T_guess is None:  # one length vector on Python floats
-            values = single.tolist()
-            if min(values) <= 0.0:
-                raise ValueError(f"Expected lengths > 0, got {min(values)!r}")
-            start = (1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0), (0.0, 0.0, self._home_height)
-            return self._forward_single(values, start, tol, n_iter)
+        values = single(lengths, (6,))
+        if values is not None and T_guess is None:  # one length vector on Python floats
+            _check_lengths(values)
+            return self._forward_single(values, self._home_entries, tol, n_iter)
         ln = check_array(lengths, "lengths", (6,))
-        if np.any(ln <= 0.0):
-            raise ValueError(f"Expected lengths > 0, got {ln[ln <= 0.0].flat[0]!r}")
+        _check_lengths(ln)
         T0 = self.home_pose() if T_guess is None else check_transform(T_guess, name="T_guess")
         try:
             shape = np.broadcast_shapes(ln.shape[:-1], T0.shape[:-2])
@@ -591,37 +627,36 @@ class StewartPlatform:
                 f"shapes, got {ln.shape} and {T0.shape}"
             ) from exc
         if not shape:
-            start = tuple(T0[:3, :3].ravel().tolist()), tuple(T0[:3, 3].tolist())
-            return self._forward_single(ln.tolist(), start, tol, n_iter)
-        L = np.broadcast_to(ln, (*shape, 6)).reshape(-1, 6)
-        T = np.array(np.broadcast_to(T0, (*shape, 4, 4)).reshape(-1, 4, 4))
-        T, success, iterations, residual = newton(self.base_points, self.platform_points, L, T,
-                                                   tol, n_iter, self._max_step(L))
-        T = T.reshape(*shape, 4, 4)
-        n_ok = int(success.sum())
-        msg = f"converged for {n_ok} of {success.size} length vectors"
-        return StewartForwardResult(T, success.reshape(shape), iterations.reshape(shape),
-                                    residual.reshape(shape), msg)
+            return self._forward_single(ln.tolist(), T0.ravel().tolist(), tol, n_iter)
+        out = self._newton(ln, T0.reshape(*T0.shape[:-2], 16), shape, tol, n_iter)
+        success = out[..., 13] <= tol * np.maximum(ln.max(axis=-1), 1.0)
+        msg = f"converged for {int(success.sum())} of {success.size} length vectors"
+        return StewartForwardResult(_poses(out), success, out[..., 12].astype(np.int64),
+                                    np.ascontiguousarray(out[..., 13]), msg)
 
-    def _forward_single(self, lengths: list[float],
-                        start: tuple[tuple[float, ...], tuple[float, ...]], tol: float,
+    def _forward_single(self, lengths: list[float], start: list[float], tol: float,
                         n_iter: int) -> StewartForwardResult:
-        """:meth:`forward_kinematics` of one length vector from ``start = (R entries
-        row-major, p)``: Newton on Python floats (see ``newton_single``)."""
-        max_step = 0.5 * max(self.characteristic_length, max(lengths))
-        T, ok, steps, res = newton_single(self._rows, lengths, start, tol, n_iter, max_step)
+        """:meth:`forward_kinematics` of one length vector from the pose ``start`` (16
+        entries): the Newton kernel on Python floats."""
+        out = forward_kernel(FLOAT, self._geometry, lengths, start, tol, n_iter,
+                             self.characteristic_length)
+        steps, res = int(out[12]), out[13]
+        ok = res <= tol * max(max(lengths), 1.0)
         msg = (f"converged in {steps} iterations" if ok else
                f"not converged after {steps} iterations (residual {res:.3g} m)")
-        return StewartForwardResult(T, ok, steps, res, msg)
+        return StewartForwardResult(_poses(np.array(out)), ok, steps, res, msg)
+
+    def _newton(self, L: FloatArray, T: FloatArray, batch: tuple[int, ...], tol: float,
+                n_iter: int) -> FloatArray:
+        """The Newton kernel over a batch: R, p, steps and residual, shape (*batch, 14)."""
+        g, reach = self._geometry, self.characteristic_length
+        return run_batch(lambda ops, Lc, Tc: forward_kernel(ops, g, Lc, Tc, tol, n_iter, reach),
+                         [L, T], batch, 14)
 
     @cached_property
-    def _rows(self) -> tuple[list[list[float]], list[list[float]]]:
-        """Base and platform points as lists of rows of Python floats."""
-        return self.base_points.tolist(), self.platform_points.tolist()
-
-    def _max_step(self, L: FloatArray) -> float:
-        """Newton's trust radius for the position step (m)."""
-        return 0.5 * max(self.characteristic_length, float(L.max(initial=0.0)))
+    def _home_entries(self) -> list[float]:
+        entries: list[float] = self.home_pose().ravel().tolist()
+        return entries
 
     def all_solutions(self, lengths: ArrayLike, n_starts: int = 500,
                       rng: np.random.Generator | int | None = None, *,
@@ -670,8 +705,7 @@ class StewartPlatform:
         True
         """
         ln = check_array(lengths, "lengths", (6,), batch=False)
-        if np.any(ln <= 0.0):
-            raise ValueError(f"Expected lengths > 0, got {ln[ln <= 0.0].flat[0]!r}")
+        _check_lengths(ln)
         n = check_count(n_starts, "n_starts", minimum=1)
         tol = check_scalar(tol, "tol", positive=True)
         n_iter = check_count(max_iterations, "max_iterations", minimum=0)
@@ -685,10 +719,8 @@ class StewartPlatform:
         T[:, :3, :3] = matrix_from_quaternion(unit_quaternions(gen, n))
         T[:, :3, 3] = centre + radius * direction
         T[:, 3, 3] = 1.0
-        L = np.broadcast_to(ln, (n, 6))
-        T, success, _, _ = newton(self.base_points, self.platform_points, L, T, tol,
-                                  n_iter, self._max_step(L))
-        found = T[success]
+        out = self._newton(ln, T.reshape(n, 16), (n,), tol, n_iter)
+        found = _poses(out)[out[:, 13] <= tol * max(float(ln.max()), 1.0)]
         if above_base:
             found = found[found[:, 2, 3] > 0.0]
         return distinct_poses(found)
