@@ -220,11 +220,8 @@ class StewartPlatform:
 
     @cached_property
     def _geometry(self) -> Geometry:
-        """Base and platform points as tuples of float triples, for the kernels."""
-        def triples(points: FloatArray) -> tuple[tuple[float, float, float], ...]:
-            return tuple((float(x), float(y), float(z)) for x, y, z in points.tolist())
-
-        return triples(self.base_points), triples(self.platform_points)
+        """The attachment points as the kernels use them."""
+        return Geometry.of(self.base_points, self.platform_points)
 
     def home_pose(self) -> FloatArray:
         """A pure translation along ``z`` with mean squared leg length at mid-stroke.

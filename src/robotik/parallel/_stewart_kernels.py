@@ -1,8 +1,13 @@
 """Column kernels of the Stewart platform: leg lengths, Jacobian rows and the Newton-Raphson
 forward kinematics, each written once for one pose (Python floats) and a batch (columns).
 
-``geometry`` is the pair (base points, platform points) as tuples of six (x, y, z) float
-triples; a pose enters as the nine entries of ``R`` (row-major) and the three of ``p``.
+A pose enters as the nine entries of ``R`` (row-major) and the three of ``p``. The legs
+come in *groups* (:meth:`Geometry.groups`): on Python floats six groups of one leg each,
+on numpy columns one group holding all six legs along a leading axis. The per-leg
+arithmetic is then written once: a pose column of shape (m,) times a leg coordinate of
+shape (6, 1) gives all legs of all m items, shape (6, m), in one operation, where six
+separate columns per quantity would spend most of the time in numpy's per-call overhead
+(small batches) and (m, 1) columns would make numpy's inner loops six items short.
 """
 
 from __future__ import annotations
@@ -24,20 +29,40 @@ __all__ = [
     "distinct_poses",
     "forward_kernel",
     "jacobian_kernel",
-    "leg_kernel",
     "lengths_kernel",
-    "residual_kernel",
     "unit_quaternions",
 ]
 
 FloatArray = NDArray[np.float64]
 BoolArray = NDArray[np.bool_]
-Triple = tuple[float, float, float]
-Geometry = tuple[tuple[Triple, ...], tuple[Triple, ...]]
 Vector = tuple[Column, Column, Column]
+#: One leg group: ``((a_x, a_y, a_z), (b_x, b_y, b_z))``, floats or arrays of shape (6, 1).
+Group = tuple[Vector, Vector]
+#: What a leg group gives for a pose: ``r = R a``, ``d = p + r - b`` and ``|d|``.
+Legs = tuple[Vector, Vector, Column]
 
 #: Largest rotation step of Newton's trust region (rad).
 MAX_TURN = 0.5
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """The platform's attachment points as the kernels use them (see the module doc)."""
+
+    single: tuple[Group, ...]  # six groups of one leg, float coordinates
+    batch: tuple[Group, ...]  # one group of six legs, arrays of shape (6, 1)
+
+    @classmethod
+    def of(cls, base: FloatArray, platform: FloatArray) -> Geometry:
+        """From the base and platform points, shape (6, 3) each."""
+        single = tuple(((float(a[0]), float(a[1]), float(a[2])),
+                        (float(b[0]), float(b[1]), float(b[2])))
+                       for a, b in zip(platform, base, strict=True))
+        a, b = platform.T[:, :, None].copy(), base.T[:, :, None].copy()
+        return cls(single, (((a[0], a[1], a[2]), (b[0], b[1], b[2])),))
+
+    def groups(self, ops: Ops) -> tuple[Group, ...]:
+        return self.single if ops is FLOAT else self.batch
 
 
 @dataclass(frozen=True)
@@ -66,90 +91,95 @@ class StewartForwardResult:
     message: str
 
 
+# ------------------------------------------------------------------- groups
+def _per_leg(ops: Ops, values: Sequence[Column]) -> list[Column]:
+    """One entry per leg from one value per leg group: the six floats, or the six rows of
+    the one group's (6, m) array."""
+    if ops is FLOAT:
+        return list(values)
+    return list(cast(FloatArray, values[0]))
+
+
+def _largest(ops: Ops, values: Sequence[Column]) -> Column:
+    """``max_i |v_i|`` over the legs, NaN if any is NaN."""
+    if ops is FLOAT:
+        v = cast(Sequence[float], values)
+        return math.nan if any(x != x for x in v) else max(map(abs, v))
+    out: FloatArray = np.max(np.abs(cast(FloatArray, values[0])), axis=0)
+    return out
+
+
 # ------------------------------------------------------------------------ kernels
-def leg_kernel(ops: Ops, geometry: Geometry, R: Sequence[Column], p: Sequence[Column]
-               ) -> tuple[list[Vector], list[Vector], list[Column]]:
-    """``r_i = R a_i``, the leg vectors ``d_i = p + r_i - b_i`` and their lengths."""
-    base, platform = geometry
+def legs(ops: Ops, geometry: Geometry, R: Sequence[Column], p: Sequence[Column]
+         ) -> list[Legs]:
+    """``r_i = R a_i``, the leg vectors ``d_i = p + r_i - b_i`` and their lengths, per leg
+    group."""
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = R
     px, py, pz = p
-    rs: list[Vector] = []
-    ds: list[Vector] = []
-    ns: list[Column] = []
-    for (ax, ay, az), (bx, by, bz) in zip(platform, base, strict=True):
+    out: list[Legs] = []
+    for (ax, ay, az), (bx, by, bz) in geometry.groups(ops):
         rx = r00 * ax + r01 * ay + r02 * az
         ry = r10 * ax + r11 * ay + r12 * az
         rz = r20 * ax + r21 * ay + r22 * az
         dx, dy, dz = rx + px - bx, ry + py - by, rz + pz - bz
-        rs.append((rx, ry, rz))
-        ds.append((dx, dy, dz))
-        ns.append(ops.sqrt(dx * dx + dy * dy + dz * dz))
-    return rs, ds, ns
-
-
-def _rows(ops: Ops, r: Sequence[Vector], d: Sequence[Vector], n: Sequence[Column]
-          ) -> list[Column]:
-    """The Jacobian rows ``[u_i, r_i x u_i]`` (36 entries, row-major), ``u_i = d_i / |d_i|``
-    (``u = 0`` for a leg of length 0)."""
-    out: list[Column] = []
-    for (rx, ry, rz), (dx, dy, dz), ni in zip(r, d, n, strict=True):
-        safe = ops.where(ni > 0.0, ni, 1.0)
-        ux, uy, uz = dx / safe, dy / safe, dz / safe
-        out += [ux, uy, uz, ry * uz - rz * uy, rz * ux - rx * uz, rx * uy - ry * ux]
+        out.append(((rx, ry, rz), (dx, dy, dz), ops.sqrt(dx * dx + dy * dy + dz * dz)))
     return out
 
 
-def jacobian_kernel(ops: Ops, geometry: Geometry, T: Sequence[Column]) -> list[Column]:
-    """:meth:`StewartPlatform.jacobian` of the 16 entries of ``T``: 36 entries and the
-    shortest leg length."""
-    r, d, n = leg_kernel(ops, geometry, _rotation(T), _translation(T))
-    shortest = ops.minimum(ops.minimum(ops.minimum(n[0], n[1]), ops.minimum(n[2], n[3])),
-                           ops.minimum(n[4], n[5]))
-    return [*_rows(ops, r, d, n), shortest]
+def _rows(ops: Ops, groups: Sequence[Legs]) -> list[list[Column]]:
+    """The Jacobian rows ``[u_i, r_i x u_i]`` per leg group, ``u_i = d_i / |d_i|`` (``u =
+    0`` for a leg of length 0)."""
+    out = []
+    for (rx, ry, rz), (dx, dy, dz), n in groups:
+        safe = ops.where(n > 0.0, n, 1.0)
+        ux, uy, uz = dx / safe, dy / safe, dz / safe
+        out.append([ux, uy, uz, ry * uz - rz * uy, rz * ux - rx * uz, rx * uy - ry * ux])
+    return out
 
 
-def _rotation(T: Sequence[Column]) -> list[Column]:
-    """The nine entries of R among the 16 of T (row-major)."""
-    return [T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]]
-
-
-def _translation(T: Sequence[Column]) -> list[Column]:
-    """The three entries of p among the 16 of T."""
-    return [T[3], T[7], T[11]]
+def _pose(ops: Ops, T: Sequence[Column]) -> tuple[list[Column], list[Column]]:
+    """R (9) and p (3) of the 16 row-major entries of T."""
+    return [T[0], T[1], T[2], T[4], T[5], T[6], T[8], T[9], T[10]], [T[3], T[7], T[11]]
 
 
 def lengths_kernel(ops: Ops, geometry: Geometry, T: Sequence[Column]) -> list[Column]:
     """:meth:`StewartPlatform.inverse_kinematics`: the six leg lengths of the pose ``T``
     (16 entries, row-major)."""
-    return leg_kernel(ops, geometry, _rotation(T), _translation(T))[2]
+    return _per_leg(ops, [n for _, _, n in legs(ops, geometry, *_pose(ops, T))])
 
 
-def _largest(ops: Ops, f: Sequence[Column]) -> Column:
-    """``max_i |f_i|``, NaN if any is NaN."""
-    out = ops.abs(f[0])
-    for fi in f[1:]:
-        out = ops.maximum(out, ops.abs(fi))
-    return out
+def jacobian_kernel(ops: Ops, geometry: Geometry, T: Sequence[Column]) -> list[Column]:
+    """:meth:`StewartPlatform.jacobian` of the 16 entries of ``T``: its 36 entries
+    (row-major) and the shortest leg length."""
+    groups = legs(ops, geometry, *_pose(ops, T))
+    lengths = _per_leg(ops, [n for _, _, n in groups])
+    shortest = lengths[0]
+    for n in lengths[1:]:
+        shortest = ops.minimum(shortest, n)
+    rows = _rows(ops, groups)
+    if ops is FLOAT:
+        return [*(e for row in rows for e in row), shortest]
+    cols = [cast(FloatArray, e) for e in rows[0]]  # (6, m): entry j of every leg's row
+    return [*(c[i] for i in range(6) for c in cols), shortest]
 
 
-Solver = Callable[[list[Column], list[Column]], list[Column]]
+Solver = Callable[[list[list[Column]], list[Column]], list[Column]]
 
 
 def _solver(ops: Ops) -> Solver:
-    """The Newton step ``J delta = rhs`` for the 36 row-major entries of ``J``: LAPACK's LU
-    solve for one item, numpy's batched solve for columns; a singular ``J`` gets the
-    least-squares step (pseudo-inverse)."""
+    """The Newton step ``J delta = rhs`` from the rows of :func:`_rows` and the right-hand
+    side per leg group: LAPACK's LU solve for one item, numpy's batched solve for columns;
+    a singular ``J`` gets the least-squares step (pseudo-inverse)."""
     if ops is FLOAT:
         # dgesv directly: np.linalg.solve's overhead is several times the work for one
         # small system. Imported here, so that importing robotik.parallel does not load
         # scipy.linalg (a few hundred ms).
         from scipy.linalg.lapack import dgesv
 
-        def solve_one(J: list[Column], rhs: list[Column]) -> list[Column]:
-            A = [J[0:6], J[6:12], J[12:18], J[18:24], J[24:30], J[30:36]]
-            _, _, x, info = dgesv(A, rhs)
+        def solve_one(rows: list[list[Column]], rhs: list[Column]) -> list[Column]:
+            _, _, x, info = dgesv(rows, rhs)
             if info != 0:
-                x = np.linalg.pinv(np.array(A, dtype=np.float64)) @ np.array(rhs)
+                x = np.linalg.pinv(np.array(rows, dtype=np.float64)) @ np.array(rhs)
             step: list[Column] = x.tolist()
             return step
 
@@ -157,20 +187,21 @@ def _solver(ops: Ops) -> Solver:
     return _solve_columns
 
 
-def _solve_columns(J: list[Column], rhs: list[Column]) -> list[Column]:
-    A = np.stack(J, axis=-1).reshape(-1, 6, 6)
-    b = np.stack(rhs, axis=-1)[..., None]
+def _solve_columns(rows: list[list[Column]], rhs: list[Column]) -> list[Column]:
+    A = np.stack(rows[0], axis=-1).transpose(1, 0, 2)  # (m, 6 legs, 6 entries)
+    b = cast(FloatArray, rhs[0]).T[..., None]  # (m, 6, 1)
     try:
-        x = np.linalg.solve(A, b)[..., 0]
+        x = np.linalg.solve(A, b)
     except np.linalg.LinAlgError:
-        x = (np.linalg.pinv(A) @ b)[..., 0]
-    return list(np.ascontiguousarray(x.T))
+        x = np.linalg.pinv(A) @ b
+    return list(np.ascontiguousarray(x[..., 0].T))  # six columns (m,)
 
 
 def _turn(ops: Ops, w: Sequence[Column], R: Sequence[Column]) -> list[Column]:
-    """``exp([w]x) R`` (nine entries, row-major)."""
+    """``exp([w]x) R`` (nine entries, row-major), ``exp`` by
+    :func:`robotik.rotations.matrix_from_rotation_vector`."""
     if ops is FLOAT:
-        e = matrix_from_rotation_vector(cast(list[float], w)).ravel().tolist()
+        e: list[Column] = matrix_from_rotation_vector(cast(list[float], w)).ravel().tolist()
     else:
         E = matrix_from_rotation_vector(np.stack(w, axis=-1))
         e = list(np.ascontiguousarray(E.reshape(-1, 9).T))
@@ -196,15 +227,14 @@ def forward_kernel(ops: Ops, geometry: Geometry, L: Sequence[Column], T: Sequenc
     zero step, and the working set is compacted once fewer than half of its items are
     still active, so a typical batch runs without fancy indexing.
     """
-    longest = L[0]
-    for li in L[1:]:
-        longest = ops.maximum(longest, li)
+    lengths: list[Column] = list(L) if ops is FLOAT else [np.stack(L)]  # per leg group
+    longest = _largest(ops, lengths)  # the lengths are > 0
     thresh = tol * ops.maximum(longest, 1.0)
     max_step = 0.5 * ops.maximum(longest, reach)
-    R, p = _rotation(T), _translation(T)
+    R, p = _pose(ops, T)
     steps: Column = 0.0 * longest
-    r, d, n = leg_kernel(ops, geometry, R, p)
-    res = _largest(ops, [ni - li for ni, li in zip(n, L, strict=True)])
+    groups = legs(ops, geometry, R, p)
+    res = _largest(ops, [n - li for (_, _, n), li in zip(groups, lengths, strict=True)])
     work: _WorkingSet | None = None
     solve = _solver(ops)
     for _ in range(n_iter):
@@ -213,30 +243,34 @@ def forward_kernel(ops: Ops, geometry: Geometry, L: Sequence[Column], T: Sequenc
             break
         if ops is ARRAY and np.count_nonzero(active) < 0.5 * np.size(active):
             work = _WorkingSet.start(np.size(active)) if work is None else work
-            R, p, L, (thresh, max_step, steps) = work.compact(
-                np.asarray(active), R, p, L, [thresh, max_step, steps])
-            r, d, n = leg_kernel(ops, geometry, R, p)
+            R, p, lengths, (thresh, max_step, steps) = work.compact(
+                np.asarray(active), R, p, lengths, [thresh, max_step, steps])
+            groups = legs(ops, geometry, R, p)
             active = True
-        f = [ni - li for ni, li in zip(n, L, strict=True)]
-        dx, dy, dz, wx, wy, wz = solve(_rows(ops, r, d, n),
-                                       [ops.where(active, -fi, 0.0) for fi in f])
+        rhs = [ops.where(active, li - n, 0.0) for (_, _, n), li in zip(groups, lengths,
+                                                                      strict=True)]
+        dx, dy, dz, wx, wy, wz = solve(_rows(ops, groups), rhs)
         size = ops.maximum(ops.sqrt(dx * dx + dy * dy + dz * dz) / max_step,
                            ops.sqrt(wx * wx + wy * wy + wz * wz) / MAX_TURN)
         shrink = 1.0 / ops.maximum(size, 1.0)
         p = [p[0] + dx * shrink, p[1] + dy * shrink, p[2] + dz * shrink]
         R = _turn(ops, (wx * shrink, wy * shrink, wz * shrink), R)
         steps = steps + ops.where(active, 1.0, 0.0)
-        r, d, n = leg_kernel(ops, geometry, R, p)
-        res = _largest(ops, [ni - li for ni, li in zip(n, L, strict=True)])
+        groups = legs(ops, geometry, R, p)
+        res = _largest(ops, [n - li for (_, _, n), li in zip(groups, lengths, strict=True)])
     if work is not None:
-        R, p, L, steps = work.finish(R, p, L, steps)
-    return [*R, *p, steps, residual_kernel(ops, geometry, L, R, p)]
+        R, p, lengths, steps = work.finish(R, p, lengths, steps)
+    # the final check: the leg lengths of the pose reached (its inverse kinematics)
+    check = legs(ops, geometry, R, p)
+    residual = _largest(ops, [n - li for (_, _, n), li in zip(check, lengths, strict=True)])
+    return [*R, *p, steps, residual]
 
 
 @dataclass
 class _WorkingSet:
     """The items of a chunk that Newton still iterates (column mode only): ``index`` says
-    where they are in the chunk, ``final`` holds R, p, L and the steps of the others."""
+    where they are in the chunk, ``final`` holds R, p, L and the steps of the others (rows
+    9 + 3 + 6 + 1, one column per item)."""
 
     index: NDArray[np.intp]
     final: FloatArray
@@ -246,30 +280,27 @@ class _WorkingSet:
         return cls(np.arange(size), np.empty((19, size)))
 
     def compact(self, active: BoolArray, R: list[Column], p: list[Column],
-                L: Sequence[Column], extra: list[Column]
+                lengths: list[Column], extra: list[Column]
                 ) -> tuple[list[Column], list[Column], list[Column], list[Column]]:
-        """Store the converged items and keep the active ones (rows 0-18 of the state are
-        R, p, L, steps; ``extra`` = thresh, max_step, steps)."""
-        state = np.array([*R, *p, *L, *extra])
+        """Store the converged items and keep the active ones; ``extra`` = thresh,
+        max_step, steps (state rows 18, 19, 20)."""
+        state = np.concatenate([np.array([*R, *p]), cast(FloatArray, lengths[0]),
+                                np.array(extra)])
         self.final[:, self.index[~active]] = state[[*range(18), 20]][:, ~active]
         self.index = self.index[active]
-        rows: list[Column] = list(state[:, active])
-        return rows[0:9], rows[9:12], rows[12:18], rows[18:21]
+        kept = state[:, active]
+        rows: list[Column] = list(kept)
+        return rows[0:9], rows[9:12], [kept[12:18]], rows[18:21]
 
-    def finish(self, R: list[Column], p: list[Column], L: Sequence[Column], steps: Column
+    def finish(self, R: list[Column], p: list[Column], lengths: list[Column], steps: Column
                ) -> tuple[list[Column], list[Column], list[Column], Column]:
         """The whole chunk again: the working set's items written into ``final``."""
-        self.final[:, self.index] = np.array([*R, *p, *L, steps])
-        rows: list[Column] = list(self.final)
-        return rows[0:9], rows[9:12], rows[12:18], rows[18]
-
-
-def residual_kernel(ops: Ops, geometry: Geometry, L: Sequence[Column], R: Sequence[Column],
-                    p: Sequence[Column]) -> Column:
-    """The final check: ``max_i | |d_i| - L_i |``, the leg lengths of the pose (R, p) (its
-    inverse kinematics) against the given ones."""
-    _, _, n = leg_kernel(ops, geometry, R, p)
-    return _largest(ops, [ni - li for ni, li in zip(n, L, strict=True)])
+        self.final[:, self.index] = np.concatenate([np.array([*R, *p]),
+                                                    cast(FloatArray, lengths[0]),
+                                                    np.array([steps])])
+        f = self.final
+        rows: list[Column] = list(f)
+        return rows[0:9], rows[9:12], [f[12:18]], rows[18]
 
 
 # ------------------------------------------------------------------ helpers
