@@ -38,7 +38,7 @@ from typing import Literal, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT, Column, Ops, run_batch, single
+from robotik._columns import FLOAT, BoolColumn, Column, Ops, run_batch, single
 from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.errors import SingularityError, UnreachablePoseError
 
@@ -52,6 +52,7 @@ Elbow = Literal["out", "in"]
 _AZIMUTHS = (0.0, 2.0 * math.pi / 3.0, 4.0 * math.pi / 3.0)
 _COS = tuple(math.cos(phi) for phi in _AZIMUTHS)
 _SIN = tuple(math.sin(phi) for phi in _AZIMUTHS)
+_C1, _C2, _S1, _S2 = _COS[1], _COS[2], _SIN[1], _SIN[2]  # arm 0: cos 1, sin 0
 ACTUATOR_ANGLES: FloatArray = np.array(_AZIMUTHS)
 #: Radial unit vectors u_i and motor axes t_i of the actuators, rows i = 0, 1, 2.
 _RADIAL: FloatArray = np.array([[c, s, 0.0] for c, s in zip(_COS, _SIN, strict=True)])
@@ -64,6 +65,7 @@ _TANGENT.setflags(write=False)
 _DEGENERATE = 1e-14
 #: Relative rounding allowance at the workspace boundary (stretched arm, h = 0 in FK).
 _EDGE = 1e-12
+_EDGE1 = 1.0 + _EDGE
 #: Default tolerance of the final checks, relative to max(1, robot size) (see ``tol``).
 TOL = 1e-9
 
@@ -80,7 +82,8 @@ class _Geometry:
     half_inv_rf: float  # 1 / (2 rf)
     re: float
     re2: float  # re^2
-    kk: float  # rf^2 - re^2
+    kk_offset: float  # rf^2 - re^2 + offset^2
+    two_offset: float  # 2 offset
     degenerate: float  # |n|^2 below which the sphere centres count as collinear
     tol: float  # absolute tolerance unit: max(1, robot size) (m)
 
@@ -91,26 +94,30 @@ def _sphere_centres(ops: Ops, g: _Geometry, theta: Sequence[Column]
     """cos, sin of the actuator angles and the sphere centres ``C_i = E_i - r u_i`` (arm 0
     lies on the x axis: its centre has y = 0)."""
     t0, t1, t2 = theta
-    c = [ops.cos(t0), ops.cos(t1), ops.cos(t2)]
-    s = [ops.sin(t0), ops.sin(t1), ops.sin(t2)]
-    r1, r2 = g.d0 + g.rf * c[1], g.d0 + g.rf * c[2]
-    centres = [(g.d0 + g.rf * c[0], 0.0, g.mrf * s[0]),
-               (r1 * _COS[1], r1 * _SIN[1], g.mrf * s[1]),
-               (r2 * _COS[2], r2 * _SIN[2], g.mrf * s[2])]
+    cos, sin, d0, rf, mrf = ops.cos, ops.sin, g.d0, g.rf, g.mrf
+    c = [cos(t0), cos(t1), cos(t2)]
+    s = [sin(t0), sin(t1), sin(t2)]
+    r1, r2 = d0 + rf * c[1], d0 + rf * c[2]
+    centres = [(d0 + rf * c[0], 0.0, mrf * s[0]), (r1 * _C1, r1 * _S1, mrf * s[1]),
+               (r2 * _C2, r2 * _S2, mrf * s[2])]
     return c, s, centres
 
 
 def _intersect(ops: Ops, g: _Geometry, centres: Sequence[tuple[Column, Column, Column]],
-               tol: float, both: bool, *, check: bool = True, reasons: bool = False
-               ) -> list[Column]:
-    """The three-sphere intersection: below (x, y, z), above (x, y, z) if ``both``, and
-    whether it is valid (1.0 or 0.0; with ``reasons`` also whether the centres are not
-    collinear and whether the spheres meet).
+               tol: float, both: bool, *, check: bool = True
+               ) -> tuple[list[Column], BoolColumn, BoolColumn, BoolColumn]:
+    """The three-sphere intersection: below (x, y, z) and above (x, y, z) if ``both``;
+    whether it is valid, whether the centres are not collinear and whether the spheres
+    meet.
 
-    Valid means the centres are not collinear and (unless ``check`` is False) the final
-    check holds: every returned point reproduces the three forearm lengths, the root sum
-    of squares of ``|p - C_i|^2 - r_e^2`` is at most ``2 r_e tol`` (so ``| |p - C_i| - r_e
-    | <= tol`` to first order).
+    Valid means the spheres meet in two points (or one: ``h^2`` may be below 0 by
+    rounding) and, unless ``check`` is False, the final check: each returned point ``p``
+    lies on all three spheres. On the first, ``|p - C1|^2 = r_e^2``, it lies by
+    construction (``h`` is computed from it, which leaves only rounding); the check is
+    that the differences ``|p - C2|^2 - |p - C1|^2 = |a|^2 - 2 a.(p - C1)`` and the same
+    for ``C3`` vanish, their root sum of squares at most ``2 r_e tol`` (so ``| |p - C_i|
+    - r_e | <= tol`` to first order). It fails where the circumcentre is inaccurate, close
+    to collinear centres.
     """
     (x1, _, z1), (x2, y2, z2), (x3, y3, z3) = centres  # y1 = 0
     ax, ay, az = x2 - x1, y2, z2 - z1
@@ -127,75 +134,76 @@ def _intersect(ops: Ops, g: _Geometry, centres: Sequence[tuple[Column, Column, C
     regular = nn > g.degenerate
     w = 0.5 / ops.where(regular, nn, 1.0)
     ox, oy, oz = ox * w, oy * w, oz * w
-    h2 = g.re2 - (ox * ox + oy * oy + oz * oz)
+    re2 = g.re2
+    h2 = re2 - (ox * ox + oy * oy + oz * oz)
+    meets = regular & (h2 >= -_EDGE * re2)
     h = ops.sqrt0(h2 * w * 2.0)  # along n (not unit): sqrt(h2) / |n|
     h = ops.where(nz > 0.0, -h, h)  # so that +h n points down (-z)
+    valid = meets
+    bound = 4.0 * re2 * tol * tol
     out: list[Column] = []
-    valid = regular
-    bound = 4.0 * g.re2 * tol * tol
-    for sign in ((1.0, -1.0) if both else (1.0,)):
-        hs = h * sign
+    for hs in ((h, -h) if both else (h,)):
         qx, qy, qz = ox + hs * nx, oy + hs * ny, oz + hs * nz  # p - C1
         out += [x1 + qx, qy, z1 + qz]
-        if not check:
-            continue
-        # |p - C_i|^2 - r_e^2 for i = 1, 2, 3 (|p - C2|^2 = |q|^2 - 2 q.a + |a|^2, ...)
-        e1 = qx * qx + qy * qy + qz * qz - g.re2
-        e2 = e1 - 2.0 * (qx * ax + qy * ay + qz * az) + aa
-        e3 = e1 - 2.0 * (qx * bx + qy * by + qz * bz) + bb
-        valid = valid & (e1 * e1 + e2 * e2 + e3 * e3 <= bound)
-    out.append(ops.where(valid, 1.0, 0.0))
-    if reasons:
-        out += [ops.where(regular, 1.0, 0.0), ops.where(h2 >= -_EDGE * g.re2, 1.0, 0.0)]
-    return out
+        if check:
+            d2 = aa - 2.0 * (qx * ax + qy * ay + qz * az)
+            d3 = bb - 2.0 * (qx * bx + qy * by + qz * bz)
+            valid = valid & (d2 * d2 + d3 * d3 <= bound)
+    return out, valid, regular, meets
 
 
 def _forward_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float,
                     both: bool, *, check: bool = True, reasons: bool = False) -> list[Column]:
     """:meth:`DeltaRobot.forward_kinematics`: below (3), above (3, if ``both``), valid
     (and the reasons), see :func:`_intersect`."""
-    _, _, centres = _sphere_centres(ops, g, theta)
-    return _intersect(ops, g, centres, tol, both, check=check, reasons=reasons)
+    out, valid, regular, meets = _intersect(ops, g, _sphere_centres(ops, g, theta)[2], tol,
+                                            both, check=check)
+    out.append(ops.where(valid, 1.0, 0.0))
+    if reasons:
+        out += [ops.where(regular, 1.0, 0.0), ops.where(meets, 1.0, 0.0)]
+    return out
 
 
 def _inverse_kernel(ops: Ops, g: _Geometry, p: Sequence[Column], elbow_out: bool,
                     tol: float, reasons: bool = False) -> list[Column]:
     """:meth:`DeltaRobot.inverse_kinematics`: theta (3) and whether it is valid (1.0 or
     0.0; theta is meaningful only where valid), with ``reasons`` also whether ``p`` is
-    below the base and whether arm 0, 1, 2 reaches it.
+    below the base and whether arm 0, 1, 2 reaches it (with a relative rounding allowance
+    of :data:`_EDGE`).
 
-    The final check runs the forward kinematics on the angles: valid only if it gives
-    ``p`` back within ``tol`` (and every arm reaches ``p``, below the base). The forward
-    kinematics' own check of the forearm lengths is implied (the roots close every arm at
-    ``p``), so it is skipped.
+    Valid means: ``p`` is below the base, and the final check, the forward kinematics of
+    the angles gives ``p`` back within ``tol``. An arm that cannot reach ``p`` gets the
+    angle pointing at it (the root of the arm equation clipped to 0), whose forward
+    kinematics misses ``p``, so that the check fails there too.
     """
     x, y, z = p
-    zz = z * z
-    theta, reach = [], []
-    for i in range(3):
-        if i == 0:  # the arm on the x axis
-            a, b = x + g.offset, y
-        else:
-            a = x * _COS[i] + y * _SIN[i] + g.offset
-            b = y * _COS[i] - x * _SIN[i]
-        aa = a * a
-        k = (aa + b * b + zz + g.kk) * g.half_inv_rf
-        rho2, kk = aa + zz, k * k
-        root = ops.sqrt0(rho2 - kk)  # 0 at the workspace boundary (and outside)
+    sqrt0, atan2, offset, scale = ops.sqrt0, ops.atan2, g.offset, g.half_inv_rf
+    zz, mz = z * z, -z
+    # Arm i moves in its vertical plane through u_i: with u = p . u_i, the effector joint
+    # relative to the motor axis is radial a = u + offset, vertical z, and
+    # k = (a^2 + b^2 + z^2 + rf^2 - re^2) / (2 rf) = (|p|^2 + offset^2 + rf^2 - re^2
+    #   + 2 offset u) / (2 rf), the arm equation a cos(t) - z sin(t) = k.
+    base = x * x + y * y + zz + g.kk_offset
+    theta: list[Column] = []
+    reach: list[BoolColumn] = []
+    for u in (x, x * _C1 + y * _S1, x * _C2 + y * _S2):  # arm 0 is on the x axis
+        a = u + offset
+        k = (base + g.two_offset * u) * scale
+        rho2, k2 = a * a + zz, k * k
+        root = sqrt0(rho2 - k2)  # 0 at the workspace boundary (and outside)
         ar, zr = a * root, z * root
-        if elbow_out:  # the root with the larger cos(theta) (for z < 0)
-            theta.append(ops.atan2(-z * k - ar, a * k - zr))
-        else:
-            theta.append(ops.atan2(ar - z * k, a * k + zr))
-        reach.append((rho2 > 0.0) & (kk <= rho2 * (1.0 + _EDGE)))
-    below = z < 0.0
-    back = _forward_kernel(ops, g, theta, tol, False, check=False)
-    close = ((ops.abs(back[0] - x) <= tol) & (ops.abs(back[1] - y) <= tol)
-             & (ops.abs(back[2] - z) <= tol))
-    valid = below & reach[0] & reach[1] & reach[2] & (back[3] > 0.5) & close
+        # the root with the larger cos(theta) (for z < 0), or the other one
+        theta.append(atan2(mz * k - ar, a * k - zr) if elbow_out else
+                     atan2(ar + mz * k, a * k + zr))
+        if reasons:
+            reach.append(k2 <= rho2 * _EDGE1)
+    back, regular, _, _ = _intersect(ops, g, _sphere_centres(ops, g, theta)[2], tol, False,
+                                     check=False)
+    dx, dy, dz = back[0] - x, back[1] - y, back[2] - z
+    valid = (z < 0.0) & regular & (dx * dx + dy * dy + dz * dz <= tol * tol)
     out = [*theta, ops.where(valid, 1.0, 0.0)]
     if reasons:
-        out += [ops.where(flag, 1.0, 0.0) for flag in (below, *reach)]
+        out += [ops.where(flag, 1.0, 0.0) for flag in (z < 0.0, *reach)]
     return out
 
 
@@ -204,7 +212,7 @@ def _factors_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float
     """:meth:`DeltaRobot.jacobian_factors`: A (9, rows s_i), the diagonal of B (3), and
     whether the forward kinematics is valid."""
     c, s, centres = _sphere_centres(ops, g, theta)
-    px, py, pz, valid = _intersect(ops, g, centres, tol, False)
+    (px, py, pz), valid, _, _ = _intersect(ops, g, centres, tol, False)
     rows: list[Column] = []
     diagonal: list[Column] = []
     for i, (qx, qy, qz) in enumerate(centres):
@@ -212,7 +220,7 @@ def _factors_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float
         rows += [sx, sy, sz]
         # s_i . dE_i/dtheta_i = -rf (sin(theta_i) s_i . u_i + cos(theta_i) s_iz)
         diagonal.append(g.mrf * (s[i] * (sx * _COS[i] + sy * _SIN[i]) + c[i] * sz))
-    return [*rows, *diagonal, valid]
+    return [*rows, *diagonal, ops.where(valid, 1.0, 0.0)]
 
 
 def _jacobian_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float
@@ -282,6 +290,15 @@ def _fk_error(g: _Geometry, theta: Sequence[float], where: str, tol: float
         f"Actuator angles{where} are too close to a direct-kinematics (type II) "
         f"singularity: the closed form reproduces the forearm lengths only to more than "
         f"{tol:.3g} m")
+
+
+def _masked(values: FloatArray, valid: FloatArray, strict: bool) -> FloatArray:
+    """``values`` (a contiguous copy), NaN in the rows that are not valid (a strict caller
+    has raised for those already)."""
+    if strict:
+        return np.ascontiguousarray(values)
+    out: FloatArray = np.where((valid != 0.0)[..., None], values, np.nan)
+    return out
 
 
 def _first_invalid(valid: FloatArray) -> tuple[int, ...] | None:
@@ -381,9 +398,10 @@ class DeltaRobot:
     def _geometry(self) -> _Geometry:
         rf, re = self.upper_arm, self.forearm
         size = self.base_radius + rf + re
-        return _Geometry(self.effector_radius - self.base_radius,
-                         self.base_radius - self.effector_radius, rf, -rf, 0.5 / rf, re,
-                         re * re, rf * rf - re * re, _DEGENERATE * size**4, max(1.0, size))
+        offset = self.effector_radius - self.base_radius
+        return _Geometry(offset, -offset, rf, -rf, 0.5 / rf, re, re * re,
+                         rf * rf - re * re + offset * offset, 2.0 * offset,
+                         _DEGENERATE * size**4, max(1.0, size))
 
     def _tolerance(self, tol: float) -> float:
         """The absolute tolerance (m) of the final checks for the relative ``tol``."""
@@ -482,7 +500,10 @@ class DeltaRobot:
         if mode not in ("out", "in"):
             raise ValueError(f"Expected elbow 'out', 'in' or None (the robot's mode), got "
                              f"{elbow!r}")
-        out_mode, tol_abs, g = mode == "out", self._tolerance(tol), self._geometry
+        g = self._geometry
+        tol_abs = (tol * g.tol if type(tol) is float and 0.0 < tol < math.inf
+                   else self._tolerance(tol))
+        out_mode = mode == "out"
         values = single(p, (3,))
         if values is not None:
             return _inverse_kernel(FLOAT, g, values, out_mode, tol_abs), values, mode, tol_abs
@@ -508,8 +529,9 @@ class DeltaRobot:
         Returns
         -------
         numpy.bool_ or ndarray of bool, shape (...)
-            True where every arm reaches ``p``, ``p`` lies below the base plane and the
-            forward kinematics of the solved angles gives ``p`` back.
+            True where ``p`` lies below the base plane and the forward kinematics of the
+            solved angles gives ``p`` back within the tolerance (so every arm reaches
+            ``p``).
 
         Raises
         ------
@@ -607,7 +629,7 @@ class DeltaRobot:
         if bad is not None:
             raise _ik_error(self._geometry, np.asarray(pa)[bad].tolist(), mode, tol_abs,
                             _where(valid.shape, bad))
-        return np.where((valid != 0.0)[..., None], out[..., :3], np.nan)
+        return _masked(out[..., :3], valid, strict)
 
     # ------------------------------------------------------- forward kinematics
     def _run(self, theta: ArrayLike, kernel: Callable[[Ops, Sequence[Column]], list[Column]],
@@ -689,7 +711,9 @@ class DeltaRobot:
         >>> robot.forward_kinematics([0.0, 0.0, 0.0], both=True)[:, 2].round(4)
         array([-0.6614,  0.6614])
         """
-        g, tol_abs, both = self._geometry, self._tolerance(tol), bool(both)
+        g = self._geometry
+        tol_abs = (tol * g.tol if type(tol) is float and 0.0 < tol < math.inf
+                   else self._tolerance(tol))
         values = single(theta, (3,))
         if values is not None:  # one triple on Python floats
             out = _forward_kernel(FLOAT, g, values, tol_abs, both)
@@ -699,6 +723,7 @@ class DeltaRobot:
                 raise _fk_error(g, values, "", tol_abs)
             return np.full((2, 3) if both else 3, np.nan)
         th = check_array(theta, "theta", (3,))
+        both = bool(both)
         batch, n = th.shape[:-1], 6 if both else 3
         arr = run_batch(lambda ops, c: _forward_kernel(ops, g, c, tol_abs, both), [th],
                         batch, n + 1)
@@ -706,7 +731,7 @@ class DeltaRobot:
         bad = _first_invalid(valid) if strict else None
         if bad is not None:
             raise _fk_error(g, th[bad].tolist(), _where(batch, bad), tol_abs)
-        result = np.where((valid != 0.0)[..., None], arr[..., :n], np.nan)
+        result = _masked(arr[..., :n], valid, strict)
         return result.reshape(*batch, 2, 3) if both else result
 
     # ---------------------------------------------------------------- velocities
