@@ -20,8 +20,8 @@ from typing import cast
 import numpy as np
 from numpy.typing import NDArray
 
-from robotik._columns import ARRAY, FLOAT, Column, Ops
-from robotik.rotations import matrix_from_rotation_vector
+from robotik._columns import FLOAT, Column, Ops
+from robotik.rotations._rotation_vector import rotation_vector_kernel
 
 __all__ = [
     "Geometry",
@@ -131,7 +131,7 @@ def _rows(ops: Ops, groups: Sequence[Legs]) -> list[list[Column]]:
     0`` for a leg of length 0)."""
     out = []
     for (rx, ry, rz), (dx, dy, dz), n in groups:
-        safe = ops.where(n > 0.0, n, 1.0)
+        safe = n + (n <= 0.0)  # n >= 0: 1 where a leg has length 0
         ux, uy, uz = dx / safe, dy / safe, dz / safe
         out.append([ux, uy, uz, ry * uz - rz * uy, rz * ux - rx * uz, rx * uy - ry * ux])
     return out
@@ -198,14 +198,9 @@ def _solve_columns(rows: list[list[Column]], rhs: list[Column]) -> list[Column]:
 
 
 def _turn(ops: Ops, w: Sequence[Column], R: Sequence[Column]) -> list[Column]:
-    """``exp([w]x) R`` (nine entries, row-major), ``exp`` by
+    """``exp([w]x) R`` (nine entries, row-major), ``exp`` by the kernel of
     :func:`robotik.rotations.matrix_from_rotation_vector`."""
-    if ops is FLOAT:
-        e: list[Column] = matrix_from_rotation_vector(cast(list[float], w)).ravel().tolist()
-    else:
-        E = matrix_from_rotation_vector(np.stack(w, axis=-1))
-        e = list(np.ascontiguousarray(E.reshape(-1, 9).T))
-    e0, e1, e2, e3, e4, e5, e6, e7, e8 = e
+    e0, e1, e2, e3, e4, e5, e6, e7, e8 = rotation_vector_kernel(ops, *w)
     r0, r1, r2, r3, r4, r5, r6, r7, r8 = R
     return [e0 * r0 + e1 * r3 + e2 * r6, e0 * r1 + e1 * r4 + e2 * r7,
             e0 * r2 + e1 * r5 + e2 * r8, e3 * r0 + e4 * r3 + e5 * r6,
@@ -218,14 +213,17 @@ def forward_kernel(ops: Ops, geometry: Geometry, L: Sequence[Column], T: Sequenc
                    tol: float, n_iter: int, reach: float) -> list[Column]:
     """Newton-Raphson on the legs ``|p + R a_i - b_i| = L_i`` from the pose ``T`` (16
     entries): ``R`` (9) and ``p`` (3) of the last iterate, the number of steps, and the
-    final check, the largest leg-length error of that pose (its inverse kinematics).
+    residual of that pose, the largest error of its leg lengths (its inverse kinematics,
+    by the same leg kernel as :meth:`StewartPlatform.inverse_kinematics`).
 
     The rotation is updated multiplicatively, ``R <- exp([dphi]x) R``. Steps are shortened
     to at most ``max(reach, max_i L_i) / 2`` in position and :data:`MAX_TURN` in rotation
     (a trust region that matters only far from a solution). An item stops when its
-    residual is at most ``tol * max(1, max_i L_i)``. On columns, converged items get a
-    zero step, and the working set is compacted once fewer than half of its items are
-    still active, so a typical batch runs without fancy indexing.
+    residual is at most ``tol * max(1, max_i L_i)``; every update of the pose is followed
+    by the leg lengths of the new pose, so the residual returned is always that of the
+    pose returned (the final check). On columns, converged items get a zero step, and the
+    working set is compacted once fewer than half of its items are still active, so a
+    typical batch runs without fancy indexing.
     """
     lengths: list[Column] = list(L) if ops is FLOAT else [np.stack(L)]  # per leg group
     longest = _largest(ops, lengths)  # the lengths are > 0
@@ -241,66 +239,65 @@ def forward_kernel(ops: Ops, geometry: Geometry, L: Sequence[Column], T: Sequenc
         active = (res > thresh) & (res < math.inf)
         if not ops.any(active):
             break
-        if ops is ARRAY and np.count_nonzero(active) < 0.5 * np.size(active):
-            work = _WorkingSet.start(np.size(active)) if work is None else work
-            R, p, lengths, (thresh, max_step, steps) = work.compact(
-                np.asarray(active), R, p, lengths, [thresh, max_step, steps])
-            groups = legs(ops, geometry, R, p)
-            active = True
-        rhs = [ops.where(active, li - n, 0.0) for (_, _, n), li in zip(groups, lengths,
-                                                                      strict=True)]
+        if ops is FLOAT:  # one item, active here
+            rhs = [li - n for (_, _, n), li in zip(groups, lengths, strict=True)]
+            steps = steps + 1.0
+        else:
+            if np.count_nonzero(active) < 0.5 * np.size(active):
+                work = _WorkingSet.start(np.size(active)) if work is None else work
+                R, p, lengths, (thresh, max_step, steps) = work.compact(
+                    np.asarray(active), R, p, [steps, res], lengths, [thresh, max_step])
+                groups = legs(ops, geometry, R, p)
+                active = True
+            # converged items get a zero step
+            rhs = [ops.where(active, li - n, 0.0) for (_, _, n), li in zip(groups, lengths,
+                                                                          strict=True)]
+            steps = steps + ops.where(active, 1.0, 0.0)
         dx, dy, dz, wx, wy, wz = solve(_rows(ops, groups), rhs)
         size = ops.maximum(ops.sqrt(dx * dx + dy * dy + dz * dz) / max_step,
                            ops.sqrt(wx * wx + wy * wy + wz * wz) / MAX_TURN)
         shrink = 1.0 / ops.maximum(size, 1.0)
         p = [p[0] + dx * shrink, p[1] + dy * shrink, p[2] + dz * shrink]
         R = _turn(ops, (wx * shrink, wy * shrink, wz * shrink), R)
-        steps = steps + ops.where(active, 1.0, 0.0)
         groups = legs(ops, geometry, R, p)
         res = _largest(ops, [n - li for (_, _, n), li in zip(groups, lengths, strict=True)])
     if work is not None:
-        R, p, lengths, steps = work.finish(R, p, lengths, steps)
-    # the final check: the leg lengths of the pose reached (its inverse kinematics)
-    check = legs(ops, geometry, R, p)
-    residual = _largest(ops, [n - li for (_, _, n), li in zip(check, lengths, strict=True)])
-    return [*R, *p, steps, residual]
+        return work.finish([*R, *p, steps, res])
+    return [*R, *p, steps, res]
 
 
 @dataclass
 class _WorkingSet:
     """The items of a chunk that Newton still iterates (column mode only): ``index`` says
-    where they are in the chunk, ``final`` holds R, p, L and the steps of the others (rows
-    9 + 3 + 6 + 1, one column per item)."""
+    where they are in the chunk, ``final`` holds the results of the others: R, p, steps
+    and residual (rows 9 + 3 + 1 + 1, one column per item)."""
 
     index: NDArray[np.intp]
     final: FloatArray
 
     @classmethod
     def start(cls, size: int) -> _WorkingSet:
-        return cls(np.arange(size), np.empty((19, size)))
+        return cls(np.arange(size), np.empty((14, size)))
 
     def compact(self, active: BoolArray, R: list[Column], p: list[Column],
-                lengths: list[Column], extra: list[Column]
+                results: list[Column], lengths: list[Column], extra: list[Column]
                 ) -> tuple[list[Column], list[Column], list[Column], list[Column]]:
-        """Store the converged items and keep the active ones; ``extra`` = thresh,
-        max_step, steps (state rows 18, 19, 20)."""
-        state = np.concatenate([np.array([*R, *p]), cast(FloatArray, lengths[0]),
-                                np.array(extra)])
-        self.final[:, self.index[~active]] = state[[*range(18), 20]][:, ~active]
+        """Store the results (R, p, ``results`` = steps, residual) of the converged items
+        and keep the active ones: R, p, the lengths and ``extra`` = thresh, max_step
+        (returned with the steps appended)."""
+        state = np.concatenate([np.array([*R, *p, *results]), cast(FloatArray, lengths[0]),
+                                np.array(extra)])  # rows 0-13 results, 14-19 L, 20-21
+        self.final[:, self.index[~active]] = state[:14, ~active]
         self.index = self.index[active]
         kept = state[:, active]
         rows: list[Column] = list(kept)
-        return rows[0:9], rows[9:12], [kept[12:18]], rows[18:21]
+        return rows[0:9], rows[9:12], [kept[14:20]], [rows[20], rows[21], rows[12]]
 
-    def finish(self, R: list[Column], p: list[Column], lengths: list[Column], steps: Column
-               ) -> tuple[list[Column], list[Column], list[Column], Column]:
-        """The whole chunk again: the working set's items written into ``final``."""
-        self.final[:, self.index] = np.concatenate([np.array([*R, *p]),
-                                                    cast(FloatArray, lengths[0]),
-                                                    np.array([steps])])
-        f = self.final
-        rows: list[Column] = list(f)
-        return rows[0:9], rows[9:12], [f[12:18]], rows[18]
+    def finish(self, results: list[Column]) -> list[Column]:
+        """The results of the whole chunk: the working set's written into ``final``."""
+        self.final[:, self.index] = np.array(results)
+        out: list[Column] = list(self.final)
+        return out
 
 
 # ------------------------------------------------------------------ helpers

@@ -14,12 +14,42 @@ FloatArray = NDArray[np.float64]
 
 
 def rotation_vector_kernel(ops: Ops, x: Column, y: Column, z: Column) -> list[Column]:
-    """Entries (row-major, 9) of ``exp([v]x)`` for the rotation vector ``v = (x, y, z)``.
+    """The column kernel of :func:`matrix_from_rotation_vector`, for other kernels.
 
+    Column kernels (:mod:`robotik._columns`) of other packages that need the SO(3)
+    exponential inside their own arithmetic (the Newton step of the Stewart platform's
+    forward kinematics) call this instead of the array function, on Python floats or on
+    numpy columns alike.
+
+    Parameters
+    ----------
+    ops : robotik._columns.Ops
+        ``FLOAT`` for one rotation vector, ``ARRAY`` for columns.
+    x, y, z : float or ndarray, shape (m,)
+        The entries of the rotation vector ``v`` (rad).
+
+    Returns
+    -------
+    list of float or ndarray
+        The nine entries of ``R = exp([v]x)``, row-major.
+
+    Raises
+    ------
+    Nothing
+        NaN entries give NaN (no checks: the caller validates its input).
+
+    Notes
+    -----
     ``R = I + a [v]x + b [v]x^2`` with ``a = sin(t) / t`` and ``b = (1 - cos t) / t^2 =
     sinc(t / 2)^2 / 2``, ``t = |v|``: both factors are written with ``sinc``, which is
     accurate down to ``t = 0`` (``1 - cos t`` would cancel for small ``t``), and
-    ``[v]x^2 = v v^T - t^2 I``.
+    ``[v]x^2 = v v^T - t^2 I``. See :func:`matrix_from_rotation_vector` for the formula.
+
+    Examples
+    --------
+    >>> from robotik._columns import FLOAT
+    >>> [round(e, 12) + 0.0 for e in rotation_vector_kernel(FLOAT, 0.0, 0.0, np.pi / 2)]
+    [0.0, -1.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0]
     """
     angle = ops.sqrt(x * x + y * y + z * z)
     a = ops.sinc(angle)
