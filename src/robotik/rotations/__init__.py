@@ -41,6 +41,7 @@ from robotik.rotations._quaternion import (
     quaternion_wxyz_from_xyzw,
     quaternion_xyzw_from_wxyz,
 )
+from robotik.rotations._rates import euler_rate_matrix
 
 __all__ = [
     "GIMBAL_LOCK_TOLERANCE",
@@ -51,6 +52,7 @@ __all__ = [
     "compose",
     "euler_from_matrix",
     "euler_from_quaternion",
+    "euler_rate_matrix",
     "is_rotation_matrix",
     "matrix_from_axes",
     "matrix_from_axis_angle",
