@@ -13,6 +13,7 @@ array([1., 1., 0.])
 
 from __future__ import annotations
 
+from robotik.transforms._pose import check_pose
 from robotik.transforms._transform import (
     apply_transform,
     check_transform,
@@ -31,6 +32,7 @@ from robotik.transforms._transform import (
 
 __all__ = [
     "apply_transform",
+    "check_pose",
     "check_transform",
     "compose",
     "invert_transform",
