@@ -15,6 +15,7 @@ from __future__ import annotations
 
 __all__ = [
     "ConvergenceError",
+    "DegreesWarning",
     "GimbalLockWarning",
     "NoPathFoundError",
     "RobotikError",
@@ -53,3 +54,10 @@ class GimbalLockWarning(UserWarning):
 
 class SingularityWarning(UserWarning):
     """A configuration is (close to) singular; results are regularized or ill-conditioned."""
+
+
+class DegreesWarning(UserWarning):
+    """Joint angles larger than 2 pi (and outside the joint's range): probably degrees.
+
+    robotik uses radians everywhere; pass ``np.radians(q)``.
+    """
