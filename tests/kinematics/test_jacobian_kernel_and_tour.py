@@ -9,8 +9,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from robotik.kinematics import Chain, jacobian
-from robotik.kinematics._jacobian_kernel import jacobian_kernel, kernel_source
+from robotik.kinematics import Chain, jacobian, kernel_source
 from robotik.models import irb1100, scara, ur5
 from robotik.tour import run_tour
 
@@ -21,13 +20,14 @@ def test_kernel_source_folds_constants_and_is_cached() -> None:
     assert source.startswith("def jacobian(q, sin, cos):")
     assert "0.425" in source and "cos(" in source
     assert " * 0.0" not in source and " * 1.0 " not in source  # folded away
-    assert jacobian_kernel(chain, "world", None) is jacobian_kernel(chain, "world", None)
-    assert jacobian_kernel(chain, "tool", None) is not jacobian_kernel(chain, "world", None)
+    kernels = chain.kernels  # generated once per chain, kept on it
+    assert kernels.jacobian("world", None) is kernels.jacobian("world", None)
+    assert kernels.jacobian("tool", None) is not kernels.jacobian("world", None)
 
 
 def test_kernel_runs_on_floats_and_columns() -> None:
     chain = scara().chain
-    kernel = jacobian_kernel(chain, "tool", 3)
+    kernel = chain.kernels.jacobian("tool", 3)
     q = [0.3, -0.2, 0.1, 0.5]
     single = np.array(kernel(q, math.sin, math.cos)).reshape(6, 3)
     cols = [np.full(4, v) for v in q]

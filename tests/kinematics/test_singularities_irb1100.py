@@ -93,7 +93,7 @@ def test_detects_sampled_singular_configurations(kind: str, variant: str,
         # the Jacobian really loses rank there, and the generic rank test agrees
         s = singular_values(jacobian(robot, q))
         assert s[-1] / s[0] < 1e-12
-        generic = singularities(robot.chain, q)
+        generic = singularities(robot, q, method="rank")
         assert [g.kind for g in generic] == ["rank"] and generic[0].rank == 5
 
 

@@ -124,15 +124,13 @@ def test_kernel_accepts_robot_or_chain(rng):
 
 
 def test_generated_code_is_shared_only_between_equal_kinematics(rng):
-    from robotik.kinematics._forward import _kernel
-
     r = ur5()
     heavier = r.with_chain(masses=r.chain.masses * 2)  # same kinematics: same code
-    assert _kernel(heavier.chain, False) is _kernel(r.chain, False)
+    assert heavier.chain.kernels.forward is r.chain.kernels.forward
     T = np.eye(4)
     T[2, 3] = 0.1
     tooled = r.with_tool(T)
-    assert _kernel(tooled.chain, False) is not _kernel(r.chain, False)
+    assert tooled.chain.kernels.forward is not r.chain.kernels.forward
     q = rng.uniform(-3, 3, 6)
     np.testing.assert_allclose(tooled.forward_kinematics(q), r.forward_kinematics(q) @ T,
                                atol=1e-15)

@@ -26,7 +26,6 @@ from numpy.typing import NDArray
 
 from robotik.kinematics import Chain, check_inertials
 from robotik.kinematics._chain import as_chain
-from robotik.kinematics._forward import _alignment
 
 FloatArray = NDArray[np.float64]
 
@@ -94,7 +93,7 @@ def dynamics_model(chain: Chain) -> DynamicsModel:
         return model
     n = chain.n_joints
     # the same canonical frames as the kinematics kernels (identity for +z axes)
-    align = np.array([_alignment(chain.axes[i])[:3, :3] for i in range(n)]).reshape(n, 3, 3)
+    align = chain.canonical.align
     joints = []
     prev = np.eye(3)
     for i in range(n):

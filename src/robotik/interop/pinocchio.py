@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 import pinocchio as pin
 
-from robotik.kinematics._chain import joint_motion
+from robotik.kinematics import joint_motion
 
 if TYPE_CHECKING:
     from robotik.robots import SerialRobot

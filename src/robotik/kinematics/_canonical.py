@@ -62,7 +62,8 @@ def alignment(axis: FloatArray) -> FloatArray:
     s, c = float(np.linalg.norm(w)), float(axis[2])
     k = w / s
     K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + s * K + (1.0 - c) * (K @ K)
+    A: FloatArray = np.eye(3) + s * K + (1.0 - c) * (K @ K)
+    return A
 
 
 def _rotation_kernel(R: FloatArray, name: str) -> Rotation:

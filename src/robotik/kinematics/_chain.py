@@ -29,21 +29,26 @@ with ``motion_k`` a rotation about (revolute) or a translation along (prismatic)
 
 from __future__ import annotations
 
+import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import cached_property
-from typing import Any
+from typing import Any, Protocol, TypeAlias
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
+from robotik.errors import DegreesWarning
 from robotik.transforms import check_transform
 
 from ._canonical import CanonicalFrames, CanonicalInertials, canonical_frames, canonical_inertials
+from ._kernels import ChainKernels
+from ._opw_geometry import OPWGeometry, derive_opw
 
-__all__ = ["Chain", "as_chain", "chain_frames", "check_inertials", "check_joint_values",
-           "joint_motion"]
+__all__ = ["Chain", "ChainLike", "as_chain", "batch_shape", "chain_frames", "check_inertials",
+           "check_joint_values", "joint_motion", "warn_if_degrees"]
 
 #: Arrays that fix the chain's geometry; a chain that differs from another only in the
 #: other arrays (inertials, friction, limits) shares its geometry-derived cached data.
@@ -218,6 +223,37 @@ class Chain:
         """The link inertials and friction in the canonical joint frames, as floats."""
         return canonical_inertials(self)
 
+    @cached_property
+    def opw(self) -> OPWGeometry | None:
+        """The OPW description of the chain (parameters of the analytic inverse kinematics
+        and the fixed frames relating it to the chain), None if the chain is not OPW-shaped.
+
+        Derived from the geometry on first use and checked: the OPW forward kinematics must
+        reproduce the chain's within 1e-9 (see :mod:`robotik.kinematics._opw_geometry`).
+        """
+        return derive_opw(self)
+
+    @cached_property
+    def radian_bounds(self) -> tuple[float, ...]:
+        """Per joint, the magnitude above which a joint value looks like degrees.
+
+        ``max(2 pi, |lower|, |upper|)`` over the finite limits of a revolute joint (a value
+        within the joint's range is never suspicious), ``inf`` for a prismatic joint.
+        """
+        bounds = []
+        for i in range(self.n_joints):
+            if self.prismatic[i]:
+                bounds.append(math.inf)
+                continue
+            limits = [abs(float(v)) for v in (self.lower[i], self.upper[i]) if math.isfinite(v)]
+            bounds.append(max([2.0 * math.pi, *limits]))
+        return tuple(bounds)
+
+    @cached_property
+    def kernels(self) -> ChainKernels:
+        """The generated forward-kinematics and Jacobian kernels (each built on first use)."""
+        return ChainKernels(self)
+
     def replace(self, *, names: Sequence[str] | None = None, **changes: ArrayLike) -> Chain:
         """A new chain with some arrays replaced (the chain itself is immutable).
 
@@ -247,6 +283,7 @@ velocity_limits, effort_limits
         new = Chain(**values, names=names)
         if not any(k in GEOMETRY_FIELDS for k in changes):
             cache = vars(self)
+            cache.setdefault("kernels", ChainKernels(self))  # built lazily, shared by both
             for key in GEOMETRY_CACHE:
                 if key in cache:
                     vars(new)[key] = cache[key]
@@ -259,7 +296,7 @@ velocity_limits, effort_limits
 
 
 #: Cached properties of a chain that depend on its :data:`GEOMETRY_FIELDS` only.
-GEOMETRY_CACHE = ("canonical",)
+GEOMETRY_CACHE = ("canonical", "kernels", "opw")
 
 
 def _joint_labels(n: int, names: Sequence[str] | None) -> list[str]:
@@ -359,7 +396,19 @@ moments [-1.0, 1.0, 3.0] kg m^2 (below -2e-06 kg m^2: not physical)
     _check_inertial_arrays(values, _joint_labels(chain.n_joints, names))
 
 
-def as_chain(obj: Any) -> Chain:
+class HasChain(Protocol):
+    """Anything that carries a :class:`Chain` (a :class:`robotik.robots.SerialRobot`)."""
+
+    @property
+    def chain(self) -> Chain:
+        """The joint chain."""
+
+
+#: What the kernels accept: a chain, or an object with a ``.chain`` (a robot).
+ChainLike: TypeAlias = "Chain | HasChain"
+
+
+def as_chain(obj: ChainLike, name: str | None = None) -> Chain:
     """The :class:`Chain` of ``obj``: a chain itself, or anything with a ``.chain`` (a robot).
 
     The kernels take either, without importing :mod:`robotik.robots`.
@@ -367,13 +416,23 @@ def as_chain(obj: Any) -> Chain:
     Raises
     ------
     ValueError
-        If ``obj`` is neither.
+        If ``obj`` is neither (naming the argument ``name`` when given).
+
+    Examples
+    --------
+    >>> as_chain("arm", "robot")
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected robot to be a SerialRobot or Chain, got str
     """
     if isinstance(obj, Chain):
         return obj
     chain = getattr(obj, "chain", None)
     if isinstance(chain, Chain):
         return chain
+    if name is not None:
+        raise ValueError(f"Expected {name} to be a SerialRobot or Chain, got "
+                         f"{type(obj).__name__}")
     raise ValueError(f"Expected a SerialRobot or a Chain, got {type(obj).__name__}")
 
 
@@ -388,6 +447,54 @@ def check_joint_values(q: ArrayLike, n: int, name: str = "q") -> FloatArray:
     ValueError: Expected q (joint values) with shape (..., 3), got shape (2,)
     """
     return check_array(q, name, (n,), what="joint values")
+
+
+def batch_shape(T: FloatArray, q: FloatArray, names: tuple[str, str]) -> tuple[int, ...]:
+    """The broadcast batch shape of poses ``T`` (..., 4, 4) and joint values ``q`` (..., n),
+    or a ValueError naming both arguments."""
+    try:
+        return np.broadcast_shapes(T.shape[:-2], q.shape[:-1])
+    except ValueError:
+        raise ValueError(
+            f"Expected {names[0]} (..., 4, 4) and {names[1]} (..., n) with broadcastable batch "
+            f"shapes, got {T.shape} and {q.shape}") from None
+
+
+def warn_if_degrees(chain: Chain, q: list[float] | FloatArray, name: str = "q") -> None:
+    """Warn (:class:`~robotik.errors.DegreesWarning`) if revolute joint values look like degrees.
+
+    A revolute value counts as suspicious when its magnitude exceeds 2 pi and the joint's
+    range (:attr:`Chain.radian_bounds`). ``q`` is one configuration as Python floats (the
+    fast single-call path: one ``max`` over n floats) or checked joint values (..., n).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> c = Chain(placements=np.tile(np.eye(4), (2, 1, 1)), axes=[[0, 0, 1]] * 2,
+    ...           prismatic=[False, True])
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     warn_if_degrees(c, [90.0, 20.0])
+    >>> print(w[0].message)  # doctest: +NORMALIZE_WHITESPACE
+    q: joint 1 = 90 looks like degrees (larger than 2 pi = 6.283); robotik uses radians:
+    pass np.radians(q)
+    """
+    bounds = chain.radian_bounds
+    if isinstance(q, list):
+        if not q or max(map(abs, q)) <= 2.0 * math.pi:
+            return
+        big = [(i, v) for i, (v, b) in enumerate(zip(q, bounds, strict=True)) if abs(v) > b]
+    else:
+        if q.size == 0 or (float(q.max()) <= 2.0 * math.pi and float(q.min()) >= -2.0 * math.pi):
+            return
+        worst = np.abs(q.reshape(-1, chain.n_joints)).max(axis=0)
+        big = [(i, float(v)) for i, (v, b) in enumerate(zip(worst.tolist(), bounds,
+                                                            strict=True)) if v > b]
+    if not big:
+        return
+    what = ", ".join(f"joint {i + 1} = {v:.4g}" for i, v in big[:3])
+    warnings.warn(f"{name}: {what} looks like degrees (larger than 2 pi = 6.283); robotik "
+                  f"uses radians: pass np.radians({name})", DegreesWarning, stacklevel=4)
 
 
 def joint_motion(chain: Chain, q: FloatArray) -> FloatArray:

@@ -11,20 +11,24 @@ from __future__ import annotations
 
 import itertools
 import math
-import weakref
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from functools import cached_property
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import Column, Ops, run_batch
 from robotik._validation import check_array, check_scalar
 from robotik.errors import UnreachablePoseError
-from robotik.kinematics._opw import _RHO2_TOL, _columns, _solve, batch_shape, check_pose
-from robotik.kinematics._opw_parameters import OPWParameters
-from robotik.kinematics._singularities import opw_singularity_factors
-from robotik.transforms import invert_transform
+from robotik.transforms import check_pose
+
+from ._chain import Chain, ChainLike, as_chain, batch_shape, warn_if_degrees
+from ._opw import RHO2_TOL, pose_entries, solve
+from ._opw_geometry import OPWGeometry
+from ._opw_parameters import OPWParameters
+from ._singularities import opw_singularity_factors
 
 __all__ = ["IKSolutions", "analytic_inverse_kinematics", "confdata_from_joints"]
 
@@ -39,8 +43,8 @@ LIMIT_TOL = 1e-10
 
 #: status codes of IKSolutions.status_code and their meaning
 STATUS = ("ok", "too far", "too close", "too close to axis 1", "outside joint ranges",
-          "merged")
-OK, TOO_FAR, TOO_CLOSE, AXIS, LIMITS, MERGED = range(6)
+          "merged", "inaccurate")
+OK, TOO_FAR, TOO_CLOSE, AXIS, LIMITS, MERGED, INACCURATE = range(7)
 
 # shared read-only results of the common single-pose case (nothing merged, all reachable)
 _NO_DUPLICATES = np.full(8, -1, dtype=np.int64)
@@ -80,12 +84,10 @@ class IKSolutions:
         not a duplicate of a lower slot).
     cfx : ndarray of int, shape (m,)
         Configuration index of each slot.
-    confdata : ndarray of int, shape (..., m, 4)
-        ABB confdata ``[cf1, cf4, cf6, cfx]`` with ``cf_i = floor(q_i / 90 deg)``; the
-        first three are 0 where ``valid`` is False.
     status_code : ndarray of int, shape (..., m)
         0 ok, 1 too far, 2 too close, 3 too close to axis 1 (``b != 0``), 4 outside the
-        joint ranges, 5 merged into slot ``duplicate_of`` (see :attr:`status`).
+        joint ranges, 5 merged into slot ``duplicate_of``, 6 inaccurate (the forward
+        kinematics of the branch misses the pose by more than ``tol``; see :attr:`status`).
     duplicate_of : ndarray of int, shape (..., m)
         The slot holding the same solution (a singular pose merges branches), else -1.
     wrist_singular, elbow_singular, shoulder_singular : ndarray of bool, shape (..., m)
@@ -94,6 +96,17 @@ class IKSolutions:
     q_near : ndarray, shape (..., n)
         The reference the ``2 pi`` copies and :attr:`best` are chosen by (zeros if none
         was given).
+    error : ndarray, shape (..., m)
+        How far the forward kinematics of the slot's branch is from the pose: the TCP
+        position error (m) or rotation error (``|R - R*|_F / sqrt 2``, the angle in rad for
+        small errors), whichever is larger; NaN where the branch does not exist. A slot is
+        valid only if this is at most ``tol``.
+    within_limits : ndarray of bool, shape (..., m)
+        Whether the slot holds a solution within the joint ranges (False where there is
+        none); with ``within_limits=False`` valid slots may lie outside them.
+    confdata_values : ndarray of int, shape (..., m, 4)
+        The numbers behind :attr:`confdata` (meaningless where ``valid`` is False: read
+        :attr:`confdata`).
     singular_tol : float
         Tolerance of the singularity flags.
     name : str
@@ -115,15 +128,31 @@ class IKSolutions:
     q: FloatArray
     valid: NDArray[np.bool_]
     cfx: IntArray
-    confdata: IntArray
     status_code: IntArray
     duplicate_of: IntArray
     wrist_singular: NDArray[np.bool_]
     elbow_singular: NDArray[np.bool_]
     shoulder_singular: NDArray[np.bool_]
     q_near: FloatArray
+    error: FloatArray
+    within_limits: NDArray[np.bool_]
+    confdata_values: IntArray = field(repr=False)
     singular_tol: float = 1e-6
     name: str = "robot"
+
+    @cached_property
+    def confdata(self) -> np.ma.MaskedArray[Any, np.dtype[np.int64]]:
+        """ABB confdata ``[cf1, cf4, cf6, cfx]`` of each slot, shape (..., m, 4), int.
+
+        ``cf_i = floor(q_i / 90 deg)``; ``cf1, cf4, cf6`` are masked where ``valid`` is False
+        (there is no joint vector to read them from: ``tolist()`` gives None there), ``cfx``
+        is the slot's configuration.
+        """
+        if self.valid.all():
+            return np.ma.MaskedArray(self.confdata_values)
+        mask = np.zeros(self.confdata_values.shape, dtype=bool)
+        mask[..., :3] = ~self.valid[..., None]
+        return np.ma.MaskedArray(self.confdata_values, mask=mask)
 
     @property
     def batch_shape(self) -> tuple[int, ...]:
@@ -191,6 +220,16 @@ class IKSolutions:
         self._single()
         return iter(self.q[self.valid])
 
+    @property
+    def n_solutions(self) -> IntArray | int:
+        """Number of distinct solutions per pose, within the joint ranges or not."""
+        n = np.count_nonzero(self._solutions, axis=-1)
+        return int(n) if n.ndim == 0 else n
+
+    @property
+    def _solutions(self) -> NDArray[np.bool_]:
+        return np.asarray(self.valid | (self.status_code == LIMITS))
+
     def __repr__(self) -> str:
         m = self.valid.shape[-1]
         if self.batch_shape:
@@ -198,13 +237,28 @@ class IKSolutions:
             none = int(np.count_nonzero(~self.valid.any(axis=-1)))
             return (f"IKSolutions({self.name}: batch shape {self.batch_shape}, {m} slots per "
                     f"pose, {int(np.count_nonzero(self.valid))} of {n_poses * m} valid, "
+                    f"{int(np.count_nonzero(self._solutions))} solutions of which "
+                    f"{int(np.count_nonzero(self.within_limits))} within the joint limits, "
                     f"{none} poses without a solution)")
-        lines = [f"IKSolutions({self.name}: {len(self)} of {m} slots valid)",
-                 " cfx  confdata          shoulder elbow wrist    q (deg)"]
+        solutions = self._solutions
+        outside = np.flatnonzero(solutions & ~self.within_limits)
+        head = (f"IKSolutions({self.name}: {len(self)} of {m} slots valid): "
+                f"{int(solutions.sum())} solutions, {int(self.within_limits.sum())} within the "
+                f"joint limits")
+        if outside.size:
+            head += f", outside: slots {', '.join(str(int(k)) for k in outside)}"
+        lines = [head, " slot cfx  confdata          shoulder elbow wrist    limits  "
+                       "error     q (deg)"]
         status = self.status
         for k in range(m):
             c = int(self.cfx[k])
-            conf = "[" + ", ".join(f"{int(x):2d}" for x in self.confdata[k]) + "]"
+            if self.valid[k]:
+                conf = "[" + ", ".join(f"{int(x):2d}" for x in self.confdata[k][:3]) + \
+                    f", {c:2d}]"
+            else:
+                conf = f"[ -,  -,  -, {c:2d}]"
+            limits = ("within" if self.within_limits[k] else "outside") if solutions[k] else "-"
+            err = f"{self.error[k]:.1e}" if np.isfinite(self.error[k]) else "-"
             if self.valid[k]:
                 q = " ".join(f"{x:7.2f}" for x in np.rad2deg(self.q[k]))
                 flags = [s for s, f in (("wrist", self.wrist_singular[k]),
@@ -212,13 +266,13 @@ class IKSolutions:
                                         ("shoulder", self.shoulder_singular[k])) if f]
                 tail = f"  singular: {', '.join(flags)}" if flags else ""
             else:
-                conf = f"[ -,  -,  -, {c}]"
                 q = f"-- {status[k]}"
                 if self.status_code[k] == MERGED:
                     q += f" into slot {int(self.duplicate_of[k])}"
                 tail = ""
-            lines.append(f"  {c:2d}  {conf:17s} {_SHOULDER[(c >> 2) & 1]:8s} "
-                         f"{_elbow_label(c):5s} {_WRIST[c & 1]:8s} {q}{tail}")
+            lines.append(f" {k:4d}  {c:2d}  {conf:17s} {_SHOULDER[(c >> 2) & 1]:8s} "
+                         f"{_elbow_label(c):5s} {_WRIST[c & 1]:8s} {limits:7s} {err:9s} "
+                         f"{q}{tail}")
         return "\n".join(lines)
 
 
@@ -289,27 +343,6 @@ def _confdata(params: OPWParameters, q: FloatArray, cfx: IntArray | None) -> Int
     return out
 
 
-# ------------------------------------------------------------------ base and tool
-_FRAMES: weakref.WeakKeyDictionary[Any, tuple[FloatArray | None, FloatArray | None]] = (
-    weakref.WeakKeyDictionary())
-
-
-def _base_tool_inverses(chain: Any) -> tuple[FloatArray | None, FloatArray | None]:
-    """``inv(base)`` and ``inv(tool)`` of a chain, None where they are the identity."""
-    try:
-        return _FRAMES[chain]
-    except (KeyError, TypeError):
-        pass
-    eye = np.eye(4)
-    base = None if np.array_equal(chain.base, eye) else invert_transform(chain.base)
-    tool = None if np.array_equal(chain.tool, eye) else invert_transform(chain.tool)
-    try:
-        _FRAMES[chain] = (base, tool)
-    except TypeError:
-        pass
-    return base, tool
-
-
 # ------------------------------------------------------------------ joint copies
 def _nearest_copies(raw: FloatArray, ref: FloatArray, lower: FloatArray, upper: FloatArray,
                     limits: bool) -> tuple[FloatArray, NDArray[np.bool_]]:
@@ -375,16 +408,17 @@ def _merge(raw: FloatArray, reach: NDArray[np.bool_], candidates: NDArray[np.boo
     return dup
 
 
-def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike | None = None,
-                                within_limits: bool = True, all_turns: bool = False,
-                                strict: bool = False, singular_tol: float = 1e-6
-                                ) -> IKSolutions:
-    """All analytic inverse kinematics solutions of a robot with OPW parameters.
+def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
+                                q_near: ArrayLike | None = None, within_limits: bool = True,
+                                all_turns: bool = False, strict: bool = False,
+                                singular_tol: float = 1e-6, tol: float = 1e-9) -> IKSolutions:
+    """All analytic inverse kinematics solutions of an OPW-shaped robot.
 
     Parameters
     ----------
-    robot : SerialRobot
-        A 6R robot with ``robot.opw_parameters`` (e.g. :func:`robotik.models.irb1100`).
+    robot : SerialRobot or Chain
+        A 6R arm whose chain is OPW-shaped (``chain.opw`` is not None, e.g.
+        :func:`robotik.models.irb1100`): its OPW parameters are derived from its geometry.
     T : array_like, shape (..., 4, 4)
         TCP poses ``T_world_TCP`` (the robot's base and tool transforms are removed).
     q_near : array_like, shape (..., 6), optional
@@ -403,6 +437,10 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
     singular_tol : float
         Tolerance of the singularity flags (on ``|sin q5|``, ``|sin(theta3 + psi3)|`` and
         the wrist centre's distance from axis 1 in m).
+    tol : float
+        Every branch is checked by the robot's forward kinematics: a slot is valid only if
+        the TCP pose of its joint angles is within ``tol`` of ``T`` (m and rad, see
+        :attr:`IKSolutions.error`).
 
     Returns
     -------
@@ -411,8 +449,8 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
     Raises
     ------
     ValueError
-        If the robot has no OPW parameters (use :func:`robotik.kinematics.solve_ik`) or an
-        argument has a wrong shape.
+        If the robot's chain is not OPW-shaped (use :func:`robotik.kinematics.solve_ik`) or
+        an argument has a wrong shape.
     UnreachablePoseError
         With ``strict=True``, if a pose is too far, too close or outside the joint ranges.
 
@@ -423,8 +461,8 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
     (stretched or folded elbow: :math:`\\sin(\\theta_3 + \\psi_3) = 0`; wrist centre on axis
     1: :math:`r = 0`; wrist: :math:`\\sin\\theta_5 = 0`, where only :math:`q_4 + q_6` is
     fixed and :math:`q_4 = q_{near,4}` is chosen): the solution is kept in the lower slot and
-    the other one is marked ``merged``. Every returned solution reproduces the pose to
-    rounding level.
+    the other one is marked ``merged``. Every valid solution has been checked to reproduce
+    the pose within ``tol`` (one batched forward kinematics of all branches).
 
     Examples
     --------
@@ -441,25 +479,14 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
     >>> np.round(np.rad2deg(sols.best), 6)
     array([ 20.,  10., -30.,  40.,  50.,  60.])
     """
-    params = getattr(robot, "opw_parameters", None)
-    if params is None:
-        raise ValueError(
-            f"robot {getattr(robot, 'name', '')!r} has no analytic inverse kinematics "
-            "(opw_parameters is None); use robotik.kinematics.solve_ik(robot, T, q0) for a "
-            "numeric solution")
-    if robot.n_joints != 6:
-        raise ValueError(f"Expected a 6-joint robot for OPW parameters, got {robot.n_joints}")
-    tol = check_scalar(singular_tol, "singular_tol", positive=True)
-    chain = robot.chain
+    chain = as_chain(robot)
+    name = _name(robot)
+    geometry = opw_geometry(chain, name, "robotik.kinematics.solve_ik(robot, T, q0) for a "
+                            "numeric solution")
+    params = geometry.parameters
+    singular = check_scalar(singular_tol, "singular_tol", positive=True)
+    tol = check_scalar(tol, "tol", positive=True)
     Ta = check_pose(T)
-    cols: tuple[Any, ...] | None = _columns(Ta)
-    inv_base, inv_tool = _base_tool_inverses(chain)
-    if inv_base is not None or inv_tool is not None:
-        T0 = Ta if inv_base is None else inv_base @ Ta
-        T0 = T0 if inv_tool is None else T0 @ inv_tool
-        cols = None
-    else:
-        T0 = Ta
     n = 6
     if q_near is None:
         batch = Ta.shape[:-2]
@@ -467,20 +494,23 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
         hint = None
     else:
         ref = check_array(q_near, "q_near", (n,), what="joint values")
+        warn_if_degrees(chain, ref, "q_near")
         batch = batch_shape(Ta, ref, ("T", "q_near"))
-        if batch != Ta.shape[:-2]:
-            T0 = np.broadcast_to(T0, (*batch, 4, 4))
-            cols = None
         ref = np.broadcast_to(ref, (*batch, n))
         hint = ref
-    raw, info = _solve(params, T0, hint, info=True, cols=cols)
+    T0 = geometry.flange_poses(Ta)
+    if T0.shape[:-2] != batch:
+        T0 = np.broadcast_to(T0, (*batch, 4, 4))
+    cols = pose_entries(T0)
+    raw, info = solve(params, T0, hint, info=True, cols=cols)
     reach = ~np.isnan(raw[..., 0])
-    lower = np.asarray(robot.lower, dtype=float)
-    upper = np.asarray(robot.upper, dtype=float)
+    error = _branch_errors(chain, raw, np.broadcast_to(Ta, (*batch, 4, 4)))
+    accurate = error <= tol
+    lower, upper = chain.lower, chain.upper
     # singularity flags (only where a solution exists)
-    wrist = reach & (info["sin5"] < tol)
-    elbow = reach & (np.abs(info["sin_elbow"]) < tol)
-    shoulder = reach & (np.abs(info["r"]) < tol)
+    wrist = reach & (info["sin5"] < singular)
+    elbow = reach & (np.abs(info["sin_elbow"]) < singular)
+    shoulder = reach & (np.abs(info["r"]) < singular)
     candidates = (wrist | elbow | shoulder).any(axis=-1)
     dup = _merge(raw, reach, candidates)
     # reach status
@@ -489,16 +519,19 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
     else:
         cos_e = info["cos_elbow"]
         code = np.where(cos_e > 1.0, TOO_FAR, np.where(cos_e < -1.0, TOO_CLOSE, OK))
-        code = np.where(np.asarray(info["rho2"])[..., None] < -_RHO2_TOL, AXIS, code)
+        code = np.where(np.asarray(info["rho2"])[..., None] < -RHO2_TOL, AXIS, code)
         code = np.where(reach, OK, np.where(code == OK, TOO_FAR, code))
     if candidates.any():
         code = np.where(dup >= 0, MERGED, code)
+    if not accurate[reach].all():
+        code = np.where(reach & ~accurate & (dup < 0), INACCURATE, code)
+    reach = reach & accurate
     ref8 = ref[..., None, :]
     if all_turns:
         q, ok, K = _turn_combinations(raw, ref8, lower, upper)
         rep = (lambda a: np.repeat(a, K, axis=-1)) if K > 1 else (lambda a: a)
-        reach, wrist, elbow, shoulder, dup, code = (
-            rep(a) for a in (reach, wrist, elbow, shoulder, dup, code))
+        reach, wrist, elbow, shoulder, dup, code, error = (
+            rep(a) for a in (reach, wrist, elbow, shoulder, dup, code, error))
         dup = np.where(dup >= 0, dup * K + np.tile(np.arange(K), 8), -1)
         cfx = np.repeat(np.arange(8), K)
     else:
@@ -511,22 +544,66 @@ def analytic_inverse_kinematics(robot: Any, T: ArrayLike, *, q_near: ArrayLike |
             code = np.where((code == OK) & ~in_range, LIMITS, code)
     else:
         valid = reach & (dup < 0)
+        in_range = np.all((q >= lower - LIMIT_TOL) & (q <= upper + LIMIT_TOL), axis=-1)
+    inside = reach & (dup < 0) & in_range
     if valid.all():
         confdata = _confdata(params, q, cfx)
     else:
-        q = np.where(valid[..., None], q, np.nan)
         confdata = _confdata(params, np.where(valid[..., None], q, 0.0), cfx)
+        q = np.where(valid[..., None], q, np.nan)
         wrist, elbow, shoulder = wrist & valid, elbow & valid, shoulder & valid
-    sols = IKSolutions(q=q, valid=valid, cfx=cfx, confdata=confdata, status_code=code,
-                       duplicate_of=dup, wrist_singular=wrist, elbow_singular=elbow,
-                       shoulder_singular=shoulder, q_near=np.asarray(ref), singular_tol=tol,
-                       name=str(getattr(robot, "name", "robot")))
+    sols = IKSolutions(q=q, valid=valid, cfx=cfx, status_code=code, duplicate_of=dup,
+                       wrist_singular=wrist, elbow_singular=elbow, shoulder_singular=shoulder,
+                       q_near=np.asarray(ref), error=error, within_limits=inside,
+                       confdata_values=confdata, singular_tol=singular, name=name)
     if strict:
-        _raise_unreachable(sols, robot)
+        _raise_unreachable(sols, chain)
     return sols
 
 
-def _raise_unreachable(sols: IKSolutions, robot: Any) -> None:
+def _name(robot: ChainLike) -> str:
+    """The robot's name for messages ("chain" for a bare chain)."""
+    return "chain" if isinstance(robot, Chain) else str(getattr(robot, "name", "robot"))
+
+
+def opw_geometry(chain: Chain, name: str, alternative: str) -> OPWGeometry:
+    """``chain.opw``, or a ValueError saying that the chain is not OPW-shaped."""
+    geometry = chain.opw
+    if geometry is None:
+        kinds = "".join("P" if p else "R" for p in chain.prismatic)
+        raise ValueError(
+            f"robot {name!r} has no analytic inverse kinematics (opw_parameters is None): its "
+            f"chain ({chain.n_joints} joints, {kinds}) is not OPW-shaped (6 revolute joints, "
+            "axes 2 and 3 parallel and perpendicular to axis 1, a spherical wrist); use "
+            f"{alternative}")
+    return geometry
+
+
+def _branch_errors(chain: Chain, raw: FloatArray, T: FloatArray) -> FloatArray:
+    """How far the forward kinematics of each branch (..., 8, 6) is from the TCP poses
+    ``T`` (..., 4, 4): ``max(|p - p*|, |R - R*|_F / sqrt 2)`` (m, and rad for small errors),
+    NaN where the branch does not exist."""
+    kernel = chain.kernels.pose_error
+    if raw.ndim == 2:  # one pose: the 8 branches on floats
+        target = T[:3].ravel().tolist()
+        out = [math.nan] * 8
+        for k, row in enumerate(raw.tolist()):
+            if row[0] == row[0]:
+                position, rotation = kernel(row, math.sin, math.cos, target)
+                out[k] = math.sqrt(max(position, 0.5 * rotation))
+        return np.array(out)
+    batch = raw.shape[:-2]
+    targets = T[..., None, :3, :].reshape(*T.shape[:-2], 1, 12)
+
+    def columns(ops: Ops, q: list[Column], t: list[Column]) -> list[Column]:
+        position, rotation = kernel(q, ops.sin, ops.cos, t)
+        return [ops.sqrt(ops.maximum(position, 0.5 * rotation))]
+
+    with np.errstate(invalid="ignore"):
+        return run_batch(columns, [raw, targets], (*batch, 8), 1)[..., 0]
+
+
+def _raise_unreachable(sols: IKSolutions, chain: Chain) -> None:
     none = ~sols.valid.any(axis=-1)
     if not np.any(none):
         return
@@ -534,7 +611,7 @@ def _raise_unreachable(sols: IKSolutions, robot: Any) -> None:
     codes = sols.status_code[idx] if idx else sols.status_code
     distinct = sorted({int(c) for c in np.ravel(codes) if c != MERGED})
     if LIMITS in distinct:
-        lower, upper = np.asarray(robot.lower), np.asarray(robot.upper)
+        lower, upper = chain.lower, chain.upper
         reason = ("outside joint ranges: every existing configuration violates a joint "
                   f"range (lower {np.round(np.rad2deg(lower), 1).tolist()} deg, upper "
                   f"{np.round(np.rad2deg(upper), 1).tolist()} deg)")

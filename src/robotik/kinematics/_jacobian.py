@@ -22,16 +22,20 @@ configuration and on numpy columns (in chunks that stay in cache) for a batch.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
-from typing import Any, Literal, cast
+import warnings
+from collections.abc import Callable, Sequence
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import Column, Ops, assemble, central_difference, run_batch, single
 from robotik._validation import check_array, check_scalar
-from robotik.kinematics._chain import Chain, as_chain
-from robotik.kinematics._forward import forward_kinematics
-from robotik.kinematics._jacobian_kernel import geometry_kernel, jacobian_kernel
+from robotik.errors import GimbalLockWarning, SingularityError
+from robotik.rotations import euler_from_matrix, euler_rate_matrix
+
+from ._chain import Chain, ChainLike, as_chain, check_joint_values, warn_if_degrees
+from ._forward import forward_kinematics, run_kernel
 
 __all__ = [
     "analytic_jacobian",
@@ -45,7 +49,8 @@ FloatArray = NDArray[np.float64]
 Frame = Literal["world", "tool"]
 
 _FRAMES = ("world", "tool")
-_CHUNK = 4096  # batch items per pass: keeps the column arrays in cache
+#: below this |det E| the Euler-angle rates are rounding noise, whatever ``tol`` says
+_GIMBAL_FLOOR = 1e-15
 
 
 def _check_link(link: int | None, n: int) -> int | None:
@@ -58,7 +63,8 @@ def _check_link(link: int | None, n: int) -> int | None:
     return int(link)
 
 
-def _check_frame(frame: str) -> Frame:
+def check_frame(frame: str) -> Frame:
+    """``frame`` if it is ``"world"`` or ``"tool"``, else a ValueError naming it."""
     if frame not in _FRAMES:
         raise ValueError(f"Expected frame 'world' or 'tool', got {frame!r}")
     return cast(Frame, frame)
@@ -72,25 +78,7 @@ def check_jacobian_array(J: ArrayLike, name: str = "J") -> FloatArray:
     return check_array(J, name, (None, None), what="Jacobian")
 
 
-def _check_q(q: ArrayLike, n: int) -> FloatArray:
-    return check_array(q, "q", (n,), what="joint values")
-
-
-def _single_q(q: ArrayLike, n: int) -> list[float] | None:
-    """Fast path: one finite float64 configuration as a list of floats, else None."""
-    if isinstance(q, np.ndarray) and q.shape == (n,) and q.dtype == np.float64:
-        values = q.tolist()
-    elif isinstance(q, (list, tuple)) and len(q) == n and all(
-            type(x) is float for x in q):
-        values = list(q)
-    else:
-        return None
-    if not all(map(math.isfinite, values)):
-        return None  # let check_array raise with its message
-    return values
-
-
-def jacobian(chain: Any, q: ArrayLike, *, frame: Frame = "world",
+def jacobian(chain: ChainLike, q: ArrayLike, *, frame: Frame = "world",
              link: int | None = None) -> FloatArray:
     """Geometric Jacobian ``[J_v; J_w]`` of the TCP (or of a joint frame), shape (..., 6, n).
 
@@ -158,36 +146,15 @@ def jacobian(chain: Any, q: ArrayLike, *, frame: Frame = "world",
     """
     ch = as_chain(chain)
     n = ch.n_joints
-    frame = _check_frame(frame)
     link = _check_link(link, n)
-    kernel = jacobian_kernel(ch, frame, link)
     k = n if link is None else link
-    single = _single_q(q, n)
-    if single is not None:
-        entries = np.array(kernel(single, math.sin, math.cos), dtype=np.float64)
-        entries += 0.0  # no -0.0 entries in printouts
-        if k == n:
-            return entries.reshape(6, n)
-        J = np.zeros((6, n))
-        J[:, :k] = entries.reshape(6, k)
-        return J
-    qa = _check_q(q, n)
-    flat = qa.reshape(-1, n)
-    m = flat.shape[0]
-    Jk = np.empty((m, 6 * k))
-    buffer = np.empty((6 * k, min(m, _CHUNK)))
-    for start in range(0, m, _CHUNK):
-        part = flat[start:start + _CHUNK]
-        rows = buffer[:, : part.shape[0]]
-        for e, value in enumerate(kernel([part[:, i] for i in range(n)], np.sin, np.cos)):
-            rows[e] = value
-        Jk[start:start + _CHUNK] = rows.T
-    Jk += 0.0  # no -0.0 entries in printouts
+    J = run_kernel(ch, ch.kernels.jacobian(check_frame(frame), link), q, (6, k))
+    J += 0.0  # no -0.0 entries in printouts
     if k == n:
-        return Jk.reshape(*qa.shape[:-1], 6, n)
-    J = np.zeros((m, 6, n))
-    J[:, :, :k] = Jk.reshape(m, 6, k)
-    return J.reshape(*qa.shape[:-1], 6, n)
+        return J
+    full = np.zeros((*J.shape[:-1], n))
+    full[..., :k] = J
+    return full
 
 
 # --------------------------------------------------------------------------- numeric
@@ -233,42 +200,81 @@ def numeric_jacobian(f: Callable[[FloatArray], ArrayLike], q: ArrayLike,
     """
     qa = check_array(q, "q", (None,))
     h = check_scalar(eps, "eps", positive=True)
-    cols = []
-    for j in range(qa.shape[-1]):
-        dq = np.zeros(qa.shape[-1])
-        dq[j] = h
-        plus = np.asarray(f(qa + dq), dtype=np.float64)
-        minus = np.asarray(f(qa - dq), dtype=np.float64)
-        cols.append((plus - minus) / (2.0 * h))
-    return np.stack(cols, axis=-1)
+    return central_difference(f, qa, np.full(qa.shape[-1], h))
 
 
-# --------------------------------------------------------------------------- geometry
-def _geometry(chain: Chain, qa: FloatArray, link: int | None) -> tuple[
-        FloatArray, FloatArray, FloatArray, FloatArray]:
-    """Joint axes Z (..., k, 3), joint origins O (..., k, 3), target position p (..., 3) and
-    target rotation R (..., 3, 3), for the k = n (TCP) or k = link joints that move it.
+# --------------------------------------------------------------------------- derivative
+def _derivative_entries(chain: Chain, link: int | None, tool: bool, g: Sequence[Column],
+                        qd: Sequence[Column]) -> list[Column]:
+    """The 6 x n entries (row-major) of ``J_dot`` from the geometry-kernel entries ``g`` and
+    the joint rates ``qd``: the recursion of :func:`jacobian_derivative`.
 
-    The origin of joint i is the point of body i-1 the joint sits at (for a prismatic joint,
-    before its translation).
-    """
-    k = chain.n_joints if link is None else link
-    flat = qa.reshape(-1, chain.n_joints)
-    entries = geometry_kernel(chain, link)([flat[:, i] for i in range(chain.n_joints)],
-                                           np.sin, np.cos)
-    out = np.empty((flat.shape[0], len(entries)))
-    for e, value in enumerate(entries):
-        out[:, e] = value
-    batch = qa.shape[:-1]
-    Z = out[:, : 3 * k].reshape(*batch, k, 3)
-    O = out[:, 3 * k : 6 * k].reshape(*batch, k, 3)
-    p = out[:, 6 * k : 6 * k + 3].reshape(*batch, 3)
-    R = out[:, 6 * k + 3 :].reshape(*batch, 3, 3)
-    return Z, O, p, R
+    Written with ``+ - *`` only; the chain's kernel is this recursion traced into
+    straight-line code once (:meth:`~robotik.kinematics._kernels.ChainKernels.jacobian_derivative`),
+    which then runs on floats (one configuration) or columns (a batch)."""
+    n = chain.n_joints
+    k = n if link is None else link
+    prismatic = chain.prismatic.tolist()
+    px, py, pz = g[6 * k], g[6 * k + 1], g[6 * k + 2]
+    # twist (V, W) of the bodies moved so far: the velocity of a point x on body i is
+    # V + W x x; joint j adds W += z_j qd_j, V += o_j x z_j qd_j (revolute) or V += z_j qd_j
+    wx: Column = 0.0
+    wy: Column = 0.0
+    wz: Column = 0.0
+    vx: Column = 0.0
+    vy: Column = 0.0
+    vz: Column = 0.0
+    moving = []
+    for i in range(k):
+        zx, zy, zz = g[3 * i], g[3 * i + 1], g[3 * i + 2]
+        ox, oy, oz = g[3 * k + 3 * i], g[3 * k + 3 * i + 1], g[3 * k + 3 * i + 2]
+        # joint i's origin moves with body i-1
+        od = (vx + (wy * oz - wz * oy), vy + (wz * ox - wx * oz), vz + (wx * oy - wy * ox))
+        rate = qd[i]
+        if prismatic[i]:
+            vx, vy, vz = vx + zx * rate, vy + zy * rate, vz + zz * rate
+        else:
+            wx, wy, wz = wx + zx * rate, wy + zy * rate, wz + zz * rate
+            vx = vx + (oy * zz - oz * zy) * rate
+            vy = vy + (oz * zx - ox * zz) * rate
+            vz = vz + (ox * zy - oy * zx) * rate
+        # z_i is fixed in body i (and in body i-1): z_dot = W_i x z_i
+        zd = (wy * zz - wz * zy, wz * zx - wx * zz, wx * zy - wy * zx)
+        moving.append(((zx, zy, zz), zd, (px - ox, py - oy, pz - oz), od))
+    # velocity of the target origin (zero for the base)
+    pd = (vx + (wy * pz - wz * py), vy + (wz * px - wx * pz), vz + (wx * py - wy * px))
+    zero: list[Column] = [0.0] * 6
+    cols: list[list[Column]] = []
+    for i, (z, zd, lever, od) in enumerate(moving):
+        if prismatic[i]:
+            jd, j = [*zd, 0.0, 0.0, 0.0], [*z, 0.0, 0.0, 0.0]
+        else:
+            u = (pd[0] - od[0], pd[1] - od[1], pd[2] - od[2])
+            jd = [_cross(zd, lever)[r] + _cross(z, u)[r] for r in range(3)] + list(zd)
+            j = [*_cross(z, lever), *z]
+        if tool:  # R^T (J_dot - [w]x J) for both halves (w = W of the target body)
+            R = g[6 * k + 3:]
+            w = (wx, wy, wz)
+            jd = [e for h in (0, 3) for e in _rotate_back(R, [
+                jd[h + r] - _cross(w, j[h: h + 3])[r] for r in range(3)])]
+        cols.append(jd)
+    cols += [zero] * (n - k)
+    return [cols[j][r] for r in range(6) for j in range(n)]
 
 
-def jacobian_derivative(chain: Any, q: ArrayLike, qd: ArrayLike, *, frame: Frame = "world",
-                        link: int | None = None) -> FloatArray:
+def _cross(a: Sequence[Column], b: Sequence[Column]) -> tuple[Column, Column, Column]:
+    """``a x b`` for three entries each."""
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def _rotate_back(R: Sequence[Column], v: Sequence[Column]) -> tuple[Column, Column, Column]:
+    """``R^T v`` for the row-major entries of R."""
+    return (R[0] * v[0] + R[3] * v[1] + R[6] * v[2], R[1] * v[0] + R[4] * v[1] + R[7] * v[2],
+            R[2] * v[0] + R[5] * v[1] + R[8] * v[2])
+
+
+def jacobian_derivative(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
+                        frame: Frame = "world", link: int | None = None) -> FloatArray:
     """Time derivative ``J_dot`` of the geometric Jacobian along the joint velocity ``qd``.
 
     ``J_dot @ qd`` is the bias acceleration of acceleration-level control: the tool
@@ -330,221 +336,33 @@ def jacobian_derivative(chain: Any, q: ArrayLike, qd: ArrayLike, *, frame: Frame
     """
     ch = as_chain(chain)
     n = ch.n_joints
-    frame = _check_frame(frame)
+    frame = check_frame(frame)
     link = _check_link(link, n)
-    single, single_rate = _single_q(q, n), _single_q(qd, n)
-    if single is not None and single_rate is not None:
-        return _jacobian_derivative_floats(ch, single, single_rate, frame, link)
-    qa = _check_q(q, n)
+    kernel = ch.kernels.jacobian_derivative(
+        frame, link, lambda g, rates: _derivative_entries(ch, link, frame == "tool", g, rates))
+    values, rates = single(q, (n,)), single(qd, (n,))
+    if values is not None and rates is not None:
+        warn_if_degrees(ch, values)
+        return assemble(kernel(values, rates, math.sin, math.cos), None, (6, n)) + 0.0
+    qa = check_joint_values(q, n)
+    warn_if_degrees(ch, qa)
     qda = check_array(qd, "qd", (n,), what="joint velocities")
     try:
         shape = np.broadcast_shapes(qa.shape, qda.shape)
     except ValueError:
         raise ValueError(f"Expected q and qd with broadcastable batch shapes, got shapes "
                          f"{qa.shape} and {qda.shape}") from None
-    qa = np.broadcast_to(qa, shape).reshape(-1, n)
-    qda = np.broadcast_to(qda, shape).reshape(-1, n)
-    out = np.empty((qa.shape[0], 6, n))
-    for start in range(0, qa.shape[0], _CHUNK):
-        part = slice(start, start + _CHUNK)
-        out[part] = _jacobian_derivative_rows(ch, qa[part], qda[part], frame, link)
-    return out.reshape(*shape[:-1], 6, n)
 
+    def columns(ops: Ops, qc: list[Column], qdc: list[Column]) -> tuple[Column, ...]:
+        return kernel(qc, qdc, ops.sin, ops.cos)
 
-def _jacobian_derivative_floats(ch: Chain, q: list[float], qd: list[float], frame: str,
-                                link: int | None) -> FloatArray:
-    """:func:`jacobian_derivative` for one configuration: the recursion of
-    :func:`_jacobian_derivative_rows` written out on Python floats (no array overhead)."""
-    n = ch.n_joints
-    k = n if link is None else link
-    g = geometry_kernel(ch, link)(q, math.sin, math.cos)
-    prismatic = ch.prismatic
-    px, py, pz = g[6 * k], g[6 * k + 1], g[6 * k + 2]
-    wx = wy = wz = vx = vy = vz = 0.0  # twist (V, W) of the bodies moved so far
-    cols: list[tuple[float, float, float, float, float, float, float, float, float]] = []
-    for i in range(k):
-        zx, zy, zz = g[3 * i], g[3 * i + 1], g[3 * i + 2]
-        ox, oy, oz = g[3 * k + 3 * i], g[3 * k + 3 * i + 1], g[3 * k + 3 * i + 2]
-        # joint i's origin moves with body i-1
-        odx = vx + (wy * oz - wz * oy)
-        ody = vy + (wz * ox - wx * oz)
-        odz = vz + (wx * oy - wy * ox)
-        rate = qd[i]
-        if prismatic[i]:
-            vx += zx * rate
-            vy += zy * rate
-            vz += zz * rate
-        else:
-            wx += zx * rate
-            wy += zy * rate
-            wz += zz * rate
-            vx += (oy * zz - oz * zy) * rate
-            vy += (oz * zx - ox * zz) * rate
-            vz += (ox * zy - oy * zx) * rate
-        # z_i is fixed in body i: z_dot = W_i x z_i
-        cols.append((wy * zz - wz * zy, wz * zx - wx * zz, wx * zy - wy * zx,
-                     px - ox, py - oy, pz - oz, odx, ody, odz))
-    # velocity of the target origin (zero for the base)
-    pdx = vx + (wy * pz - wz * py)
-    pdy = vy + (wz * px - wx * pz)
-    pdz = vz + (wx * py - wy * px)
-    tool = frame == "tool"
-    Jd = np.zeros((6, n))
-    J = np.zeros((6, n))
-    for i, (zdx, zdy, zdz, lx, ly, lz, odx, ody, odz) in enumerate(cols):
-        zx, zy, zz = g[3 * i], g[3 * i + 1], g[3 * i + 2]
-        if prismatic[i]:
-            Jd[0, i], Jd[1, i], Jd[2, i] = zdx, zdy, zdz
-            if tool:
-                J[0, i], J[1, i], J[2, i] = zx, zy, zz
-            continue
-        ux, uy, uz = pdx - odx, pdy - ody, pdz - odz
-        Jd[0, i] = (zdy * lz - zdz * ly) + (zy * uz - zz * uy)
-        Jd[1, i] = (zdz * lx - zdx * lz) + (zz * ux - zx * uz)
-        Jd[2, i] = (zdx * ly - zdy * lx) + (zx * uy - zy * ux)
-        Jd[3, i], Jd[4, i], Jd[5, i] = zdx, zdy, zdz
-        if tool:
-            J[0, i] = zy * lz - zz * ly
-            J[1, i] = zz * lx - zx * lz
-            J[2, i] = zx * ly - zy * lx
-            J[3, i], J[4, i], J[5, i] = zx, zy, zz
-    if not tool:
-        return Jd
-    # tool frame: R^T (J_dot - [w]x J) for both halves (w = W of the target body)
-    R = np.array(g[6 * k + 3:], dtype=np.float64).reshape(3, 3)
-    Sw = np.array([[0.0, -wz, wy], [wz, 0.0, -wx], [-wy, wx, 0.0]])
-    out = np.empty((6, n))
-    out[:3] = R.T @ (Jd[:3] - Sw @ J[:3])
-    out[3:] = R.T @ (Jd[3:] - Sw @ J[3:])
-    return out
-
-
-def _jacobian_derivative_rows(ch: Chain, qa: FloatArray, qda: FloatArray, frame: str,
-                              link: int | None) -> FloatArray:
-    """:func:`jacobian_derivative` for q and qd of shape (m, n)."""
-    n = ch.n_joints
-    shape = qa.shape
-    k = n if link is None else link
-    Z, O, p, R = _geometry(ch, qa, link)
-    rev = ~ch.prismatic[:k]
-    rate = qda[..., :k, None]
-    # twist of body i as (V_i, W_i) with the velocity of a point x on it = V_i + W_i x x:
-    # joint j adds W += z_j qd_j, V += o_j x z_j qd_j (revolute) or V += z_j qd_j (prismatic)
-    W = np.cumsum(np.where(rev[:, None], Z, 0.0) * rate, axis=-2)
-    V = np.cumsum(np.where(rev[:, None], _cross(O, Z), Z) * rate, axis=-2)
-    W_prev = np.zeros_like(W)
-    V_prev = np.zeros_like(V)
-    W_prev[..., 1:, :], V_prev[..., 1:, :] = W[..., :-1, :], V[..., :-1, :]
-    Od = V_prev + _cross(W_prev, O)  # joint i's origin moves with body i-1
-    Zd = _cross(W, Z)  # z_i is fixed in body i (and in body i-1)
-    if k:
-        pd = V[..., -1, :] + _cross(W[..., -1, :], p)
-        w = W[..., -1, :]
-    else:
-        pd = w = np.zeros((*shape[:-1], 3))
-    lever = p[..., None, :] - O
-    lin = _cross(Zd, lever) + _cross(Z, pd[..., None, :] - Od)
-    Jd = np.zeros((*shape[:-1], 6, n))
-    Jd[..., :3, :k] = np.swapaxes(np.where(rev[:, None], lin, Zd), -1, -2)
-    Jd[..., 3:, :k] = np.swapaxes(np.where(rev[:, None], Zd, 0.0), -1, -2)
-    if frame == "world":
-        return Jd
-    J = np.zeros_like(Jd)
-    J[..., :3, :k] = np.swapaxes(np.where(rev[:, None], _cross(Z, lever), Z), -1, -2)
-    J[..., 3:, :k] = np.swapaxes(np.where(rev[:, None], Z, 0.0), -1, -2)
-    Sw = _skew(w)
-    RT = np.swapaxes(R, -1, -2)
-    out = np.empty_like(Jd)
-    out[..., :3, :] = RT @ (Jd[..., :3, :] - Sw @ J[..., :3, :])
-    out[..., 3:, :] = RT @ (Jd[..., 3:, :] - Sw @ J[..., 3:, :])
-    return out
-
-
-def _cross(a: FloatArray, b: FloatArray) -> FloatArray:
-    """``a x b`` over the last axis (broadcast), without :func:`numpy.cross`'s overhead."""
-    a0, a1, a2 = a[..., 0], a[..., 1], a[..., 2]
-    b0, b1, b2 = b[..., 0], b[..., 1], b[..., 2]
-    return np.stack([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0], axis=-1)
-
-
-def _skew(w: FloatArray) -> FloatArray:
-    S = np.zeros((*w.shape[:-1], 3, 3))
-    S[..., 0, 1], S[..., 0, 2] = -w[..., 2], w[..., 1]
-    S[..., 1, 0], S[..., 1, 2] = w[..., 2], -w[..., 0]
-    S[..., 2, 0], S[..., 2, 1] = -w[..., 1], w[..., 0]
-    return S
+    Jd = run_batch(columns, [qa, qda], shape[:-1], 6 * n).reshape(*shape[:-1], 6, n)
+    Jd += 0.0
+    return Jd
 
 
 # --------------------------------------------------------------------------- analytic
-def euler_rate_matrix(angles: ArrayLike, seq: str, *, extrinsic: bool) -> FloatArray:
-    """The matrix ``E`` with ``omega = E(phi) phi_dot`` for Euler angles phi, (..., 3, 3).
-
-    Parameters
-    ----------
-    angles : array_like, shape (..., 3)
-        Euler angles (a, b, c) in the order of ``seq`` (rad).
-    seq : str
-        Three axis letters, e.g. ``"ZYZ"``, ``"Z-Y-Z"``, ``"xyz"`` (all 12 sequences).
-    extrinsic : bool
-        Required. Intrinsic ``"ijk"``: ``R = R_i(a) R_j(b) R_k(c)``; extrinsic:
-        ``R = R_k(c) R_j(b) R_i(a)`` (see :func:`robotik.rotations.matrix_from_euler`).
-
-    Returns
-    -------
-    E : ndarray, shape (..., 3, 3)
-        Columns are the world-frame axes the three angle rates turn about; ``omega`` (world
-        coordinates) ``= E @ [a_dot, b_dot, c_dot]``.
-
-    Raises
-    ------
-    ValueError
-        For a bad sequence, shape or NaN/inf angles.
-
-    Notes
-    -----
-    Derived from the sequence axes (no table per sequence): intrinsic
-
-    .. math::
-
-        \\omega = e_i \\dot a + R_i(a) e_j \\dot b + R_i(a) R_j(b) e_k \\dot c ,
-
-    extrinsic :math:`\\omega = R_k(c) R_j(b) e_i \\dot a + R_k(c) e_j \\dot b + e_k \\dot c`.
-    :math:`\\det E = \\pm\\sin b` (proper Euler) or :math:`\\pm\\cos b` (Tait-Bryan): zero at
-    gimbal lock.
-
-    Examples
-    --------
-    For intrinsic Z-Y-Z at (a, b, c) = (0, pi/2, 0): a turns about z, b about y, c about x.
-
-    >>> euler_rate_matrix([0.0, np.pi / 2, 0.0], "ZYZ", extrinsic=False).round(12) + 0.0
-    array([[0., 0., 1.],
-           [0., 1., 0.],
-           [1., 0., 0.]])
-    """
-    from robotik.rotations import rot_x, rot_y, rot_z
-    from robotik.rotations._euler import parse_sequence
-
-    if not isinstance(extrinsic, (bool, np.bool_)):
-        raise ValueError(f"Expected extrinsic to be True or False, got {extrinsic!r}")
-    i, j, k = parse_sequence(seq)
-    phi = check_array(angles, "angles", (3,), what="Euler angles")
-    rot = (rot_x, rot_y, rot_z)
-    eye = np.eye(3)
-    E = np.empty((*phi.shape[:-1], 3, 3))
-    if not extrinsic:
-        Ra = rot[i](phi[..., 0])
-        E[..., :, 0] = eye[i]
-        E[..., :, 1] = Ra[..., :, j]
-        E[..., :, 2] = (Ra @ rot[j](phi[..., 1]))[..., :, k]
-    else:
-        Rc = rot[k](phi[..., 2])
-        E[..., :, 0] = (Rc @ rot[j](phi[..., 1]))[..., :, i]
-        E[..., :, 1] = Rc[..., :, j]
-        E[..., :, 2] = eye[k]
-    return E
-
-
-def analytic_jacobian(chain: Any, q: ArrayLike, seq: str, *, extrinsic: bool,
+def analytic_jacobian(chain: ChainLike, q: ArrayLike, seq: str, *, extrinsic: bool,
                       tol: float = 1e-9) -> FloatArray:
     """Analytic Jacobian: rows ``[x, y, z, alpha, beta, gamma]_dot`` of the TCP, (..., 6, n).
 
@@ -559,7 +377,9 @@ def analytic_jacobian(chain: Any, q: ArrayLike, seq: str, *, extrinsic: bool,
     extrinsic : bool
         Required; see :func:`euler_rate_matrix`.
     tol : float
-        Gimbal-lock threshold on ``|det E|`` (= ``|sin b|`` or ``|cos b|``).
+        Gimbal-lock threshold on ``|det E|`` (= ``|sin b|`` or ``|cos b|``); values below
+        1e-15 (the rounding level of ``det E``) count as 1e-15, so a gimbal lock is never
+        answered with rounding noise or NaN.
 
     Returns
     -------
@@ -570,7 +390,7 @@ def analytic_jacobian(chain: Any, q: ArrayLike, seq: str, *, extrinsic: bool,
     Raises
     ------
     SingularityError
-        At a representation singularity (gimbal lock, ``|det E| <= tol``) of any
+        At a representation singularity (gimbal lock, ``|det E| <= max(tol, 1e-15)``) of any
         configuration: the Euler-angle rates are unbounded there, even though the arm itself
         may be regular. Use the geometric Jacobian (or another sequence) there.
     ValueError
@@ -599,13 +419,8 @@ def analytic_jacobian(chain: Any, q: ArrayLike, seq: str, *, extrinsic: bool,
            [0., 0.],
            [1., 1.]])
     """
-    import warnings
-
-    from robotik.errors import GimbalLockWarning, SingularityError
-    from robotik.rotations import euler_from_matrix
-
     ch = as_chain(chain)
-    qa = _check_q(q, ch.n_joints)
+    qa = check_joint_values(q, ch.n_joints)
     tol = check_scalar(tol, "tol", nonnegative=True)
     J = jacobian(ch, qa, frame="world")
     R = forward_kinematics(ch, qa)[..., :3, :3]
@@ -614,13 +429,16 @@ def analytic_jacobian(chain: Any, q: ArrayLike, seq: str, *, extrinsic: bool,
         phi = euler_from_matrix(R, seq, extrinsic=extrinsic)
     E = euler_rate_matrix(phi, seq, extrinsic=extrinsic)
     det = np.linalg.det(E)
-    bad = np.abs(det) <= tol
+    threshold = max(tol, _GIMBAL_FLOOR)
+    bad = np.abs(det) <= threshold
     if np.any(bad):
         idx = np.unravel_index(int(np.argmax(bad)), bad.shape) if bad.ndim else ()
+        where = f" (configuration {tuple(int(i) for i in idx)})" if bad.ndim else ""
         raise SingularityError(
             f"Euler angles {seq!r} ({'extrinsic' if extrinsic else 'intrinsic'}) at gimbal "
-            f"lock: middle angle {float(phi[idx][1]):.6g} rad, |det E| = "
-            f"{abs(float(det[idx])):.3g} <= {tol:.3g}; the angle rates are unbounded")
-    out = J.copy()
+            f"lock{where}: middle angle {float(phi[idx][1]):.6g} rad, |det E| = "
+            f"{abs(float(det[idx])):.3g} <= {threshold:.3g}; the angle rates are unbounded: "
+            "use the geometric jacobian() or another Euler sequence there")
+    out: FloatArray = J.copy()
     out[..., 3:, :] = np.linalg.solve(E, J[..., 3:, :])
     return out

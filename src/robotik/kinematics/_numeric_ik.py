@@ -1,29 +1,31 @@
 """Numeric inverse kinematics for any serial chain: damped least squares and Levenberg-Marquardt.
 
-:func:`solve_ik` solves one target or a whole batch of targets at once: every iteration is
-one vectorized forward kinematics, one Jacobian and one batched linear solve for all targets
-that have not converged yet, so a thousand targets cost little more than one. Joint limits
-are respected by projection (clipping after every step), failed attempts restart from random
-configurations within the limits, and ``success`` is honest: the residual is below ``tol``
-and the solution lies within the limits.
+:func:`solve_ik` solves one target or a whole batch of targets. The iteration is written
+once, on columns: for one target every entry is a Python float (no numpy call inside the
+loop: the chain's generated pose-and-Jacobian kernel, the SO(3) log of the error and a
+generated unrolled solve of the damped normal equations, a few microseconds per step), for a
+batch every entry is a numpy column over the targets that have not converged yet. Joint
+limits are respected by projection (clipping after every step), failed attempts restart from
+random configurations within the limits, and ``success`` is honest: the residual at the
+returned ``q`` is below ``tol`` and ``q`` lies within the limits.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from collections.abc import Sequence
+from dataclasses import dataclass, field
 from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, Column, Ops, assemble
 from robotik._validation import check_array, check_count, check_scalar, rng_from
-from robotik.kinematics._chain import Chain
-from robotik.kinematics._forward import _kernel, forward_kinematics
-from robotik.kinematics._jacobian import jacobian
-from robotik.kinematics._jacobian_kernel import jacobian_kernel
-from robotik.kinematics._opw import batch_shape, check_pose
 from robotik.rotations import axis_angle_from_matrix
+from robotik.transforms import check_pose
+
+from ._chain import Chain, ChainLike, as_chain, batch_shape, warn_if_degrees
 
 __all__ = ["IKResult", "solve_ik"]
 
@@ -36,9 +38,14 @@ _LM_UP, _LM_DOWN, _LM_MIN, _LM_MAX, _LM_START = 4.0, 0.25, 1e-12, 1e6, 1e-2
 _SAMPLES = 16
 _PROBE_ITERATIONS = 5
 _TWO_PI = 2.0 * math.pi
+#: below this rotation angle (rad) of the error, Jr^-1 uses its Taylor series
+_SMALL_ANGLE = 1e-4
+#: cos of the error angle below which the rotation vector is taken from the robust
+#: axis-angle conversion (near pi the skew part of R_err loses the axis)
+_FAR = -0.99
 
 
-@dataclass(frozen=True, eq=False)
+@dataclass(frozen=True, eq=False, repr=False)
 class IKResult:
     """Outcome of :func:`solve_ik` for one target or a batch of targets.
 
@@ -47,16 +54,19 @@ class IKResult:
     q : ndarray, shape (..., n)
         The best joint values found (within the joint limits), also where not successful.
     success : bool or ndarray of bool, shape (...)
-        ``residual < tol`` and ``q`` within the joint limits.
+        ``residual < tol`` at ``q`` (its forward kinematics reproduces the target) and ``q``
+        within the joint limits.
     iterations : int or ndarray of int, shape (...)
         Iterations used, summed over all attempts (restarts).
     residual : float or ndarray, shape (...)
         Norm of the final pose error ``[p_target - p; rotation vector of R_target R^T]``
-        (m and rad; position only with ``position_only``).
+        at ``q`` (m and rad; position only with ``position_only``).
     message : str
         What happened (for a batch: a summary).
     attempts : int or ndarray of int, shape (...)
         Number of starts used (1 + restarts used).
+    within_limits : bool or ndarray of bool, shape (...)
+        Whether ``q`` lies within the joint limits.
 
     Examples
     --------
@@ -75,307 +85,333 @@ class IKResult:
     residual: Any
     message: str
     attempts: Any = 1
+    within_limits: Any = field(default=True)
 
     def __bool__(self) -> bool:
         return bool(np.all(self.success))
 
+    def __repr__(self) -> str:
+        success = np.asarray(self.success)
+        inside = np.broadcast_to(np.asarray(self.within_limits), success.shape)
+        if success.ndim == 0:
+            verdict = "solved" if success else "not solved"
+            where = "within" if inside else "outside"
+            q = ", ".join(f"{v:.6g}" for v in np.asarray(self.q).tolist())
+            return (f"IKResult({verdict}: residual {float(self.residual):.3g} after "
+                    f"{int(self.iterations)} iterations, q {where} the joint limits; "
+                    f"q = [{q}])")
+        total = success.size
+        outside = np.flatnonzero(~inside.ravel())
+        head = (f"IKResult(batch shape {success.shape}: {int(success.sum())} of {total} "
+                f"targets solved, {total - outside.size} within the joint limits")
+        head += (f", outside: targets {_listing(outside)})" if outside.size else ")")
+        lines = [head, " target  solved  within limits  residual   iterations"]
+        flat_ok, flat_res = success.ravel(), np.asarray(self.residual).ravel()
+        flat_it = np.broadcast_to(np.asarray(self.iterations), success.shape).ravel()
+        show = _rows_to_show(~flat_ok | ~inside.ravel(), total)
+        for k in show:
+            lines.append(f" {k:6d}  {'yes' if flat_ok[k] else 'no':6s}  "
+                         f"{'yes' if inside.ravel()[k] else 'no':13s}  "
+                         f"{flat_res[k]:9.3g}  {int(flat_it[k]):10d}")
+        if len(show) < total:
+            lines.append(f" ... ({total - len(show)} more targets)")
+        return "\n".join(lines)
 
-def _chain_and_limits(robot: Any) -> tuple[Chain, FloatArray, FloatArray]:
-    chain = robot if isinstance(robot, Chain) else getattr(robot, "chain", None)
-    if not isinstance(chain, Chain):
-        raise ValueError(f"Expected a SerialRobot or Chain, got {type(robot).__name__}")
-    n = chain.n_joints
-    lower = getattr(robot, "lower", None)
-    upper = getattr(robot, "upper", None)
-    lower = np.full(n, -np.inf) if lower is None else np.asarray(lower, dtype=float)
-    upper = np.full(n, np.inf) if upper is None else np.asarray(upper, dtype=float)
-    return chain, lower, upper
+
+def _listing(indices: NDArray[np.intp], limit: int = 8) -> str:
+    text = ", ".join(str(int(i)) for i in indices[:limit])
+    return text + (", ..." if indices.size > limit else "")
 
 
-def _rotation_vectors(R: FloatArray) -> FloatArray:
-    """Rotation vectors (axis * angle) of rotation matrices (..., 3, 3), robust at 0 and pi."""
-    w = 0.5 * np.stack([R[..., 2, 1] - R[..., 1, 2], R[..., 0, 2] - R[..., 2, 0],
-                        R[..., 1, 0] - R[..., 0, 1]], axis=-1)
-    c = 0.5 * (R[..., 0, 0] + R[..., 1, 1] + R[..., 2, 2] - 1.0)
-    s = np.linalg.norm(w, axis=-1)
-    angle = np.arctan2(s, c)
-    scale = np.where(s > 1e-12, angle / np.where(s > 1e-12, s, 1.0), 1.0)
-    out = w * scale[..., None]
-    far = c < -0.99  # near pi the skew part loses the axis: use the robust conversion
-    if np.any(far):
-        axis, ang = axis_angle_from_matrix(R[far], atol=1e-6)
-        out[far] = axis * ang[..., None]
+def _rows_to_show(flagged: NDArray[np.bool_], total: int, limit: int = 10) -> list[int]:
+    """Up to ``limit`` rows: the flagged ones first, then the first others, in order."""
+    rows = [int(i) for i in np.flatnonzero(flagged)[:limit]]
+    rows += [i for i in range(total) if i not in rows][: limit - len(rows)]
+    return sorted(rows)
+
+
+# ------------------------------------------------------------------ the residual model
+def _rotation_vector(ops: Ops, E: list[Column]) -> tuple[list[Column], Column]:
+    """``log(E)^vee`` of rotation-matrix entries (row-major) and the angle, robust near pi."""
+    wx, wy, wz = 0.5 * (E[7] - E[5]), 0.5 * (E[2] - E[6]), 0.5 * (E[3] - E[1])
+    c = 0.5 * (E[0] + E[4] + E[8] - 1.0)
+    s = ops.sqrt0(wx * wx + wy * wy + wz * wz)
+    angle = ops.atan2(s, c)
+    tiny = s <= 1e-12
+    scale = ops.where(tiny, 1.0, angle / ops.where(tiny, 1.0, s))
+    phi = [wx * scale, wy * scale, wz * scale]
+    far = c < _FAR
+    if ops.any(far):  # near pi the skew part loses the axis: the robust conversion
+        batch = None if ops is FLOAT else (np.size(phi[0]),)
+        axis, ang = axis_angle_from_matrix(assemble(E, batch, (3, 3)), atol=1e-6)
+        robust = axis * np.asarray(ang)[..., None]
+        phi = [ops.where(far, float(robust[..., r]) if batch is None else robust[..., r],
+                         phi[r]) for r in range(3)]
+    return phi, angle
+
+
+@dataclass(frozen=True)
+class _Settings:
+    """What one attempt needs, computed once per call (floats and kernels of the chain)."""
+
+    method: str
+    position_only: bool
+    max_iterations: int
+    tol: float
+    damping: float
+    n: int
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    #: joints with finite limits spanning a full turn (wrapped into the range) ...
+    wrap: tuple[int, ...]
+    #: ... and the other limited joints (clipped; held when a step pushes them outwards)
+    clip: tuple[int, ...]
+    pose_jacobian: Kernel
+    solve: GeneratedKernel
+
+
+def _settings(chain: Chain, method: str, position_only: bool, max_iterations: int,
+              tol: float, damping: float) -> _Settings:
+    lower, upper = chain.lower.tolist(), chain.upper.tolist()
+    turn = _full_turn(chain).tolist()
+    limited = [i for i in range(chain.n_joints)
+               if not (lower[i] == -math.inf and upper[i] == math.inf)]
+    return _Settings(
+        method=method, position_only=position_only, max_iterations=max_iterations, tol=tol,
+        damping=damping, n=chain.n_joints, lower=tuple(lower), upper=tuple(upper),
+        wrap=tuple(i for i in limited if turn[i]),
+        clip=tuple(i for i in limited if not turn[i]),
+        pose_jacobian=chain.kernels.pose_jacobian,
+        solve=chain.kernels.damped_solve(3, False) if position_only
+        else chain.kernels.damped_solve(6, True))
+
+
+def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Column]
+              ) -> tuple[list[Column], Column, list[Column], list[Column]]:
+    """Error ``e``, cost ``|e|^2``, the world Jacobian and the rotation-row correction at q.
+
+    ``e = [p* - p; log(R* R^T)^vee]`` (or ``p* - p``) with ``target`` the 12 entries of the
+    3x4 target pose. The residual model is ``e(q + dq) = e(q) - J' dq``: the position rows of
+    ``J'`` are the world Jacobian's, the rotation rows ``M J_w`` with ``M = Jr^-1(phi)`` the
+    inverse right Jacobian of SO(3) at the error ``phi`` (9 entries, row-major; empty for
+    ``position_only``), since ``log(R_err exp(-w)) = phi - Jr^-1(phi) w``. Far from the target
+    this keeps the Gauss-Newton direction true to the error.
+    """
+    out = s.pose_jacobian(q, ops.sin, ops.cos)
+    dp = [target[3] - out[3], target[7] - out[7], target[11] - out[11]]
+    J = list(out[12:])
+    if s.position_only:
+        return dp, dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2], J[: 3 * s.n], []
+    # R_err = R* R^T: entry (i, j) = row i of R* . row j of R
+    t0, t1, t2, t4, t5, t6, t8, t9, t10 = (target[0], target[1], target[2], target[4],
+                                           target[5], target[6], target[8], target[9],
+                                           target[10])
+    r0, r1, r2, r4, r5, r6, r8, r9, r10 = (out[0], out[1], out[2], out[4], out[5], out[6],
+                                           out[8], out[9], out[10])
+    E = [t0 * r0 + t1 * r1 + t2 * r2, t0 * r4 + t1 * r5 + t2 * r6, t0 * r8 + t1 * r9 + t2 * r10,
+         t4 * r0 + t5 * r1 + t6 * r2, t4 * r4 + t5 * r5 + t6 * r6, t4 * r8 + t5 * r9 + t6 * r10,
+         t8 * r0 + t9 * r1 + t10 * r2, t8 * r4 + t9 * r5 + t10 * r6,
+         t8 * r8 + t9 * r9 + t10 * r10]
+    (px, py, pz), theta = _rotation_vector(ops, E)
+    e = [dp[0], dp[1], dp[2], px, py, pz]
+    cost = dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2] + px * px + py * py + pz * pz
+    # Jr^-1 = I + S/2 + k S^2 with S = [phi]x, S^2 = phi phi^T - theta^2 I
+    small = theta < _SMALL_ANGLE
+    tt = ops.where(small, 1.0, theta)
+    k = ops.where(small, 1.0 / 12.0 + theta * theta / 720.0,
+                  1.0 / (tt * tt) - (1.0 + ops.cos(tt)) / (2.0 * tt * ops.sin(tt)))
+    d = 1.0 - k * theta * theta
+    kx, ky, kz = k * px, k * py, k * pz
+    M = [d + kx * px, kx * py - 0.5 * pz, kx * pz + 0.5 * py,
+         kx * py + 0.5 * pz, d + ky * py, ky * pz - 0.5 * px,
+         kx * pz - 0.5 * py, ky * pz + 0.5 * px, d + kz * pz]
+    return e, cost, J, M
+
+
+# ------------------------------------------------------------------ the iteration
+@dataclass
+class _Targets:
+    """The state of one attempt: floats for one target, columns for a batch."""
+
+    q: list[Column]
+    target: list[Column]
+    e: list[Column]
+    cost: Column
+    J: list[Column]
+    M: list[Column]
+    lam: Column
+
+    def take(self, keep: NDArray[np.bool_]) -> _Targets:
+        """The targets where ``keep`` holds (columns only)."""
+        def pick(cols: list[Column]) -> list[Column]:
+            # constant entries (a zero Jacobian column) stay floats
+            return [c[keep] if isinstance(c, np.ndarray) else c for c in cols]
+        cost, lam = pick([self.cost, self.lam])
+        return _Targets(q=pick(self.q), target=pick(self.target), e=pick(self.e), cost=cost,
+                        J=pick(self.J), M=pick(self.M), lam=lam)
+
+
+class _Finished:
+    """Where the targets of an attempt end up as they finish: q, cost and iterations.
+
+    One target (floats) finishes once; a batch drops finished targets from the columns it
+    iterates on (so later iterations only work on the rest) and writes them here.
+    """
+
+    def __init__(self, n: int, size: int | None) -> None:
+        self.index = None if size is None else np.arange(size)
+        self.q = np.empty((n, 1 if size is None else size))
+        self.cost = np.empty(1 if size is None else size)
+        self.iterations = np.zeros(1 if size is None else size, dtype=np.int64)
+
+    def retire(self, s: _Targets, done: Any, iterations: int) -> _Targets | None:
+        """Store the targets where ``done`` holds; the remaining ones (None if none)."""
+        if self.index is None:  # one target, and it is done
+            self.q[:, 0] = s.q
+            self.cost[0] = s.cost
+            self.iterations[0] = iterations
+            return None
+        idx = self.index[done]
+        for j, col in enumerate(s.q):
+            self.q[j, idx] = np.asarray(col)[done]
+        self.cost[idx] = np.asarray(s.cost)[done]
+        self.iterations[idx] = iterations
+        keep = ~done
+        if not keep.any():
+            return None
+        self.index = self.index[keep]
+        return s.take(keep)
+
+
+def _choose(ops: Ops, cond: Any, a: list[Column], b: list[Column]) -> list[Column]:
+    """``a`` where ``cond`` holds, else ``b``, entry by entry (one branch for floats)."""
+    if cond is True or ops is FLOAT:
+        return a if cond else b
+    return [ops.where(cond, x, y) for x, y in zip(a, b, strict=True)]
+
+
+def _full_turn(chain: Chain) -> NDArray[np.bool_]:
+    """Joints with finite limits spanning at least a full turn (revolute joints only)."""
+    lower, upper = chain.lower, chain.upper
+    span = np.where(np.isfinite(lower) & np.isfinite(upper), upper - lower, 0.0)
+    return np.asarray(span >= _TWO_PI)
+
+
+def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
+    """Clip into the limits; joints whose range spans a full turn are wrapped instead."""
+    for i in s.wrap:
+        v, lo = q[i], s.lower[i]
+        outside = (v < lo) | (v > s.upper[i])
+        if ops.any(outside):
+            q[i] = ops.where(outside, lo + (v - lo) % _TWO_PI, v)
+    for i in s.clip:
+        v = q[i]
+        if ops.any((v < s.lower[i]) | (v > s.upper[i])):
+            q[i] = ops.minimum(ops.maximum(v, s.lower[i]), s.upper[i])
+    return q
+
+
+def _step(ops: Ops, s: _Settings, state: _Targets) -> list[Column]:
+    """The damped least-squares step ``(J'^T J' + lam I)^-1 J'^T e``; joints at a limit that
+    the step pushes outwards are held (their Jacobian columns zeroed: projected LM)."""
+    def solve(J: list[Column]) -> list[Column]:
+        if s.position_only:
+            return list(s.solve(J, state.e, state.lam))
+        return list(s.solve(J, state.M, state.e, state.lam))
+
+    dq = solve(state.J)
+    held: dict[int, Any] = {}
+    for i in s.clip:
+        h = (((state.q[i] <= s.lower[i]) & (dq[i] < 0.0))
+             | ((state.q[i] >= s.upper[i]) & (dq[i] > 0.0)))
+        if ops.any(h):
+            held[i] = h
+    if not held:
+        return dq
+    n = s.n
+    return solve([ops.where(held[k % n], 0.0, x) if k % n in held else x
+                  for k, x in enumerate(state.J)])
+
+
+def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None) -> _Finished:
+    """Run one attempt: LM (or DLS) steps until converged, stuck or out of iterations.
+
+    The same code runs one target on floats (``size`` None) and a batch of ``size``
+    targets on columns; a batch iterates only on the targets that are not done yet.
+    """
+    lm = s.method == "lm"
+    tol2 = s.tol * s.tol
+    out = _Finished(s.n, size)
+    current: _Targets | None = state
+    it = 0
+    while current is not None:
+        done = current.cost < tol2
+        if lm:  # stuck: the damping at its maximum, no descent left
+            done = done | (current.lam >= _LM_MAX)
+        if it == s.max_iterations:
+            done = True if out.index is None else np.ones(out.index.size, dtype=bool)
+        if ops.any(done):
+            current = out.retire(current, done, it)
+            if current is None:
+                break
+        dq = _step(ops, s, current)
+        q_new = _project(ops, s, [a + b for a, b in zip(current.q, dq, strict=True)])
+        e_new, cost_new, J_new, M_new = _evaluate(ops, s, q_new, current.target)
+        it += 1
+        accept: Any = cost_new < current.cost if lm else True
+        current.q = _choose(ops, accept, q_new, current.q)
+        current.e = _choose(ops, accept, e_new, current.e)
+        current.J = _choose(ops, accept, J_new, current.J)
+        current.M = _choose(ops, accept, M_new, current.M)
+        current.cost = _choose(ops, accept, [cost_new], [current.cost])[0]
+        if lm:
+            current.lam = ops.minimum(ops.maximum(
+                current.lam * ops.where(accept, _LM_DOWN, _LM_UP), _LM_MIN), _LM_MAX)
     return out
 
 
-def _pose_error(chain: Chain, q: FloatArray, T: FloatArray, position_only: bool
-                ) -> FloatArray:
-    """``[p* - p; log(R* R^T)]`` (or ``p* - p``), shape (..., 6) (or (..., 3))."""
-    F = forward_kinematics(chain, q)
-    dp = T[..., :3, 3] - F[..., :3, 3]
-    if position_only:
-        return dp
-    Rerr = T[..., :3, :3] @ np.swapaxes(F[..., :3, :3], -1, -2)
-    return np.concatenate([dp, _rotation_vectors(Rerr)], axis=-1)
+def _run(s: _Settings, T: FloatArray, q: FloatArray, *, on_floats: bool
+         ) -> tuple[FloatArray, FloatArray, NDArray[np.int64]]:
+    """One attempt for targets ``T`` (k, 4, 4) from ``q`` (k, n): q, residual, iterations.
 
-
-def _jac(chain: Chain, q: FloatArray, e: FloatArray, position_only: bool) -> FloatArray:
-    """Jacobian of the residual model ``e(q + dq) = e(q) - J dq``, shape (..., 6, n).
-
-    The rotational rows are ``Jr^-1(phi) J_w`` with ``Jr^-1`` the inverse right Jacobian
-    of SO(3) at the rotation error ``phi``: ``log(R_err exp(-w)) = phi - Jr^-1(phi) w``.
-    Far from the target this keeps the Gauss-Newton direction true to the error.
+    The starts are projected into the limits first. ``on_floats`` (k = 1): the iteration
+    runs on Python floats.
     """
-    J = jacobian(chain, q, frame="world")
-    if position_only:
-        return J[..., :3, :]
-    phi = e[..., 3:]
-    theta = np.linalg.norm(phi, axis=-1)
-    small = theta < 1e-4
-    t = np.where(small, 1.0, theta)
-    coef = np.where(small, 1.0 / 12.0 + theta**2 / 720.0,
-                    1.0 / t**2 - (1.0 + np.cos(t)) / (2.0 * t * np.sin(t)))
-    S = np.zeros((*phi.shape[:-1], 3, 3))
-    S[..., 0, 1], S[..., 0, 2], S[..., 1, 2] = -phi[..., 2], phi[..., 1], -phi[..., 0]
-    S[..., 1, 0], S[..., 2, 0], S[..., 2, 1] = phi[..., 2], -phi[..., 1], phi[..., 0]
-    Jr_inv = np.eye(3) + 0.5 * S + coef[..., None, None] * (S @ S)
-    J[..., 3:, :] = Jr_inv @ J[..., 3:, :]
-    return J
+    k = T.shape[0]
+    ops = FLOAT if on_floats else ARRAY
+    if on_floats:
+        target: list[Column] = T[0, :3].ravel().tolist()
+        q_cols: list[Column] = q[0].tolist()
+    else:
+        target = list(np.ascontiguousarray(T[:, :3].reshape(k, 12).T))
+        q_cols = list(np.ascontiguousarray(q.T))
+    q_cols = _project(ops, s, q_cols)
+    e, cost, J, M = _evaluate(ops, s, q_cols, target)
+    lam0 = _LM_START if s.method == "lm" else s.damping**2
+    state = _Targets(q=q_cols, target=target, e=e, cost=cost, J=J, M=M,
+                     lam=lam0 if on_floats else np.full(k, lam0))
+    out = _iterate(ops, s, state, None if on_floats else k)
+    return out.q.T, np.sqrt(out.cost), out.iterations
 
 
-def _jr_inv_coef(theta: float) -> float:
-    """``coef`` of ``Jr^-1(phi) = I + S/2 + coef S^2`` at ``theta = |phi|`` (see :func:`_jac`)."""
-    if theta < 1e-4:
-        return 1.0 / 12.0 + theta * theta / 720.0
-    return 1.0 / (theta * theta) - (1.0 + math.cos(theta)) / (2.0 * theta * math.sin(theta))
-
-
-class _SingleTarget:
-    """Residual and Jacobian of one target on Python floats (the steps of :func:`_iterate`).
-
-    The generated forward-kinematics and Jacobian kernels of the chain run directly on
-    floats, without the per-call validation of :func:`forward_kinematics` and
-    :func:`jacobian`; only the n x n solve uses numpy.
-    """
-
-    def __init__(self, chain: Chain, T: FloatArray, position_only: bool) -> None:
-        self.fk = _kernel(chain, False)
-        self.jk = jacobian_kernel(chain, "world", None)
-        self.offsets = chain.offsets.tolist()
-        self.n = chain.n_joints
-        self.target = T[:3].ravel().tolist()  # r00 r01 r02 px r10 ... pz
-        self.position_only = position_only
-
-    def error(self, q: list[float]) -> list[float]:
-        """``[p* - p; log(R* R^T)]`` (or ``p* - p``), as :func:`_pose_error`."""
-        x = [v + o for v, o in zip(q, self.offsets, strict=True)]
-        f = self.fk(x, [math.cos(t) for t in x], [math.sin(t) for t in x])
-        t = self.target
-        dp = [t[3] - f[3], t[7] - f[7], t[11] - f[11]]
-        if self.position_only:
-            return dp
-        # R_err = R* R^T, entry (i, j) = row i of R* . row j of R
-        rows = [(t[0], t[1], t[2]), (t[4], t[5], t[6]), (t[8], t[9], t[10])]
-        cur = [(f[0], f[1], f[2]), (f[4], f[5], f[6]), (f[8], f[9], f[10])]
-        E = [[a[0] * b[0] + a[1] * b[1] + a[2] * b[2] for b in cur] for a in rows]
-        w = [0.5 * (E[2][1] - E[1][2]), 0.5 * (E[0][2] - E[2][0]), 0.5 * (E[1][0] - E[0][1])]
-        c = 0.5 * (E[0][0] + E[1][1] + E[2][2] - 1.0)
-        if c < -0.99:  # near pi: the robust conversion of the batch path
-            return dp + _rotation_vectors(np.array(E)).tolist()
-        s = math.sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2])
-        scale = math.atan2(s, c) / s if s > 1e-12 else 1.0
-        return [*dp, w[0] * scale, w[1] * scale, w[2] * scale]
-
-    def jacobian(self, q: list[float], e: list[float]) -> FloatArray:
-        """The residual model's Jacobian at ``q`` (error ``e`` there), as :func:`_jac`."""
-        J = np.array(self.jk(q, math.sin, math.cos)).reshape(6, self.n)
-        if self.position_only:
-            return J[:3]
-        px, py, pz = e[3:]
-        theta = math.sqrt(px * px + py * py + pz * pz)
-        k = _jr_inv_coef(theta)
-        d = 1.0 - k * theta * theta  # S^2 = phi phi^T - theta^2 I
-        M = np.array([[d + k * px * px, k * px * py - 0.5 * pz, k * px * pz + 0.5 * py],
-                      [k * px * py + 0.5 * pz, d + k * py * py, k * py * pz - 0.5 * px],
-                      [k * px * pz - 0.5 * py, k * py * pz + 0.5 * px, d + k * pz * pz]])
-        J[3:] = M @ J[3:]
-        return J
-
-
-def _iterate_one(chain: Chain, T: FloatArray, q0: FloatArray, lower: FloatArray,
-                 upper: FloatArray, *, method: str, position_only: bool, max_iterations: int,
-                 tol: float, damping: float) -> tuple[FloatArray, float, int]:
-    """:func:`_iterate` for a single target (q of shape (n,)): the same steps without the
-    batch bookkeeping, on Python floats (see :class:`_SingleTarget`)."""
-    model = _SingleTarget(chain, T, position_only)
-    n = model.n
-    lo, hi = lower.tolist(), upper.tolist()
-    turn = _full_turn(lower, upper).tolist()
-    q = q0.tolist()
-    e = model.error(q)
-    cost = sum(x * x for x in e)
-    J = model.jacobian(q, e)
-    lam = _LM_START if method == "lm" else damping**2
-    iters = 0
-    while iters < max_iterations and math.sqrt(cost) >= tol:
-        JT = J.T
-        A = JT @ J
-        A.flat[:: n + 1] += lam
-        dq = np.linalg.solve(A, JT @ e).tolist()
-        held = [not turn[i] and ((q[i] <= lo[i] and dq[i] < 0.0)
-                                 or (q[i] >= hi[i] and dq[i] > 0.0)) for i in range(n)]
-        if any(held):  # joints at a limit that the step pushes outwards are held
-            free = np.array([0.0 if h else 1.0 for h in held])
-            Jb = J * free
-            A = Jb.T @ Jb
-            A.flat[:: n + 1] += lam
-            dq = (np.linalg.solve(A, Jb.T @ e) * free).tolist()
-        q_new = []
-        for i in range(n):
-            v = q[i] + dq[i]
-            if turn[i] and (v < lo[i] or v > hi[i]):
-                v = lo[i] + (v - lo[i]) % _TWO_PI
-            q_new.append(min(max(v, lo[i]), hi[i]))
-        e_new = model.error(q_new)
-        cost_new = sum(x * x for x in e_new)
-        iters += 1
-        accept = cost_new < cost if method == "lm" else True
-        if accept:
-            q, e, cost = q_new, e_new, cost_new
-            J = model.jacobian(q, e)
-        if method == "lm":
-            lam = min(max(lam * (_LM_DOWN if accept else _LM_UP), _LM_MIN), _LM_MAX)
-            if lam >= _LM_MAX:
-                break
-    return np.array(q), math.sqrt(cost), iters
-
-
-def _iterate(chain: Chain, T: FloatArray, q: FloatArray, lower: FloatArray,
-             upper: FloatArray, *, method: str, position_only: bool, max_iterations: int,
-             tol: float, damping: float) -> tuple[FloatArray, FloatArray, NDArray[np.int64]]:
-    """Run one attempt for all targets; returns q, residual and iterations per target."""
-    M, n = q.shape
-    if M == 1:
-        q1, r1, i1 = _iterate_one(chain, T[0], q[0], lower, upper, method=method,
-                                  position_only=position_only,
-                                  max_iterations=max_iterations, tol=tol, damping=damping)
-        return q1[None], np.array([r1]), np.array([i1], dtype=np.int64)
-    e = _pose_error(chain, q, T, position_only)
-    cost = np.einsum("ij,ij->i", e, e)
-    J = _jac(chain, q, e, position_only)
-    lam = np.full(M, _LM_START if method == "lm" else damping**2)
-    iters = np.zeros(M, dtype=np.int64)
-    active = np.flatnonzero(np.sqrt(cost) >= tol)
-    eye = np.eye(n)
-    full_turn = _full_turn(lower, upper)  # a whole circle: wrap instead of clip
-    for _ in range(max_iterations):
-        if active.size == 0:
-            break
-        Ja, ea, qa, la = J[active], e[active], q[active], lam[active, None, None]
-        dq = _step(Ja, ea, la, eye)
-        # joints at a limit that the step pushes outwards are held (projected LM)
-        blocked = ~full_turn & (((qa <= lower) & (dq < 0)) | ((qa >= upper) & (dq > 0)))
-        if np.any(blocked):
-            rows = np.flatnonzero(blocked.any(axis=-1))
-            Jb = Ja[rows] * ~blocked[rows, None, :]
-            dq[rows] = _step(Jb, ea[rows], la[rows], eye) * ~blocked[rows]
-        q_new = _project(qa + dq, lower, upper, full_turn)
-        e_new = _pose_error(chain, q_new, T[active], position_only)
-        cost_new = np.einsum("ij,ij->i", e_new, e_new)
-        iters[active] += 1
-        accept = cost_new < cost[active] if method == "lm" else np.ones(active.size, bool)
-        acc = active[accept]
-        if acc.size:
-            q[acc], e[acc], cost[acc] = q_new[accept], e_new[accept], cost_new[accept]
-            J[acc] = _jac(chain, q[acc], e[acc], position_only)
-        if method == "lm":
-            lam[active] = np.clip(np.where(accept, lam[active] * _LM_DOWN,
-                                           lam[active] * _LM_UP), _LM_MIN, _LM_MAX)
-        # stop: converged, or stuck (LM damping at its maximum: no descent left)
-        keep = np.sqrt(cost[active]) >= tol
-        if method == "lm":
-            keep &= lam[active] < _LM_MAX
-        active = active[keep]
-    return q, np.sqrt(cost), iters
-
-
-def _step(J: FloatArray, e: FloatArray, lam: FloatArray, eye: FloatArray) -> FloatArray:
-    """The damped least-squares step ``(J^T J + lam I)^-1 J^T e`` for a stack of targets."""
-    JT = np.swapaxes(J, -1, -2)
-    g = np.einsum("mij,mj->mi", JT, e)
-    return np.linalg.solve(JT @ J + lam * eye, g[..., None])[..., 0]
-
-
-def _full_turn(lower: FloatArray, upper: FloatArray) -> NDArray[np.bool_]:
-    """Joints with finite limits spanning at least a full turn (revolute joints only)."""
-    span = np.where(np.isfinite(lower) & np.isfinite(upper), upper - lower, 0.0)
-    return span >= 2.0 * np.pi
-
-
-def _project(q: FloatArray, lower: FloatArray, upper: FloatArray,
-             full_turn: NDArray[np.bool_]) -> FloatArray:
-    """Clip into the limits; joints whose range spans a full turn are wrapped instead."""
-    if np.any(full_turn):
-        lo = np.where(full_turn, lower, 0.0)
-        wrapped = lo + np.mod(q - lo, 2.0 * np.pi)
-        q = np.where(full_turn & ((q < lower) | (q > upper)), wrapped, q)
-    return np.clip(q, lower, upper)
-
-
-def _restart_points(chain: Chain, T: FloatArray, lower: FloatArray, upper: FloatArray,
-                    rng: np.random.Generator, position_only: bool) -> FloatArray:
+def _restart_points(chain: Chain, T: FloatArray, rng: np.random.Generator,
+                    position_only: bool) -> FloatArray:
     """Random restarts within the limits, as a small multi-start: per target, a few random
     samples each get a few LM iterations (all in one batch), and the one with the smallest
     remaining error is where the restart continues. Short probes predict far better than the
     initial error which start leads to a solution within the limits (a redundant arm with
     tight limits, like the Panda, has local minima at its limits)."""
-    M, n = T.shape[0], lower.size
-    cands = _random_within(lower, upper, M * _SAMPLES, rng)
-    q, res, _ = _iterate(chain, np.repeat(T, _SAMPLES, axis=0), cands, lower, upper,
-                         method="lm", position_only=position_only,
-                         max_iterations=_PROBE_ITERATIONS, tol=0.0, damping=1.0)
+    M, n = T.shape[0], chain.n_joints
+    lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
+    hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
+    cands = rng.uniform(lo, hi, (M * _SAMPLES, n))
+    probe = _settings(chain, "lm", position_only, _PROBE_ITERATIONS, 0.0, 1.0)
+    q, res, _ = _run(probe, np.repeat(T, _SAMPLES, axis=0), cands, on_floats=False)
     pick = np.argmin(res.reshape(M, _SAMPLES), axis=-1)
-    return q.reshape(M, _SAMPLES, n)[np.arange(M), pick]
+    return np.asarray(q.reshape(M, _SAMPLES, n)[np.arange(M), pick])
 
 
-def _random_within(lower: FloatArray, upper: FloatArray, size: int,
-                   rng: np.random.Generator) -> FloatArray:
-    lo = np.where(np.isfinite(lower), lower, -np.pi)
-    hi = np.where(np.isfinite(upper), upper, np.pi)
-    return rng.uniform(lo, hi, (size, lower.size))
-
-
-def _solve_one(chain: Chain, T: FloatArray, q0: FloatArray, lower: FloatArray,
-               upper: FloatArray, generator: np.random.Generator | None, restarts: int,
-               options: dict[str, Any]) -> IKResult:
-    """:func:`solve_ik` for one target (``T`` (4, 4), projected start ``q0`` (n,)): the same
-    attempts as the batch, without its bookkeeping arrays."""
-    best_q, best_res, iterations, attempts = q0, math.inf, 0, 0
-    for attempt in range(restarts + 1):
-        if attempt and generator is not None:
-            q_start = _restart_points(chain, T[None], lower, upper, generator,
-                                      options["position_only"])[0]
-        else:
-            q_start = q0
-        q_end, res, its = _iterate_one(chain, T, q_start, lower, upper, **options)
-        iterations += its + (_PROBE_ITERATIONS if attempt else 0)
-        attempts += 1
-        if res < best_res:
-            best_q, best_res = q_end, res
-        if best_res < options["tol"]:
-            break
-    success = best_res < options["tol"] and bool(np.all((best_q >= lower) & (best_q <= upper)))
-    if success:
-        msg = f"converged: residual {best_res:.2e} after {iterations} iterations"
-    else:
-        msg = (f"did not converge: residual {best_res:.2e} after {iterations} iterations in "
-               f"{attempts} attempt(s); the target may be unreachable or outside the joint "
-               "limits")
-    return IKResult(q=best_q, success=success, iterations=iterations, residual=best_res,
-                    message=msg, attempts=attempts)
-
-
-def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method = "lm",
+def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Method = "lm",
              position_only: bool = False, max_iterations: int = 100, tol: float = 1e-10,
              rng: np.random.Generator | None = None, restarts: int = 0,
              damping: float = 1e-2) -> IKResult:
@@ -384,7 +420,8 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
     Parameters
     ----------
     robot : SerialRobot or Chain
-        The arm (its joint limits are respected; a bare Chain is unlimited).
+        The arm (its chain's joint limits are respected; a bare Chain built without limits
+        is unlimited).
     T_target : array_like, shape (..., 4, 4)
         Target TCP poses ``T_world_TCP``.
     q0 : array_like, shape (..., n)
@@ -412,12 +449,19 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
     Returns
     -------
     IKResult
-        Scalars for one target, arrays of shape (...) for a batch.
+        Scalars for one target, arrays of shape (...) for a batch. ``success`` is verified:
+        the residual is the pose error of the forward kinematics at the returned ``q``.
+        Revolute joints without limits come back in [-pi, pi] (the same pose).
 
     Raises
     ------
     ValueError
         For an unknown method, wrong shapes, or a non-positive ``tol``/``max_iterations``.
+
+    Warns
+    -----
+    DegreesWarning
+        If revolute start values look like degrees (beyond 2 pi and the joint range).
 
     Notes
     -----
@@ -432,7 +476,9 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
     The sheet's inverse Jacobian :math:`\\dot\\theta = J^{-1} \\dot x` is the undamped case
     (:math:`\\lambda = 0`), which fails where :math:`J` loses rank (see ERRATA: "nicht
     invertierbar"); the damping keeps the step bounded there, and for a redundant arm
-    (n > 6) it picks the least-norm step.
+    (n > 6) it picks the least-norm step. The rotation rows of J are corrected by the
+    inverse right Jacobian of SO(3) at the error (as Pinocchio's ``Jlog3``), which keeps the
+    Gauss-Newton steps converging quadratically.
 
     Examples
     --------
@@ -448,7 +494,7 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
     """
     if method not in ("lm", "dls"):
         raise ValueError(f"Expected method 'lm' or 'dls', got {method!r}")
-    chain, lower, upper = _chain_and_limits(robot)
+    chain = as_chain(robot, "robot")
     n = chain.n_joints
     tol = check_scalar(tol, "tol", positive=True)
     damping = check_scalar(damping, "damping", positive=True)
@@ -456,16 +502,16 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
     restarts = check_count(restarts, "restarts", 0)
     T = check_pose(T_target, "T_target")
     qa = check_array(q0, "q0", (n,), what="joint values")
-    batch = batch_shape(T, qa, ("T_target", "q0"))
-    full_turn = _full_turn(lower, upper)
+    warn_if_degrees(chain, qa, "q0")
+    if T.ndim == 2 and qa.ndim == 1:  # one target
+        batch: tuple[int, ...] = ()
+        Tf, q = T[None], qa[None]
+    else:
+        batch = batch_shape(T, qa, ("T_target", "q0"))
+        Tf = np.broadcast_to(T, (*batch, 4, 4)).reshape(-1, 4, 4)
+        q = np.broadcast_to(qa, (*batch, n)).reshape(-1, n)
     generator = rng_from(rng) if restarts else None
-    options: dict[str, Any] = {"method": method, "position_only": position_only,
-               "max_iterations": max_iterations, "tol": tol, "damping": damping}
-    if not batch:
-        return _solve_one(chain, T, _project(qa, lower, upper, full_turn), lower, upper,
-                          generator, restarts, options)
-    Tf = np.broadcast_to(T, (*batch, 4, 4)).reshape(-1, 4, 4)
-    q = _project(np.broadcast_to(qa, (*batch, n)).reshape(-1, n), lower, upper, full_turn)
+    settings = _settings(chain, method, bool(position_only), max_iterations, tol, damping)
     N = q.shape[0]
     best_q = q.copy()
     best_res = np.full(N, np.inf)
@@ -474,10 +520,10 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
     todo = np.arange(N)
     for attempt in range(restarts + 1):
         if attempt and generator is not None:
-            q_start = _restart_points(chain, Tf[todo], lower, upper, generator, position_only)
+            q_start = _restart_points(chain, Tf[todo], generator, settings.position_only)
         else:
             q_start = q[todo]
-        q_end, res, its = _iterate(chain, Tf[todo], q_start, lower, upper, **options)
+        q_end, res, its = _run(settings, Tf[todo], q_start, on_floats=not batch)
         iterations[todo] += its + (_PROBE_ITERATIONS if attempt else 0)
         attempts[todo] += 1
         better = res < best_res[todo]
@@ -486,11 +532,25 @@ def solve_ik(robot: Any, T_target: ArrayLike, q0: ArrayLike, *, method: Method =
         todo = todo[best_res[todo] >= tol]
         if todo.size == 0:
             break
-    inside = np.all((best_q >= lower) & (best_q <= upper), axis=-1)
+    # unlimited revolute joints come back as their copy in (-pi, pi] (the same pose)
+    free = ~chain.prismatic & np.isinf(chain.lower) & np.isinf(chain.upper)
+    if free.any():
+        best_q[:, free] -= _TWO_PI * np.round(best_q[:, free] / _TWO_PI)
+    inside = np.all((best_q >= chain.lower) & (best_q <= chain.upper), axis=-1)
     success = (best_res < tol) & inside
-    q_out = best_q.reshape(*batch, n)
+    if not batch:
+        ok, res1, it1 = bool(success[0]), float(best_res[0]), int(iterations[0])
+        if ok:
+            msg = f"converged: residual {res1:.2e} after {it1} iterations"
+        else:
+            msg = (f"did not converge: residual {res1:.2e} after {it1} iterations in "
+                   f"{int(attempts[0])} attempt(s); the target may be unreachable or outside "
+                   "the joint limits")
+        return IKResult(q=best_q[0], success=ok, iterations=it1, residual=res1, message=msg,
+                        attempts=int(attempts[0]), within_limits=bool(inside[0]))
     count = int(np.count_nonzero(success))
     msg = f"{count} of {N} targets converged (residual < {tol:g})"
-    return IKResult(q=q_out, success=success.reshape(batch),
+    return IKResult(q=best_q.reshape(*batch, n), success=success.reshape(batch),
                     iterations=iterations.reshape(batch), residual=best_res.reshape(batch),
-                    message=msg, attempts=attempts.reshape(batch))
+                    message=msg, attempts=attempts.reshape(batch),
+                    within_limits=inside.reshape(batch))

@@ -18,16 +18,20 @@ with the OPW model angles ``theta`` (equal to the robot's joint angles up to ``o
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, Column, Ops, assemble, run_batch, single
 from robotik._validation import check_array
-from robotik.kinematics._opw_parameters import OPWParameters
-from robotik.transforms import check_transform
+from robotik.transforms import check_pose
 
-__all__ = ["batch_shape", "check_pose", "opw_forward", "opw_inverse"]
+from ._chain import batch_shape
+from ._opw_parameters import OPWParameters
+
+__all__ = ["forward_entries", "opw_forward", "opw_inverse", "pose_entries", "solve"]
 
 FloatArray = NDArray[np.float64]
 
@@ -44,78 +48,32 @@ _ELBOW_EXACT = 1e-14
 _WRIST_EXACT = 1e-12
 #: below this distance (m) of the wrist centre from axis 1 (b = 0) theta1 is undetermined
 _SHOULDER_EXACT = 1e-13
-#: (m^2) c_x^2 + c_y^2 - b^2 down to -_RHO2_TOL is rounding: the wrist centre is on the
+#: (m^2) c_x^2 + c_y^2 - b^2 down to -RHO2_TOL is rounding: the wrist centre is on the
 #: cylinder of radius b about axis 1 (shoulder singularity for b != 0), not inside it
-_RHO2_TOL = 1e-14
-#: tolerance of the pose check (rotation block and bottom row): poses typed in or read from
-#: a controller to 6 or 7 digits are accepted, nothing is repaired
-POSE_ATOL = 1e-6
-
-# reach status codes per slot (see IKSolutions.status)
-REACH_OK = 0
-REACH_TOO_FAR = 1
-REACH_TOO_CLOSE = 2
-REACH_AXIS = 3  # |b| larger than the wrist centre's distance from axis 1
+RHO2_TOL = 1e-14
 
 
-class _ArrayOps:
-    """numpy versions of the few functions the column kernel needs."""
+def acos_clip(ops: Ops, x: Column) -> tuple[Column, Column]:
+    """arccos of a law-of-cosines argument, and the argument used.
 
-    sin = staticmethod(np.sin)
-    cos = staticmethod(np.cos)
-    atan2 = staticmethod(np.arctan2)
-    sqrt = staticmethod(np.sqrt)
-    where = staticmethod(np.where)
-    any = staticmethod(np.any)
-
-    @staticmethod
-    def acos_clip(x: Any) -> tuple[Any, Any]:
-        """arccos with arguments within the reach tolerance of [-1, 1] and within
-        ``_ELBOW_EXACT`` of +-1 read as +-1 (NaN beyond the tolerance); returns the angle and
-        the argument used."""
-        ax = np.abs(x)
-        c = np.where(ax <= 1.0 + _REACH_TOL,
-                     np.where(ax >= 1.0 - _ELBOW_EXACT, np.sign(x), x), np.nan)
-        return np.arccos(c), c
-
-    @staticmethod
-    def sqrt_clip(x: Any) -> Any:
-        """sqrt, with small negative arguments (rounding) read as 0 and others NaN."""
-        return np.sqrt(np.where(x >= -_RHO2_TOL, np.maximum(x, 0.0), np.nan))
+    Arguments within the reach tolerance of [-1, 1] count as in reach, and those within
+    ``_ELBOW_EXACT`` of +-1 as exactly +-1 (the stretched or folded elbow); beyond the
+    tolerance (and for NaN) both are NaN.
+    """
+    ax = ops.abs(x)
+    c = ops.where(ax <= 1.0 + _REACH_TOL, ops.where(ax >= 1.0 - _ELBOW_EXACT, ops.sign(x), x),
+                  math.nan)
+    return ops.acos(c), c
 
 
-class _FloatOps:
-    """:mod:`math` versions (one pose): NaN instead of domain errors."""
-
-    sin = staticmethod(math.sin)
-    cos = staticmethod(math.cos)
-    atan2 = staticmethod(math.atan2)
-    sqrt = staticmethod(math.sqrt)
-
-    @staticmethod
-    def where(cond: bool, a: Any, b: Any) -> Any:
-        return a if cond else b
-
-    @staticmethod
-    def any(cond: bool) -> bool:
-        return bool(cond)
-
-    @staticmethod
-    def acos_clip(x: float) -> tuple[float, float]:
-        if x != x or abs(x) > 1.0 + _REACH_TOL:
-            return math.nan, math.nan
-        c = x if abs(x) < 1.0 - _ELBOW_EXACT else (1.0 if x > 0.0 else -1.0)
-        return math.acos(c), c
-
-    @staticmethod
-    def sqrt_clip(x: float) -> float:
-        if x >= 0.0:
-            return math.sqrt(x)
-        return 0.0 if x >= -_RHO2_TOL else math.nan
+def sqrt_clip(ops: Ops, x: Column) -> Column:
+    """sqrt, with small negative arguments (rounding, down to ``-RHO2_TOL``) read as 0 and
+    others (and NaN) giving NaN."""
+    return ops.sqrt(ops.where(x >= -RHO2_TOL, ops.maximum(x, 0.0), math.nan))
 
 
 def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hint1: Any,
-                   hint4: Any, xp: Any) -> dict[str, Any]:
+                   hint4: Any, xp: Ops) -> dict[str, Any]:
     """The OPW closed form on columns (floats or arrays), in model angles theta.
 
     ``R`` holds the nine entries r00, r01, ..., r22 of the flange orientation in the OPW base
@@ -152,7 +110,7 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
         shoulders = ((cx, cy), (xp.where(exact, cx, -cx), xp.where(exact, cy, -cy)))
     else:
         rho2 = h2 - b * b
-        rho = xp.sqrt_clip(rho2)
+        rho = sqrt_clip(xp, rho2)
         shoulders = ((cx * rho + cy * b, cy * rho - cx * b),
                      (cy * b - cx * rho, -(cy * rho + cx * b)))
     Z = cz - c1
@@ -167,7 +125,7 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
         n1 = xp.where(n1 > 0.0, n1, 1.0)
         co1, s1 = cos1 / n1, sin1 / n1
         cos_raw = (X * X + Z * Z - c2 * c2 - k2) / (2.0 * c2 * k)
-        beta, cos_phi = xp.acos_clip(cos_raw)
+        beta, cos_phi = acos_clip(xp, cos_raw)
         t1 = t1 + 0.0 * beta  # NaN where the elbow cannot reach
         sin_beta = xp.sqrt((1.0 - cos_phi) * (1.0 + cos_phi))
         A = c2 + k * cos_phi
@@ -200,9 +158,9 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
                 t5h = xp.atan2(co4 * m02 + s4 * m12, m22)
                 t6h = xp.atan2(co4 * m10 - s4 * m00, co4 * m11 - s4 * m01)
                 t4h = xp.atan2(s4, co4)
-                wrists = [tuple(xp.where(exact5, h, w) for h, w in zip((t4h, t5h, t6h), ws,
-                                                                         strict=True))
-                          for ws in wrists]
+                hinted = (t4h, t5h, t6h)
+                wrists = [(xp.where(exact5, hinted[0], ws[0]), xp.where(exact5, hinted[1], ws[1]),
+                           xp.where(exact5, hinted[2], ws[2])) for ws in wrists]
             for wr in (0, 1):
                 slot = 4 * sh + 2 * el + wr
                 out["theta"][slot] = [t1, t2, t3, *wrists[wr]]
@@ -214,7 +172,7 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
     return out
 
 
-def _columns(T: FloatArray) -> tuple[Any, ...]:
+def pose_entries(T: FloatArray) -> tuple[Any, ...]:
     """The 12 entries r00..r22, px, py, pz of ``T``: floats for one pose, else contiguous
     arrays of shape (N,) with N the flattened batch size."""
     if T.ndim == 2:
@@ -224,30 +182,13 @@ def _columns(T: FloatArray) -> tuple[Any, ...]:
     return tuple(flat[i] for i in (0, 1, 2, 4, 5, 6, 8, 9, 10, 3, 7, 11))
 
 
-def check_pose(T: ArrayLike, name: str = "T") -> FloatArray:
-    """Poses (..., 4, 4) checked by :func:`robotik.transforms.check_transform` within
-    :data:`POSE_ATOL`."""
-    return check_transform(T, atol=POSE_ATOL, name=name)
-
-
-def batch_shape(T: FloatArray, q: FloatArray, names: tuple[str, str]) -> tuple[int, ...]:
-    """The broadcast batch shape of poses ``T`` (..., 4, 4) and joint values ``q`` (..., n),
-    or a ValueError naming both arguments."""
-    try:
-        return np.broadcast_shapes(T.shape[:-2], q.shape[:-1])
-    except ValueError:
-        raise ValueError(
-            f"Expected {names[0]} (..., 4, 4) and {names[1]} (..., n) with broadcastable batch "
-            f"shapes, got {T.shape} and {q.shape}") from None
-
-
 def _check_params(params: Any) -> OPWParameters:
     if not isinstance(params, OPWParameters):
         raise ValueError(f"Expected params to be OPWParameters, got {type(params).__name__}")
     return params
 
 
-def _solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
+def solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
            info: bool = False, cols: tuple[Any, ...] | None = None
            ) -> tuple[FloatArray, dict[str, Any]]:
     """Solve validated poses ``T`` (..., 4, 4): joint angles (..., 8, 6) and, with ``info``,
@@ -255,7 +196,7 @@ def _solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
     offsets, signs = params.offsets, params.signs
     batch = T.shape[:-2]
     if cols is None:
-        cols = _columns(T)
+        cols = pose_entries(T)
     if hint is None:
         h1: Any = -offsets[0]
         h4: Any = -offsets[3]
@@ -264,7 +205,7 @@ def _solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
         h4 = signs[3] * hint[..., 3] - offsets[3]
     shift = np.array(offsets)
     if not batch:
-        res = _solve_columns(params, cols[:9], cols[9:], float(h1), float(h4), _FloatOps)
+        res = _solve_columns(params, cols[:9], cols[9:], float(h1), float(h4), FLOAT)
         q = np.array(res["theta"]) + shift
         if any(s != 1 for s in signs):
             q *= np.array(signs, dtype=float)
@@ -280,7 +221,7 @@ def _solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
         h1 = np.broadcast_to(h1, batch).reshape(n)
         h4 = np.broadcast_to(h4, batch).reshape(n)
     with np.errstate(invalid="ignore", divide="ignore"):
-        res = _solve_columns(params, cols[:9], cols[9:], h1, h4, _ArrayOps)
+        res = _solve_columns(params, cols[:9], cols[9:], h1, h4, ARRAY)
     theta = np.empty((8, 6, n))
     for slot, columns in enumerate(res["theta"]):
         for j, col in enumerate(columns):
@@ -394,7 +335,7 @@ def opw_inverse(params: OPWParameters, T: ArrayLike, *, q_near: ArrayLike | None
         batch = batch_shape(Ta, hint, ("T", "q_near"))
         Ta = np.broadcast_to(Ta, (*batch, 4, 4))
         hint = np.broadcast_to(hint, (*batch, 6))
-    return _solve(params, Ta, hint)[0]
+    return solve(params, Ta, hint)[0]
 
 
 def opw_forward(params: OPWParameters, q: ArrayLike) -> FloatArray:
@@ -442,33 +383,45 @@ def opw_forward(params: OPWParameters, q: ArrayLike) -> FloatArray:
     """
     p = _check_params(params)
     qa = check_array(q, "q", (6,), what="joint values", finite=False)
-    th = qa * np.asarray(p.signs, dtype=float) - np.asarray(p.offsets)
-    t1, t2, t3, t4, t5, t6 = (th[..., i] for i in range(6))
+    values = single(qa, (6,))
+    if values is not None:
+        return assemble([*forward_entries(FLOAT, p, values), *_BOTTOM], None, (4, 4))
+
+    def kernel(ops: Ops, cols: list[Column]) -> list[Column]:
+        return [*forward_entries(ops, p, cols), *_BOTTOM]
+
+    return run_batch(kernel, [qa], qa.shape[:-1], 16).reshape(*qa.shape[:-1], 4, 4)
+
+
+_BOTTOM = (0.0, 0.0, 0.0, 1.0)
+
+
+def forward_entries(ops: Ops, p: OPWParameters, q: Sequence[Column]) -> list[Column]:
+    """The 12 entries (row-major 3x4) of the OPW flange pose for joint angles ``q``."""
+    th = [s * x - o for s, x, o in zip(p.signs, q, p.offsets, strict=True)]
     k = math.hypot(p.a2, p.c3)
     psi3 = math.atan2(p.a2, p.c3)
-    t23 = t2 + t3
-    s1, co1 = np.sin(t1), np.cos(t1)
-    s23, c23 = np.sin(t23), np.cos(t23)
-    x1 = p.a1 + p.c2 * np.sin(t2) + k * np.sin(t23 + psi3)
-    z1 = p.c2 * np.cos(t2) + k * np.cos(t23 + psi3)
-    s4, co4 = np.sin(t4), np.cos(t4)
-    s5, co5 = np.sin(t5), np.cos(t5)
-    s6, co6 = np.sin(t6), np.cos(t6)
+    t23 = th[1] + th[2]
+    s1, co1 = ops.sin(th[0]), ops.cos(th[0])
+    s23, c23 = ops.sin(t23), ops.cos(t23)
+    x1 = p.a1 + p.c2 * ops.sin(th[1]) + k * ops.sin(t23 + psi3)
+    z1 = p.c2 * ops.cos(th[1]) + k * ops.cos(t23 + psi3)
+    s4, co4 = ops.sin(th[3]), ops.cos(th[3])
+    s5, co5 = ops.sin(th[4]), ops.cos(th[4])
+    s6, co6 = ops.sin(th[5]), ops.cos(th[5])
     # R_ce = Rz(t4) Ry(t5) Rz(t6)
     e = [[co4 * co5 * co6 - s4 * s6, -co4 * co5 * s6 - s4 * co6, co4 * s5],
          [s4 * co5 * co6 + co4 * s6, -s4 * co5 * s6 + co4 * co6, s4 * s5],
          [-s5 * co6, s5 * s6, co5]]
-    out = np.zeros((*qa.shape[:-1], 4, 4))
+    R: list[list[Column]] = [[0.0] * 3 for _ in range(3)]
     for j in range(3):
         # R_0c = Rz(t1) Ry(t23) applied to column j of R_ce
         vx = c23 * e[0][j] + s23 * e[2][j]
         vy = e[1][j]
-        vz = -s23 * e[0][j] + c23 * e[2][j]
-        out[..., 0, j] = co1 * vx - s1 * vy
-        out[..., 1, j] = s1 * vx + co1 * vy
-        out[..., 2, j] = vz
-    out[..., 0, 3] = co1 * x1 - s1 * p.b + p.c4 * out[..., 0, 2]
-    out[..., 1, 3] = s1 * x1 + co1 * p.b + p.c4 * out[..., 1, 2]
-    out[..., 2, 3] = z1 + p.c1 + p.c4 * out[..., 2, 2]
-    out[..., 3, 3] = 1.0
-    return out
+        R[0][j] = co1 * vx - s1 * vy
+        R[1][j] = s1 * vx + co1 * vy
+        R[2][j] = -s23 * e[0][j] + c23 * e[2][j]
+    px = co1 * x1 - s1 * p.b + p.c4 * R[0][2]
+    py = s1 * x1 + co1 * p.b + p.c4 * R[1][2]
+    pz = z1 + p.c1 + p.c4 * R[2][2]
+    return [*R[0], px, *R[1], py, *R[2], pz]

@@ -11,16 +11,20 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any, Literal
+from typing import Literal
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_count, check_scalar
 from robotik.errors import SingularityError, UnreachablePoseError
-from robotik.kinematics._ik import _base_tool_inverses, confdata_from_joints
-from robotik.kinematics._opw import _solve, check_pose
 from robotik.rotations import matrix_from_quaternion, quaternion_from_matrix, quaternion_slerp
+from robotik.transforms import check_pose
+
+from ._chain import ChainLike, as_chain
+from ._forward import forward_kinematics
+from ._ik import _name, analytic_inverse_kinematics, confdata_from_joints, opw_geometry
+from ._opw import solve
 
 __all__ = ["CartesianPath", "cartesian_path"]
 
@@ -109,19 +113,22 @@ def _unwrap(q: FloatArray, q_first: FloatArray) -> FloatArray:
     """Remove 2 pi jumps along the path, starting from the copy ``q_first``."""
     d = np.diff(q, axis=0)
     d -= _TWO_PI * np.round(d / _TWO_PI)
-    return q_first + np.concatenate([np.zeros((1, q.shape[1])), np.cumsum(d, axis=0)])
+    out: FloatArray = q_first + np.concatenate([np.zeros((1, q.shape[1])),
+                                                np.cumsum(d, axis=0)])
+    return out
 
 
-def cartesian_path(robot: Any, T_start: Any, T_goal: Any, n_steps: int, *,
-                   cfx: int | None = None, q_start: Any = None, singular_tol: float = 1e-3,
+def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_steps: int, *,
+                   cfx: int | None = None, q_start: ArrayLike | None = None,
+                   singular_tol: float = 1e-3,
                    max_joint_step: float = 0.5,
                    on_failure: Literal["raise", "report"] = "raise") -> CartesianPath:
     """A straight-line Cartesian move solved with the analytic IK in one configuration.
 
     Parameters
     ----------
-    robot : SerialRobot
-        A robot with ``opw_parameters`` (e.g. :func:`robotik.models.irb1100`).
+    robot : SerialRobot or Chain
+        An OPW-shaped robot (``chain.opw`` is not None, e.g. :func:`robotik.models.irb1100`).
     T_start, T_goal : array_like, shape (4, 4)
         Start and goal TCP poses ``T_world_TCP``.
     n_steps : int
@@ -183,10 +190,10 @@ def cartesian_path(robot: Any, T_start: Any, T_goal: Any, n_steps: int, *,
     >>> bool(np.allclose(robot.forward_kinematics(path.q), path.T, atol=1e-9))
     True
     """
-    params = getattr(robot, "opw_parameters", None)
-    if params is None:
-        raise ValueError(f"robot {getattr(robot, 'name', '')!r} has no analytic IK "
-                         "(opw_parameters is None); cartesian_path needs one")
+    chain = as_chain(robot)
+    name = _name(robot)
+    geometry = opw_geometry(chain, name, "robotik.kinematics.solve_ik along the path")
+    params = geometry.parameters
     if on_failure not in ("raise", "report"):
         raise ValueError(f"Expected on_failure 'raise' or 'report', got {on_failure!r}")
     n = check_count(n_steps, "n_steps", 2)
@@ -204,7 +211,7 @@ def cartesian_path(robot: Any, T_start: Any, T_goal: Any, n_steps: int, *,
     T = _interpolate(T0, T1, s)
     if q_start is not None:
         q_first = check_array(q_start, "q_start", (6,), batch=False, what="joint values")
-        off = float(np.abs(robot.forward_kinematics(q_first) - T0).max())
+        off = float(np.abs(forward_kinematics(chain, q_first) - T0).max())
         if off > _START_TOL:
             raise ValueError(f"Expected q_start to reach T_start, but forward_kinematics("
                              f"q_start) differs from T_start by {off:.3g}")
@@ -213,19 +220,17 @@ def cartesian_path(robot: Any, T_start: Any, T_goal: Any, n_steps: int, *,
             raise ValueError(f"Expected q_start in configuration cfx {int(cfx)}, got cfx "
                              f"{conf}: pass one of them")
     else:
-        first = robot.inverse_kinematics(T0)
+        first = analytic_inverse_kinematics(chain, T0)
         if not first.valid.any():
-            raise UnreachablePoseError(f"{robot.name}: the start pose has no solution within "
+            raise UnreachablePoseError(f"{name}: the start pose has no solution within "
                                        f"the joint ranges: {first.status[0]}")
         q_first = first.best
         conf = int(first.cfx[first.best_index])
     if cfx is not None:
         conf = int(cfx)
     # flange poses and the branch of this configuration along the whole path
-    inv_base, inv_tool = _base_tool_inverses(robot.chain)
-    T_flange = T if inv_base is None else inv_base @ T
-    T_flange = T_flange if inv_tool is None else T_flange @ inv_tool
-    raw, info = _solve(params, T_flange, np.broadcast_to(q_first, (s.size, 6)), info=True)
+    T_flange = geometry.flange_poses(T)
+    raw, info = solve(params, T_flange, np.broadcast_to(q_first, (s.size, 6)), info=True)
     q_raw = raw[:, conf]
     reach = params.c2 + math.hypot(params.a2, params.c3)
     factors = np.stack([info["sin5"][:, conf], np.abs(info["sin_elbow"][:, conf]),
@@ -235,7 +240,7 @@ def cartesian_path(robot: Any, T_start: Any, T_goal: Any, n_steps: int, *,
     q_first = q_seed + _TWO_PI * np.round((np.asarray(q_first) - q_seed) / _TWO_PI)
     q = _unwrap(np.where(missing[:, None], 0.0, q_raw), q_first)
     dq = np.abs(np.diff(q, axis=0)).max(axis=-1)
-    inside = np.asarray(np.all((q >= robot.lower) & (q <= robot.upper), axis=-1))
+    inside = np.asarray(np.all((q >= chain.lower) & (q <= chain.upper), axis=-1))
     singular = np.asarray((factors < tol).any(axis=-1))
     jumps = np.concatenate([[False], dq > jump])
     bad = missing | singular | jumps | ~inside
@@ -261,11 +266,11 @@ def cartesian_path(robot: Any, T_start: Any, T_goal: Any, n_steps: int, *,
                   f"cfx {after}")
         error = SingularityError
     else:
-        j = int(np.argmax((q[k] < robot.lower) | (q[k] > robot.upper)))
+        j = int(np.argmax((q[k] < chain.lower) | (q[k] > chain.upper)))
         reason = (f"joint {j + 1} leaves its range at step {k} ({np.rad2deg(q[k, j]):.1f} "
                   "deg)")
         error = UnreachablePoseError
-    message = f"{robot.name}: {reason}"
+    message = f"{name}: {reason}"
     if on_failure == "raise":
         raise error(message)
     q = q.copy()

@@ -15,8 +15,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar
-from robotik.kinematics._chain import as_chain
-from robotik.kinematics._jacobian import _check_frame, check_jacobian_array, jacobian
+from robotik.errors import SingularityError
+
+from ._chain import ChainLike, as_chain
+from ._forward import forward_kinematics
+from ._jacobian import check_frame, check_jacobian_array, jacobian
+from ._opw_parameters import OPWParameters
 
 __all__ = [
     "ManipulabilityEllipsoid",
@@ -156,8 +160,6 @@ def raise_if_singular(J: FloatArray, tol: float, advice: str) -> None:
     The message names the first singular batch item and both singular values, then
     ``advice`` (e.g. ``"; use method='dls'"``).
     """
-    from robotik.errors import SingularityError
-
     s = np.linalg.svd(J, compute_uv=False)
     top, low = s[..., 0], s[..., -1]
     bad = low <= tol * top
@@ -203,7 +205,7 @@ class Singularity:
     twist: FloatArray | None = field(default=None, repr=False)
 
 
-def opw_singularity_factors(opw: Any, q: ArrayLike) -> tuple[Any, Any, Any]:
+def opw_singularity_factors(opw: OPWParameters, q: ArrayLike) -> tuple[Any, Any, Any]:
     """The three factors of ``det J`` of an OPW arm: ``(r, sin(theta3 + psi3), sin theta5)``.
 
     Parameters
@@ -259,7 +261,7 @@ def opw_singularity_factors(opw: Any, q: ArrayLike) -> tuple[Any, Any, Any]:
     return r, np.sin(t3 + psi3), np.sin(t5)
 
 
-def _opw_singularities(opw: Any, q: FloatArray, tol: float) -> list[Singularity]:
+def _opw_singularities(opw: OPWParameters, q: FloatArray, tol: float) -> list[Singularity]:
     r, s3, s5 = (float(x) for x in opw_singularity_factors(opw, q))
     reach = abs(opw.a1) + opw.c2 + math.hypot(opw.a2, opw.c3)
     found = []
@@ -297,20 +299,24 @@ def _rank_singularity(J: FloatArray, tol: float) -> list[Singularity]:
     return [Singularity("rank", measure, text, rank=rank, direction=direction, twist=twist)]
 
 
-def singularities(robot: Any, q: ArrayLike, *, tol: float = 1e-6) -> list[Singularity]:
+def singularities(robot: ChainLike, q: ArrayLike, *, tol: float = 1e-6,
+                  method: Literal["auto", "rank"] = "auto") -> list[Singularity]:
     """The singularities of one configuration (an empty list at a regular configuration).
 
     Parameters
     ----------
     robot : SerialRobot or Chain
-        The arm. A robot with ``opw_parameters`` (6R, ortho-parallel base, spherical wrist,
-        lateral offset ``b = 0``) is checked with the closed-form factors of ``det J``;
-        any other arm (or a bare Chain) with the singular values of its Jacobian.
+        The arm. An OPW-shaped arm (``chain.opw``: 6R, ortho-parallel base, spherical wrist)
+        with lateral offset ``b = 0`` is checked with the closed-form factors of ``det J``;
+        any other arm with the singular values of its Jacobian.
     q : array_like, shape (n,)
         One configuration.
     tol : float
         Threshold on each ``measure`` (dimensionless): a kind is reported when its measure is
         at most ``tol``.
+    method : {"auto", "rank"}
+        ``"auto"``: the closed-form factors where the arm has them (see above), else the
+        singular values; ``"rank"``: always the singular values (to compare the two).
 
     Returns
     -------
@@ -322,8 +328,8 @@ def singularities(robot: Any, q: ArrayLike, *, tol: float = 1e-6) -> list[Singul
     Raises
     ------
     ValueError
-        If ``q`` is not one finite configuration of the right length or ``tol`` is not
-        positive.
+        If ``q`` is not one finite configuration of the right length, ``tol`` is not
+        positive or ``method`` is unknown.
 
     Notes
     -----
@@ -360,9 +366,11 @@ def singularities(robot: Any, q: ArrayLike, *, tol: float = 1e-6) -> list[Singul
     chain = as_chain(robot)
     qa = check_array(q, "q", (chain.n_joints,), batch=False, what="one configuration")
     tol = check_scalar(tol, "tol", positive=True)
-    opw = getattr(robot, "opw_parameters", None)
-    if opw is not None and chain.n_joints == 6 and opw.b == 0.0:
-        return _opw_singularities(opw, qa, tol)
+    if method not in ("auto", "rank"):
+        raise ValueError(f"Expected method 'auto' or 'rank', got {method!r}")
+    geometry = chain.opw if method == "auto" else None
+    if geometry is not None and geometry.parameters.b == 0.0:
+        return _opw_singularities(geometry.parameters, qa, tol)
     return _rank_singularity(jacobian(chain, qa, frame="tool"), tol)
 
 
@@ -404,8 +412,8 @@ class ManipulabilityEllipsoid:
     def velocity_matrix(self) -> FloatArray:
         """``J_p J_p^T = U diag(sigma^2) U^T``, shape (..., 3, 3): what
         ``robotik.plotting.plot_ellipsoid(center, matrix)`` takes for this ellipsoid."""
-        return np.einsum("...ik,...k,...jk->...ij", self.axes, self.velocity_radii**2,
-                         self.axes)
+        return np.asarray(np.einsum("...ik,...k,...jk->...ij", self.axes, self.velocity_radii**2,
+                         self.axes))
 
     @property
     def volume(self) -> FloatArray | float:
@@ -414,7 +422,7 @@ class ManipulabilityEllipsoid:
         return float(v) if np.ndim(v) == 0 else v
 
 
-def manipulability_ellipsoid(robot: Any, q: ArrayLike, *,
+def manipulability_ellipsoid(robot: ChainLike, q: ArrayLike, *,
                              part: Literal["linear", "angular"] = "linear",
                              frame: Literal["world", "tool"] = "world"
                              ) -> ManipulabilityEllipsoid:
@@ -462,11 +470,9 @@ def manipulability_ellipsoid(robot: Any, q: ArrayLike, *,
     >>> e.force_radii[-1]
     np.float64(inf)
     """
-    from robotik.kinematics._forward import forward_kinematics
-
     if part not in ("linear", "angular"):
         raise ValueError(f"Expected part 'linear' or 'angular', got {part!r}")
-    frame = _check_frame(frame)
+    frame = check_frame(frame)
     chain = as_chain(robot)
     J = jacobian(chain, q, frame=frame)
     Jp = J[..., :3, :] if part == "linear" else J[..., 3:, :]

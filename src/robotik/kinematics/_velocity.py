@@ -11,16 +11,17 @@ from __future__ import annotations
 import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Literal, cast
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar
 from robotik.errors import SingularityError, SingularityWarning
-from robotik.kinematics._chain import as_chain
-from robotik.kinematics._jacobian import _check_frame, check_jacobian_array, jacobian
-from robotik.kinematics._singularities import manipulability, raise_if_singular
+
+from ._chain import ChainLike, as_chain
+from ._jacobian import check_frame, check_jacobian_array, jacobian
+from ._singularities import manipulability, raise_if_singular
 
 __all__ = ["ResolvedRateResult", "joint_velocities", "resolved_rate"]
 
@@ -122,7 +123,7 @@ def joint_velocities(J: ArrayLike, x_dot: ArrayLike, *, method: Method = "invers
         b = np.broadcast_to(xd, (*batch, m))
         return np.asarray(np.linalg.solve(Ja, b[..., None])[..., 0], dtype=np.float64)
     if method == "pinv":
-        return np.einsum("...ij,...j->...i", np.linalg.pinv(Ja, rcond=tol), xd)
+        return np.asarray(np.einsum("...ij,...j->...i", np.linalg.pinv(Ja, rcond=tol), xd))
     lam = check_scalar(damping, "damping", nonnegative=True)
     s = np.linalg.svd(Ja, compute_uv=False)
     if np.any(s[..., -1] < lam):
@@ -139,7 +140,7 @@ def joint_velocities(J: ArrayLike, x_dot: ArrayLike, *, method: Method = "invers
         raise SingularityError(
             f"Jacobian is singular (smallest singular value {float(np.min(s[..., -1])):.3g}) "
             f"and damping = {lam:.3g} does not regularize it; use damping > 0") from None
-    return np.einsum("...ij,...j->...i", JT, y)
+    return np.asarray(np.einsum("...ij,...j->...i", JT, y))
 
 
 @dataclass(frozen=True)
@@ -183,10 +184,11 @@ class ResolvedRateResult:
     @property
     def max_joint_speed(self) -> FloatArray:
         """Largest ``|qd_i|`` per sample, shape (k,)."""
-        return np.max(np.abs(self.qd), axis=-1)
+        return np.asarray(np.max(np.abs(self.qd), axis=-1))
 
 
-def resolved_rate(robot: Any, q0: ArrayLike, twist_fn: Callable[[float, FloatArray], ArrayLike],
+def resolved_rate(robot: ChainLike, q0: ArrayLike,
+                  twist_fn: Callable[[float, FloatArray], ArrayLike],
                   t: float, dt: float, *, method: Method = "inverse", damping: float = 0.05,
                   frame: Literal["world", "tool"] = "world",
                   tol: float = 1e-10) -> ResolvedRateResult:
@@ -258,7 +260,7 @@ def resolved_rate(robot: Any, q0: ArrayLike, twist_fn: Callable[[float, FloatArr
     duration = check_scalar(t, "t", positive=True)
     step = check_scalar(dt, "dt", positive=True)
     method = _check_method(method)
-    frame = _check_frame(frame)
+    frame = check_frame(frame)
     steps = max(1, round(duration / step))
     ts, qs, qds, ws, twists = [], [], [], [], []
     residual, damped, message, success = 0.0, 0, "", True

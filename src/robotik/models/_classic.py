@@ -9,7 +9,7 @@ from numpy.typing import ArrayLike
 
 from robotik._validation import check_array
 from robotik.models._solids import cylinder_inertia, rod_inertia
-from robotik.robots._serial import SerialRobot
+from robotik.robots import SerialRobot
 
 __all__ = ["planar", "puma560", "scara"]
 

@@ -4,9 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from robotik.kinematics._opw_parameters import OPWParameters
 from robotik.models._solids import box_inertia, cylinder_inertia, sphere_inertia
-from robotik.robots._serial import SerialRobot
+from robotik.robots import SerialRobot
 
 __all__ = ["irb1100", "irb1100_dh_rows"]
 
@@ -97,7 +96,9 @@ def irb1100(variant: str = "0.58") -> SerialRobot:
     -------
     SerialRobot
         Modified DH chain whose frame 6 is ABB's ``tool0`` (flange), with joint ranges,
-        axis speeds, approximate inertials and friction, and its ``opw_parameters``.
+        axis speeds, approximate inertials and friction. Its ``opw_parameters`` (derived
+        from the chain) are ``a1 = 0, a2 = -0.010, b = 0, c1 = 0.327, c2 = L2, c3 = L3,
+        c4 = 0.064`` m with ``offsets = (0, 0, -pi/2, 0, 0, 0)``, as published.
 
     Raises
     ------
@@ -133,11 +134,8 @@ def irb1100(variant: str = "0.58") -> SerialRobot:
     L2, L3 = _lengths(variant)
     masses, coms, inertias = _inertials(L2, L3)
     lower, upper = np.deg2rad(np.array(_RANGES_DEG, dtype=float)).T
-    opw = OPWParameters(a1=0.0, a2=-_ELBOW, b=0.0, c1=_C1, c2=L2, c3=L3, c4=_C4,
-                        offsets=(0.0, 0.0, -np.pi / 2, 0.0, 0.0, 0.0))
     return SerialRobot.from_modified_dh(
         irb1100_dh_rows(variant, "modified"), name=f"IRB 1100-4/{variant}",
         joint_names=tuple(f"axis{i}" for i in range(1, 7)), lower=lower, upper=upper,
         velocity_limits=np.deg2rad(np.array(_SPEEDS_DEG, dtype=float)), masses=masses,
-        coms=coms, inertias=inertias, viscous=_VISCOUS, coulomb=_COULOMB,
-        opw_parameters=opw)
+        coms=coms, inertias=inertias, viscous=_VISCOUS, coulomb=_COULOMB)

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from robotik.robots._serial import SerialRobot
+from robotik.robots import SerialRobot
 
 __all__ = ["ur3", "ur5", "ur10"]
 

@@ -45,7 +45,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
-from robotik.kinematics._chain import Chain
+from robotik.kinematics import Chain
 
 __all__ = [
     "DHTable",

@@ -7,21 +7,24 @@ the methods here only delegate to them.
 
 from __future__ import annotations
 
+import math
 import os
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_scalar
-from robotik.kinematics._chain import Chain, check_joint_values
-from robotik.kinematics._forward import forward_kinematics as _forward_kinematics
-from robotik.kinematics._forward import link_frames as _link_frames
-from robotik.kinematics._opw_parameters import OPWParameters
-from robotik.robots import _describe, _dh, _urdf
-from robotik.robots._dh import DHTable
+from robotik import kinematics
+from robotik._validation import check_array, check_scalar
+from robotik.kinematics import Chain, OPWParameters
+
+from . import _describe, _dh, _urdf
+from ._dh import DHTable
+
+if TYPE_CHECKING:
+    from robotik.dynamics import CartesianDynamics, Trajectory
 
 __all__ = ["SerialRobot"]
 
@@ -59,7 +62,8 @@ class SerialRobot:
     dh : DHTable, optional
         The DH table the robot was built from (shown by ``repr``).
     opw_parameters : OPWParameters, optional
-        Parameters of the analytic OPW inverse kinematics, when the arm has one.
+        Not needed: the parameters of the analytic OPW inverse kinematics are derived from
+        the chain (``chain.opw``). A value given is checked against the derived one.
 
     Attributes
     ----------
@@ -67,14 +71,18 @@ class SerialRobot:
         The limits as read-only float64 arrays (stored on the chain).
     joint_names : tuple of str
         One name per joint.
+    opw_parameters : OPWParameters or None
+        The chain's OPW parameters (derived from its geometry), None if it is not
+        OPW-shaped.
 
     Raises
     ------
     ValueError
         Naming the argument (and joint or link), for limits of the wrong shape or with NaN,
         ``lower > upper``, negative speed or effort limits, wrong or repeated joint names,
-        or link inertials that are not physical (negative mass or friction, an inertia that
-        is not symmetric positive semi-definite; see :func:`robotik.kinematics.check_inertials`).
+        link inertials that are not physical (negative mass or friction, an inertia that
+        is not symmetric positive semi-definite; see :func:`robotik.kinematics.check_inertials`),
+        or ``opw_parameters`` that do not describe the chain.
 
     Examples
     --------
@@ -92,7 +100,6 @@ class SerialRobot:
     name: str
     joint_names: tuple[str, ...]
     dh: DHTable | None
-    opw_parameters: OPWParameters | None
 
     def __init__(self, chain: Chain, name: str = "robot", joint_names: Sequence[str] = (),
                  lower: ArrayLike | None = None, upper: ArrayLike | None = None,
@@ -118,15 +125,23 @@ class SerialRobot:
             ("lower", lower), ("upper", upper), ("velocity_limits", velocity_limits),
             ("effort_limits", effort_limits)) if value is not None}
         chain = chain.replace(names=names, **limits)
-        attributes = {"chain": chain, "name": name, "joint_names": names, "dh": dh,
-                      "opw_parameters": opw_parameters}
+        if opw_parameters is not None:
+            _check_opw_parameters(chain, opw_parameters, name)
+        attributes = {"chain": chain, "name": name, "joint_names": names, "dh": dh}
         for key, item in attributes.items():
             object.__setattr__(self, key, item)
 
     def __reduce__(self) -> tuple[type[SerialRobot], tuple[Any, ...]]:
         # pickle and deepcopy through __init__, so copies are checked and read-only too
         return (type(self), (self.chain, self.name, self.joint_names, None, None, None, None,
-                             self.dh, self.opw_parameters))
+                             self.dh))
+
+    @property
+    def opw_parameters(self) -> OPWParameters | None:
+        """The OPW parameters of the analytic IK, derived from the chain (None if the chain
+        is not OPW-shaped); see :attr:`robotik.kinematics.Chain.opw`."""
+        geometry = self.chain.opw
+        return None if geometry is None else geometry.parameters
 
     @property
     def lower(self) -> FloatArray:
@@ -173,7 +188,9 @@ class SerialRobot:
         """A copy with some fields replaced (``chain``, ``name``, ``joint_names``, limits,
         ``dh``, ``opw_parameters``); everything is checked again.
 
-        A new ``chain`` brings its own limits unless limits are given too.
+        A new ``chain`` brings its own limits unless limits are given too; everything derived
+        from the chain (OPW parameters, generated kernels, combined inertias) lives on it,
+        so nothing of the old robot carries over.
         """
         fields = ("chain", "name", "joint_names", "lower", "upper", "velocity_limits",
                   "effort_limits", "dh", "opw_parameters")
@@ -182,8 +199,7 @@ class SerialRobot:
             raise TypeError(f"SerialRobot has no field {unknown[0]!r}; its fields are "
                             f"{', '.join(fields)}")
         values: dict[str, Any] = {"chain": self.chain, "name": self.name,
-                                  "joint_names": self.joint_names, "dh": self.dh,
-                                  "opw_parameters": self.opw_parameters}
+                                  "joint_names": self.joint_names, "dh": self.dh}
         values.update(changes)
         return type(self)(**values)
 
@@ -208,8 +224,11 @@ class SerialRobot:
         return self.with_chain(base=base)
 
     def check_q(self, q: ArrayLike, name: str = "q") -> FloatArray:
-        """Validate joint values of shape (..., n)."""
-        return check_joint_values(q, self.n_joints, name)
+        """Validate joint values of shape (..., n); warns if revolute values look like
+        degrees (:class:`~robotik.errors.DegreesWarning`)."""
+        qa = check_array(q, name, (self.n_joints,), what="joint values")
+        kinematics.warn_if_degrees(self.chain, qa, name)
+        return qa
 
     def within_limits(self, q: ArrayLike, *, tol: float = 0.0) -> NDArray[np.bool_]:
         """Whether every joint value lies within ``[lower - tol, upper + tol]``.
@@ -240,9 +259,9 @@ class SerialRobot:
         """
         qa = self.check_q(q)
         tol = check_scalar(tol, "tol", nonnegative=True)
-        return np.all((qa >= self.lower - tol) & (qa <= self.upper + tol), axis=-1)
+        return np.asarray(np.all((qa >= self.lower - tol) & (qa <= self.upper + tol), axis=-1))
 
-    # ------------------------------------------------------------- constructors (issue 3)
+    # ------------------------------------------------------------- constructors
     @classmethod
     def from_modified_dh(
         cls, rows: ArrayLike, *, joint_types: str | Sequence[str] | None = None,
@@ -252,7 +271,7 @@ class SerialRobot:
         tool: ArrayLike | None = None, masses: ArrayLike | None = None,
         coms: ArrayLike | None = None, inertias: ArrayLike | None = None,
         viscous: ArrayLike | None = None, coulomb: ArrayLike | None = None,
-        opw_parameters: Any = None,
+        opw_parameters: OPWParameters | None = None,
     ) -> SerialRobot:
         """A robot from a modified (Craig) DH table, the formula sheet's convention.
 
@@ -277,7 +296,7 @@ class SerialRobot:
         viscous, coulomb : array_like, shape (n,), optional
             Joint friction coefficients.
         opw_parameters : OPWParameters, optional
-            Parameters of the analytic OPW inverse kinematics, if the arm has one.
+            Not needed (derived from the chain); a value given is checked against it.
 
         Returns
         -------
@@ -310,7 +329,7 @@ class SerialRobot:
         tool: ArrayLike | None = None, masses: ArrayLike | None = None,
         coms: ArrayLike | None = None, inertias: ArrayLike | None = None,
         viscous: ArrayLike | None = None, coulomb: ArrayLike | None = None,
-        opw_parameters: Any = None,
+        opw_parameters: OPWParameters | None = None,
     ) -> SerialRobot:
         """A robot from a standard (distal) DH table.
 
@@ -434,7 +453,7 @@ class SerialRobot:
         >>> r.forward_kinematics(np.zeros((10, 2))).shape
         (10, 4, 4)
         """
-        return _forward_kinematics(self.chain, q)
+        return kinematics.forward_kinematics(self.chain, q)
 
     def link_frames(self, q: ArrayLike) -> FloatArray:
         """World poses of the base, joint frames 1..n and the TCP.
@@ -462,10 +481,10 @@ class SerialRobot:
         >>> r.link_frames([0.0, 0.0]).shape
         (4, 4, 4)
         """
-        return _link_frames(self.chain, q)
+        return kinematics.link_frames(self.chain, q)
 
     # ------------------------------------------------------------ velocity kinematics
-    def jacobian(self, q: ArrayLike, *, frame: str = "world",
+    def jacobian(self, q: ArrayLike, *, frame: Literal["world", "tool"] = "world",
                  link: int | None = None) -> FloatArray:
         """Geometric Jacobian ``[J_v; J_w]`` of the TCP (or joint frame ``link``), (..., 6, n).
 
@@ -478,11 +497,10 @@ class SerialRobot:
         >>> r.jacobian(np.zeros((10, 2))).shape
         (10, 6, 2)
         """
-        from robotik.kinematics._jacobian import jacobian
+        return kinematics.jacobian(self.chain, q, frame=frame, link=link)
 
-        return jacobian(self.chain, q, frame=frame, link=link)  # type: ignore[arg-type]
-
-    def singularities(self, q: ArrayLike, *, tol: float = 1e-6) -> list[Any]:
+    def singularities(self, q: ArrayLike, *, tol: float = 1e-6
+                      ) -> list[kinematics.Singularity]:
         """The singularities at one configuration (empty list if regular).
 
         OPW arms report ``"wrist"``, ``"elbow"``, ``"shoulder"``; others ``"rank"``. See
@@ -494,9 +512,7 @@ class SerialRobot:
         >>> r.singularities([0.0, 1.0])
         []
         """
-        from robotik.kinematics._singularities import singularities
-
-        return singularities(self, q, tol=tol)
+        return kinematics.singularities(self.chain, q, tol=tol)
 
     def manipulability(self, q: ArrayLike) -> FloatArray | float:
         """Yoshikawa's ``sqrt(det(J J^T))`` of the TCP Jacobian, shape (...).
@@ -509,10 +525,7 @@ class SerialRobot:
         >>> r.manipulability(np.zeros((3, 2))).shape
         (3,)
         """
-        from robotik.kinematics._jacobian import jacobian
-        from robotik.kinematics._singularities import manipulability
-
-        return manipulability(jacobian(self.chain, q))
+        return kinematics.manipulability(kinematics.jacobian(self.chain, q))
 
     def analytic_jacobian(self, q: ArrayLike, seq: str, *, extrinsic: bool,
                           tol: float = 1e-9) -> FloatArray:
@@ -527,11 +540,10 @@ class SerialRobot:
         >>> r.analytic_jacobian([0.1, 0.2], "ZYX", extrinsic=False).shape
         (6, 2)
         """
-        from robotik.kinematics._jacobian import analytic_jacobian
+        return kinematics.analytic_jacobian(self.chain, q, seq, extrinsic=extrinsic, tol=tol)
 
-        return analytic_jacobian(self, q, seq, extrinsic=extrinsic, tol=tol)
-
-    def jacobian_derivative(self, q: ArrayLike, qd: ArrayLike, *, frame: str = "world",
+    def jacobian_derivative(self, q: ArrayLike, qd: ArrayLike, *,
+                            frame: Literal["world", "tool"] = "world",
                             link: int | None = None) -> FloatArray:
         """Time derivative ``J_dot`` of the geometric Jacobian along ``qd``, (..., 6, n).
 
@@ -544,12 +556,12 @@ class SerialRobot:
         >>> r.jacobian_derivative([0.0, 0.0], [1.0, 0.0]).shape
         (6, 2)
         """
-        from robotik.kinematics._jacobian import jacobian_derivative
+        return kinematics.jacobian_derivative(self.chain, q, qd, frame=frame, link=link)
 
-        return jacobian_derivative(self, q, qd, frame=frame, link=link)  # type: ignore[arg-type]
-
-    def manipulability_ellipsoid(self, q: ArrayLike, *, part: str = "linear",
-                                 frame: str = "world") -> Any:
+    def manipulability_ellipsoid(self, q: ArrayLike, *,
+                                 part: Literal["linear", "angular"] = "linear",
+                                 frame: Literal["world", "tool"] = "world"
+                                 ) -> kinematics.ManipulabilityEllipsoid:
         """Velocity and force manipulability ellipsoids of the TCP at one configuration.
 
         See :func:`robotik.kinematics.manipulability_ellipsoid`; draw it with
@@ -562,17 +574,17 @@ class SerialRobot:
         >>> e.velocity_radii.shape
         (3,)
         """
-        from robotik.kinematics._singularities import manipulability_ellipsoid
+        return kinematics.manipulability_ellipsoid(self.chain, q, part=part, frame=frame)
 
-        return manipulability_ellipsoid(self, q, part=part, frame=frame)  # type: ignore[arg-type]
-
-    # ------------------------------------------------------------ inverse kinematics (issue 4)
+    # ------------------------------------------------------------ inverse kinematics
     def inverse_kinematics(self, T: ArrayLike, *, q_near: ArrayLike | None = None,
                            within_limits: bool = True, all_turns: bool = False,
-                           strict: bool = False, singular_tol: float = 1e-6) -> Any:
+                           strict: bool = False, singular_tol: float = 1e-6,
+                           tol: float = 1e-9) -> kinematics.IKSolutions:
         """All analytic IK solutions (the 8 OPW configurations) of TCP poses ``T`` (..., 4, 4).
 
-        Needs ``opw_parameters`` (else ValueError: use :func:`robotik.kinematics.solve_ik`).
+        Needs an OPW-shaped chain (``opw_parameters`` not None; else ValueError: use
+        :func:`robotik.kinematics.solve_ik`).
         Returns an :class:`~robotik.kinematics.IKSolutions`; see
         :func:`robotik.kinematics.analytic_inverse_kinematics` for the arguments.
 
@@ -583,11 +595,9 @@ class SerialRobot:
         >>> r.inverse_kinematics(r.forward_kinematics(np.zeros(6))).q.shape
         (8, 6)
         """
-        from robotik.kinematics._ik import analytic_inverse_kinematics
-
-        return analytic_inverse_kinematics(self, T, q_near=q_near, within_limits=within_limits,
-                                           all_turns=all_turns, strict=strict,
-                                           singular_tol=singular_tol)
+        return kinematics.analytic_inverse_kinematics(
+            self, T, q_near=q_near, within_limits=within_limits, all_turns=all_turns,
+            strict=strict, singular_tol=singular_tol, tol=tol)
 
     # --- dynamics (robotik.dynamics) ---
     def inverse_dynamics(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike, *,
@@ -605,58 +615,58 @@ class SerialRobot:
         >>> r.inverse_dynamics([0.0], [0.0], [2.0])  # m r^2 qdd
         array([0.5])
         """
-        from robotik.dynamics import _terms
+        from robotik.dynamics import inverse_dynamics
 
-        return _terms.inverse_dynamics(self.chain, q, qd, qdd, f_tcp=f_tcp, gravity=gravity)
+        return inverse_dynamics(self.chain, q, qd, qdd, f_tcp=f_tcp, gravity=gravity)
 
     def mass_matrix(self, q: ArrayLike) -> FloatArray:
         """Joint-space mass matrix ``M(q)``, (..., n, n).
 
         See :func:`robotik.dynamics.mass_matrix`.
         """
-        from robotik.dynamics import _terms
+        from robotik.dynamics import mass_matrix
 
-        return _terms.mass_matrix(self.chain, q)
+        return mass_matrix(self.chain, q)
 
     def coriolis_matrix(self, q: ArrayLike, qd: ArrayLike) -> FloatArray:
         """Christoffel Coriolis matrix ``C(q, qd)`` (``M_dot - 2C`` skew), (..., n, n).
 
         See :func:`robotik.dynamics.coriolis_matrix`.
         """
-        from robotik.dynamics import _coriolis
+        from robotik.dynamics import coriolis_matrix
 
-        return _coriolis.coriolis_matrix(self.chain, q, qd)
+        return coriolis_matrix(self.chain, q, qd)
 
     def velocity_torques(self, q: ArrayLike, qd: ArrayLike) -> FloatArray:
         """``V(q, qd) qd = C qd``, (..., n). See :func:`robotik.dynamics.velocity_torques`."""
-        from robotik.dynamics import _terms
+        from robotik.dynamics import velocity_torques
 
-        return _terms.velocity_torques(self.chain, q, qd)
+        return velocity_torques(self.chain, q, qd)
 
     def gravity_torques(self, q: ArrayLike, *,
                         gravity: ArrayLike = (0.0, 0.0, -9.81)) -> FloatArray:
         """Gravity torques ``G(q)``, (..., n). See :func:`robotik.dynamics.gravity_torques`."""
-        from robotik.dynamics import _terms
+        from robotik.dynamics import gravity_torques
 
-        return _terms.gravity_torques(self.chain, q, gravity=gravity)
+        return gravity_torques(self.chain, q, gravity=gravity)
 
     def friction_torques(self, qd: ArrayLike) -> FloatArray:
         """Friction ``f_v qd + f_c sign(qd)``, (..., n).
 
         See :func:`robotik.dynamics.friction_torques`.
         """
-        from robotik.dynamics import _terms
+        from robotik.dynamics import friction_torques
 
-        return _terms.friction_torques(self.chain, qd)
+        return friction_torques(self.chain, qd)
 
     def tcp_force_torques(self, q: ArrayLike, f_tcp: ArrayLike) -> FloatArray:
         """``J(q)^T f`` for the TCP wrench f, (..., n).
 
         See :func:`robotik.dynamics.tcp_force_torques`.
         """
-        from robotik.dynamics import _terms
+        from robotik.dynamics import tcp_force_torques
 
-        return _terms.tcp_force_torques(self.chain, q, f_tcp)
+        return tcp_force_torques(self.chain, q, f_tcp)
 
     def forward_dynamics(self, q: ArrayLike, qd: ArrayLike, tau: ArrayLike, *,
                          f_tcp: ArrayLike | None = None,
@@ -665,42 +675,43 @@ class SerialRobot:
 
         See :func:`robotik.dynamics.forward_dynamics`.
         """
-        from robotik.dynamics import _forward
+        from robotik.dynamics import forward_dynamics
 
-        return _forward.forward_dynamics(self.chain, q, qd, tau, f_tcp=f_tcp, gravity=gravity)
+        return forward_dynamics(self.chain, q, qd, tau, f_tcp=f_tcp, gravity=gravity)
 
-    def simulate(self, q0: ArrayLike, qd0: ArrayLike, torque: Any,
+    def simulate(self, q0: ArrayLike, qd0: ArrayLike,
+                 torque: ArrayLike | Callable[[float, FloatArray, FloatArray], ArrayLike],
                  t_span: tuple[float, float], *, dt: float | None = None,
-                 method: str = "rk4", gravity: ArrayLike = (0.0, 0.0, -9.81)) -> Any:
+                 method: str = "rk4", gravity: ArrayLike = (0.0, 0.0, -9.81)) -> Trajectory:
         """Simulate under drive torques (constant, sampled or ``torque(t, q, qd)``).
 
         Returns a :class:`robotik.dynamics.Trajectory` (t, q, qd, qdd, tau, energy, stuck).
         See :func:`robotik.dynamics.simulate`.
         """
-        from robotik.dynamics import _simulate
+        from robotik.dynamics import simulate
 
-        return _simulate.simulate(self.chain, q0, qd0, torque, t_span, dt=dt, method=method,
-                                  gravity=gravity)
+        return simulate(self.chain, q0, qd0, torque, t_span, dt=dt, method=method,
+                        gravity=gravity)
 
     def cartesian_dynamics(self, q: ArrayLike, qd: ArrayLike, *,
-                           gravity: ArrayLike = (0.0, 0.0, -9.81)) -> Any:
+                           gravity: ArrayLike = (0.0, 0.0, -9.81)) -> CartesianDynamics:
         """Operational-space terms ``Lambda, mu, p`` with ``f = Lambda x_dd + mu + p``.
 
         See :func:`robotik.dynamics.cartesian_dynamics`; ``.torques(x_dd)`` gives joint
         torques for a desired TCP acceleration.
         """
-        from robotik.dynamics import _cartesian
+        from robotik.dynamics import cartesian_dynamics
 
-        return _cartesian.cartesian_dynamics(self.chain, q, qd, gravity=gravity)
+        return cartesian_dynamics(self.chain, q, qd, gravity=gravity)
 
     def with_friction(self, viscous: ArrayLike, coulomb: ArrayLike) -> SerialRobot:
         """A copy with other joint friction coefficients.
 
         See :func:`robotik.dynamics.with_friction`.
         """
-        from robotik.dynamics import _payload
+        from robotik.dynamics import with_friction
 
-        return self.replace(chain=_payload.with_friction(self.chain, viscous, coulomb))
+        return self.replace(chain=with_friction(self.chain, viscous, coulomb))
 
     def with_payload(self, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
                      inertia: ArrayLike | None = None) -> SerialRobot:
@@ -708,9 +719,9 @@ class SerialRobot:
 
         See :func:`robotik.dynamics.with_payload`.
         """
-        from robotik.dynamics import _payload
+        from robotik.dynamics import with_payload
 
-        return self.replace(chain=_payload.with_payload(self.chain, mass, com, inertia))
+        return self.replace(chain=with_payload(self.chain, mass, com, inertia))
 
     # ------------------------------------------------------------------------ display
     def __repr__(self) -> str:
@@ -718,3 +729,31 @@ class SerialRobot:
 
     def _repr_html_(self) -> str:
         return _describe.robot_html(self)
+
+
+def _check_opw_parameters(chain: Chain, given: object, name: str) -> None:
+    """Raise unless ``given`` are the OPW parameters derived from ``chain``."""
+    if not isinstance(given, OPWParameters):
+        raise TypeError(f"Expected opw_parameters to be OPWParameters or None, got "
+                        f"{type(given).__name__}")
+    if chain.n_joints != 6:
+        raise ValueError(f"Expected a 6-joint robot for OPW parameters, got {chain.n_joints} "
+                         f"joints in {name!r}: drop opw_parameters")
+    geometry = chain.opw
+    if geometry is None:
+        raise ValueError(
+            f"opw_parameters given for {name!r}, but its chain is not OPW-shaped (6 revolute "
+            "joints, axes 2 and 3 parallel and perpendicular to axis 1, a spherical wrist): "
+            "it has no analytic inverse kinematics; drop opw_parameters")
+    derived = geometry.parameters
+    lengths = ("a1", "a2", "b", "c1", "c2", "c3", "c4")
+    same = (all(abs(getattr(given, k) - getattr(derived, k)) <= 1e-9 for k in lengths)
+            and given.signs == derived.signs
+            and all(abs(math.remainder(a - b, 2.0 * math.pi)) <= 1e-9
+                    for a, b in zip(given.offsets, derived.offsets, strict=True)))
+    if not same:
+        raise ValueError(
+            f"Expected opw_parameters that describe the chain of {name!r}, got {given}; the "
+            f"chain's geometry gives {derived} (the same arm may have other, equivalent "
+            "descriptions; robotik uses this one). Drop opw_parameters: robot.opw_parameters "
+            "is derived from the chain")

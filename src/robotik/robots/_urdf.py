@@ -34,7 +34,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from robotik.kinematics._chain import Chain
+from robotik.kinematics import Chain
 from robotik.rotations import matrix_from_euler
 
 __all__ = ["matrix_from_rpy", "robot_fields_from_urdf"]
