@@ -115,8 +115,10 @@ def test_gravity_torque_by_hand_planar():
     data = model.createData()
     tau = pin.rnea(model, data, np.zeros(2), np.zeros(2), np.zeros(2))
     g = 9.81
-    # arm horizontal: tau1 = g (m1 l1/2 + m2 (l1 + l2/2)), tau2 = g m2 l2/2
-    np.testing.assert_allclose(tau, [g * (2.0 * 0.5 + 1.0 * 1.25), g * 1.0 * 0.25], rtol=1e-3)
+    # arm horizontal: tau1 = g (m1 l1/2 + m2 (l1 + l2/2)), tau2 = g m2 l2/2 (exact up to
+    # rounding: the lever arms and masses are binary fractions)
+    np.testing.assert_allclose(tau, [g * (2.0 * 0.5 + 1.0 * 1.25), g * 1.0 * 0.25],
+                               rtol=1e-14)
 
 
 @pytest.mark.parametrize(("factory", "name"), [(ur5, "ur5"), (ur3, "ur3_limited"),

@@ -9,6 +9,7 @@ from robotik.errors import SingularityError, UnreachablePoseError
 from robotik.kinematics import CartesianPath, cartesian_path, confdata_from_joints
 from robotik.models import irb1100
 from robotik.rotations import quaternion_from_matrix
+from robotik.transforms import rot_z
 
 
 @pytest.fixture(scope="module")
@@ -94,7 +95,8 @@ def test_explicit_configuration_and_q_start(robot) -> None:
     T1[2, 3] += 0.05
     path = cartesian_path(robot, T0, T1, 11, q_start=q0)
     assert path.cfx == 2 and path.success
-    np.testing.assert_allclose(path.q[0], q0, atol=1e-4)
+    # the start pose is reproduced (slerp at s = 0 rounds it) in q_start's own copies
+    np.testing.assert_allclose(path.q[0], q0, atol=1e-12)
     forced = cartesian_path(robot, T0, T1, 11, cfx=0)
     assert forced.cfx == 0 and forced.success
     assert confdata_from_joints(robot.opw_parameters, forced.q[0])[3] == 0
@@ -105,7 +107,7 @@ def test_joint_limit_on_the_way(robot) -> None:
     q0 = np.deg2rad([0, 10, -20, 0, 0.0, 350])
     q0[4] = np.deg2rad(90)  # tool pointing down: q6 turns the tool about the vertical
     T0 = robot.forward_kinematics(q0)
-    T1 = robot.forward_kinematics(q0 + np.deg2rad([0, 0, 0, 0, 0, 100]))
+    T1 = T0 @ rot_z(np.deg2rad(100))  # q6 + 100 deg (the flange z is axis 6), beyond range
     with pytest.raises(UnreachablePoseError, match="joint 6 leaves its range"):
         cartesian_path(robot, T0, T1, 21, q_start=q0)
 

@@ -55,7 +55,7 @@ def test_euler_rate_matrix_batch_and_hyphenated_sequence(rng: np.random.Generato
                                                              extrinsic=False), atol=1e-15)
     with pytest.raises(ValueError, match="extrinsic"):
         euler_rate_matrix(phi, "ZYZ", extrinsic=None)  # type: ignore[arg-type]
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"two consecutive equal axes .* got 'ZZY'"):
         euler_rate_matrix(phi, "ZZY", extrinsic=False)
 
 

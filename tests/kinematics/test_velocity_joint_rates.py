@@ -61,7 +61,7 @@ def test_dls_equals_its_svd_form_and_is_bounded(rng: np.random.Generator) -> Non
         qd = joint_velocities(J, xd, method="dls", damping=lam)
     np.testing.assert_allclose(qd, expected, atol=1e-10)
     assert np.linalg.norm(qd) <= np.linalg.norm(xd) / (2 * lam) + 1e-12
-    with pytest.raises(SingularityError):
+    with pytest.raises(SingularityError, match=r"Jacobian is singular .*use method='dls'"):
         joint_velocities(jacobian(irb1100(), [0.1, 0.2, -0.3, 0.4, 0.0, 0.5]), xd)
     # the exact inverse there gives rates orders of magnitude larger
     assert np.linalg.norm(joint_velocities(J, xd)) > 100 * np.linalg.norm(qd)

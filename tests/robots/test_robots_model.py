@@ -125,7 +125,7 @@ def test_defaults_and_copies():
     lower[0] = 5.0  # the robot holds its own read-only copy
     assert r.lower[0] == -1.0
     assert r.lower.dtype == np.float64 and not r.lower.flags.writeable
-    with pytest.raises(dataclasses.FrozenInstanceError):
+    with pytest.raises(dataclasses.FrozenInstanceError, match="cannot assign to field 'name'"):
         r.name = "other"  # type: ignore[misc]
     with pytest.raises(ValueError, match="lower <= upper"):
         r.replace(upper=[-5.0, 0.0])

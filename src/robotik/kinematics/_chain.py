@@ -234,6 +234,12 @@ class Chain:
         return derive_opw(self)
 
     @cached_property
+    def ranges(self) -> JointRanges:
+        """The joint limits as floats, with the joints grouped by how iterative solvers keep
+        them in range (see :class:`JointRanges`)."""
+        return JointRanges.of(self)
+
+    @cached_property
     def radian_bounds(self) -> tuple[float, ...]:
         """Per joint, the magnitude above which a joint value looks like degrees.
 
@@ -297,6 +303,47 @@ velocity_limits, effort_limits
 
 #: Cached properties of a chain that depend on its :data:`GEOMETRY_FIELDS` only.
 GEOMETRY_CACHE = ("canonical", "kernels", "opw")
+
+
+@dataclass(frozen=True)
+class JointRanges:
+    """The joint limits of a chain as floats, and the joints grouped by their range.
+
+    Attributes
+    ----------
+    lower, upper : tuple of n floats
+        Position limits (rad or m), ``-inf``/``inf`` where unlimited.
+    wrap : tuple of int
+        Joints with finite limits spanning at least a full turn (revolute): a value outside
+        the range is brought back by whole turns.
+    clip : tuple of int
+        The other joints with a finite limit: a value outside is clipped.
+    free : tuple of int
+        Revolute joints without limits (any value; one turn is the same pose).
+    """
+
+    lower: tuple[float, ...]
+    upper: tuple[float, ...]
+    wrap: tuple[int, ...]
+    clip: tuple[int, ...]
+    free: tuple[int, ...]
+
+    @staticmethod
+    def of(chain: Chain) -> JointRanges:
+        lower, upper = chain.lower.tolist(), chain.upper.tolist()
+        prismatic = chain.prismatic.tolist()
+        wrap, clip, free = [], [], []
+        for i in range(chain.n_joints):
+            lo, hi = lower[i], upper[i]
+            if lo == -math.inf and hi == math.inf:
+                if not prismatic[i]:
+                    free.append(i)
+            elif math.isfinite(lo) and math.isfinite(hi) and hi - lo >= 2.0 * math.pi:
+                wrap.append(i)
+            else:
+                clip.append(i)
+        return JointRanges(lower=tuple(lower), upper=tuple(upper), wrap=tuple(wrap),
+                           clip=tuple(clip), free=tuple(free))
 
 
 def _joint_labels(n: int, names: Sequence[str] | None) -> list[str]:

@@ -203,7 +203,8 @@ class Traced:
 
 
 def damped_solve_kernel(m: int, n: int, corrected: bool = False) -> GeneratedKernel:
-    """``solve(J, e, lam)`` -> the n entries of ``dq = (J^T J + lam I)^-1 J^T e``.
+    """``solve(J, e, lam)`` -> the n entries of ``dq = (J^T J + lam I)^-1 J^T e`` and the
+    decrease of ``|e|^2`` the linear model predicts for the step, ``dq^T (J^T e + lam dq)``.
 
     ``J`` holds the m x n entries row-major, ``e`` m entries, ``lam > 0`` the damping. With
     ``corrected`` (m = 6) the kernel is ``solve(J, M, e, lam)`` and uses the Jacobian whose
@@ -242,7 +243,10 @@ def damped_solve_kernel(m: int, n: int, corrected: bool = False) -> GeneratedKer
     for i in reversed(range(n)):  # D L^T x = y
         x[i] = em.combine([(1.0, y[i], inv_d[i])]
                           + [(-1.0, L[k][i], x[k]) for k in range(i + 1, n)])
-    return compile_kernel(f"damped_solve_{m}x{n}", args, em.lines, x)
+    # the decrease of |e|^2 the linear model predicts: x^T (g + lam x)
+    predicted = em.combine([(1.0, x[i], em.combine([(1.0, g[i], 1.0), (1.0, "lam", x[i])]))
+                            for i in range(n)])
+    return compile_kernel(f"damped_solve_{m}x{n}", args, em.lines, [*x, predicted])
 
 
 class ChainKernels:
@@ -328,15 +332,27 @@ class ChainKernels:
         return [*(e for z, _ in parts for e in z), *(e for _, o in parts for e in o),
                 target[3], target[7], target[11], *R]
 
-    @property
-    def pose_jacobian(self) -> Kernel:
-        """The TCP pose (12 entries, row-major 3x4) and the world Jacobian (6 x n) at once,
-        sharing the frames (the residual and its Jacobian in numeric IK)."""
-        def build() -> GeneratedKernel:
+    def residual(self, position_only: bool) -> GeneratedKernel:
+        """``residual(q, t, sin, cos)`` for numeric IK, against the 12 entries ``t`` of a
+        target pose (row-major 3x4): the position error ``p* - p`` (3 entries), unless
+        ``position_only`` the rotation error ``R* R^T`` (9 entries, row-major), then the
+        world Jacobian (6 x n, or its 3 x n position rows), sharing the frames."""
+        key = ("residual", position_only)
+        fn = self._built.get(key)
+        if fn is None:
             walk = _Walk(self._chain, self._chain.n_joints)
-            return self._compile("pose_jacobian", walk,
-                                 [*walk.tcp, *_jacobian_rows(walk, None, "world")])
-        return self._get(("pose_jacobian",), build)
+            em, tcp = walk.em, walk.tcp
+            t = [em.new(f"t[{k}]") for k in range(12)]
+            result = [em.combine([(1.0, t[k], 1.0), (-1.0, tcp[k], 1.0)]) for k in (3, 7, 11)]
+            rows = _jacobian_rows(walk, None, "world")
+            if position_only:
+                rows = rows[: 3 * self._chain.n_joints]
+            else:  # entry (i, j) of R* R^T: row i of R* . row j of R
+                result += [em.combine([(1.0, t[4 * i + k], tcp[4 * j + k]) for k in range(3)])
+                           for i in range(3) for j in range(3)]
+            fn = self._built[key] = compile_kernel("residual", ("q", "t", "sin", "cos"),
+                                                   em.lines, [*result, *rows])
+        return fn
 
     @property
     def pose_error(self) -> GeneratedKernel:

@@ -20,7 +20,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import ARRAY, FLOAT, Column, Ops, assemble
+from robotik._columns import ARRAY, FLOAT, Column, GeneratedKernel, Ops, assemble
 from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.rotations import axis_angle_from_matrix
 from robotik.transforms import check_pose
@@ -32,8 +32,13 @@ __all__ = ["IKResult", "solve_ik"]
 FloatArray = NDArray[np.float64]
 Method = Literal["lm", "dls"]
 
-#: LM: damping factor on rejected / accepted steps, its bounds, and the initial damping
-_LM_UP, _LM_DOWN, _LM_MIN, _LM_MAX, _LM_START = 4.0, 0.25, 1e-12, 1e6, 1e-2
+#: LM: the bounds and the initial value of the damping, and the strongest decrease per
+#: accepted step (Nielsen's update, see _iterate)
+_LM_MIN, _LM_MAX, _LM_START, _LM_SHRINK = 1e-12, 1e6, 1e-2, 0.01
+#: a batch iterates on numpy columns while more than this many targets are left, then on
+#: floats target by target: one iteration costs about 40 float iterations as columns of any
+#: short length (the numpy call overhead), measured on the UR5
+_FEW = 32
 #: random samples per restart and the LM iterations each gets before the best is kept
 _SAMPLES = 16
 _PROBE_ITERATIONS = 5
@@ -131,7 +136,7 @@ def _rows_to_show(flagged: NDArray[np.bool_], total: int, limit: int = 10) -> li
 
 
 # ------------------------------------------------------------------ the residual model
-def _rotation_vector(ops: Ops, E: list[Column]) -> tuple[list[Column], Column]:
+def _rotation_vector(ops: Ops, E: Sequence[Column]) -> tuple[list[Column], Column]:
     """``log(E)^vee`` of rotation-matrix entries (row-major) and the angle, robust near pi."""
     wx, wy, wz = 0.5 * (E[7] - E[5]), 0.5 * (E[2] - E[6]), 0.5 * (E[3] - E[1])
     c = 0.5 * (E[0] + E[4] + E[8] - 1.0)
@@ -166,22 +171,17 @@ class _Settings:
     wrap: tuple[int, ...]
     #: ... and the other limited joints (clipped; held when a step pushes them outwards)
     clip: tuple[int, ...]
-    pose_jacobian: Kernel
+    residual: GeneratedKernel
     solve: GeneratedKernel
 
 
 def _settings(chain: Chain, method: str, position_only: bool, max_iterations: int,
               tol: float, damping: float) -> _Settings:
-    lower, upper = chain.lower.tolist(), chain.upper.tolist()
-    turn = _full_turn(chain).tolist()
-    limited = [i for i in range(chain.n_joints)
-               if not (lower[i] == -math.inf and upper[i] == math.inf)]
+    ranges = chain.ranges
     return _Settings(
         method=method, position_only=position_only, max_iterations=max_iterations, tol=tol,
-        damping=damping, n=chain.n_joints, lower=tuple(lower), upper=tuple(upper),
-        wrap=tuple(i for i in limited if turn[i]),
-        clip=tuple(i for i in limited if not turn[i]),
-        pose_jacobian=chain.kernels.pose_jacobian,
+        damping=damping, n=chain.n_joints, lower=ranges.lower, upper=ranges.upper,
+        wrap=ranges.wrap, clip=ranges.clip, residual=chain.kernels.residual(position_only),
         solve=chain.kernels.damped_solve(3, False) if position_only
         else chain.kernels.damped_solve(6, True))
 
@@ -197,24 +197,13 @@ def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Colu
     ``position_only``), since ``log(R_err exp(-w)) = phi - Jr^-1(phi) w``. Far from the target
     this keeps the Gauss-Newton direction true to the error.
     """
-    out = s.pose_jacobian(q, ops.sin, ops.cos)
-    dp = [target[3] - out[3], target[7] - out[7], target[11] - out[11]]
-    J = list(out[12:])
+    out = s.residual(q, target, ops.sin, ops.cos)
+    dx, dy, dz = out[0], out[1], out[2]
     if s.position_only:
-        return dp, dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2], J[: 3 * s.n], []
-    # R_err = R* R^T: entry (i, j) = row i of R* . row j of R
-    t0, t1, t2, t4, t5, t6, t8, t9, t10 = (target[0], target[1], target[2], target[4],
-                                           target[5], target[6], target[8], target[9],
-                                           target[10])
-    r0, r1, r2, r4, r5, r6, r8, r9, r10 = (out[0], out[1], out[2], out[4], out[5], out[6],
-                                           out[8], out[9], out[10])
-    E = [t0 * r0 + t1 * r1 + t2 * r2, t0 * r4 + t1 * r5 + t2 * r6, t0 * r8 + t1 * r9 + t2 * r10,
-         t4 * r0 + t5 * r1 + t6 * r2, t4 * r4 + t5 * r5 + t6 * r6, t4 * r8 + t5 * r9 + t6 * r10,
-         t8 * r0 + t9 * r1 + t10 * r2, t8 * r4 + t9 * r5 + t10 * r6,
-         t8 * r8 + t9 * r9 + t10 * r10]
-    (px, py, pz), theta = _rotation_vector(ops, E)
-    e = [dp[0], dp[1], dp[2], px, py, pz]
-    cost = dp[0] * dp[0] + dp[1] * dp[1] + dp[2] * dp[2] + px * px + py * py + pz * pz
+        return [dx, dy, dz], dx * dx + dy * dy + dz * dz, list(out[3:]), []
+    (px, py, pz), theta = _rotation_vector(ops, out[3:12])
+    e = [dx, dy, dz, px, py, pz]
+    cost = dx * dx + dy * dy + dz * dz + px * px + py * py + pz * pz
     # Jr^-1 = I + S/2 + k S^2 with S = [phi]x, S^2 = phi phi^T - theta^2 I
     small = theta < _SMALL_ANGLE
     tt = ops.where(small, 1.0, theta)
@@ -225,7 +214,7 @@ def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Colu
     M = [d + kx * px, kx * py - 0.5 * pz, kx * pz + 0.5 * py,
          kx * py + 0.5 * pz, d + ky * py, ky * pz - 0.5 * px,
          kx * pz - 0.5 * py, ky * pz + 0.5 * px, d + kz * pz]
-    return e, cost, J, M
+    return e, cost, list(out[12:]), M
 
 
 # ------------------------------------------------------------------ the iteration
@@ -240,15 +229,24 @@ class _Targets:
     J: list[Column]
     M: list[Column]
     lam: Column
+    nu: Column
 
     def take(self, keep: NDArray[np.bool_]) -> _Targets:
         """The targets where ``keep`` holds (columns only)."""
         def pick(cols: list[Column]) -> list[Column]:
             # constant entries (a zero Jacobian column) stay floats
             return [c[keep] if isinstance(c, np.ndarray) else c for c in cols]
-        cost, lam = pick([self.cost, self.lam])
+        cost, lam, nu = pick([self.cost, self.lam, self.nu])
         return _Targets(q=pick(self.q), target=pick(self.target), e=pick(self.e), cost=cost,
-                        J=pick(self.J), M=pick(self.M), lam=lam)
+                        J=pick(self.J), M=pick(self.M), lam=lam, nu=nu)
+
+    def item(self, j: int) -> _Targets:
+        """Target ``j`` of a batch as floats."""
+        def pick(cols: list[Column]) -> list[Column]:
+            return [float(c[j]) if isinstance(c, np.ndarray) else c for c in cols]
+        cost, lam, nu = pick([self.cost, self.lam, self.nu])
+        return _Targets(q=pick(self.q), target=pick(self.target), e=pick(self.e), cost=cost,
+                        J=pick(self.J), M=pick(self.M), lam=lam, nu=nu)
 
 
 class _Finished:
@@ -290,13 +288,6 @@ def _choose(ops: Ops, cond: Any, a: list[Column], b: list[Column]) -> list[Colum
     return [ops.where(cond, x, y) for x, y in zip(a, b, strict=True)]
 
 
-def _full_turn(chain: Chain) -> NDArray[np.bool_]:
-    """Joints with finite limits spanning at least a full turn (revolute joints only)."""
-    lower, upper = chain.lower, chain.upper
-    span = np.where(np.isfinite(lower) & np.isfinite(upper), upper - lower, 0.0)
-    return np.asarray(span >= _TWO_PI)
-
-
 def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
     """Clip into the limits; joints whose range spans a full turn are wrapped instead."""
     for i in s.wrap:
@@ -311,39 +302,43 @@ def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
     return q
 
 
-def _step(ops: Ops, s: _Settings, state: _Targets) -> list[Column]:
-    """The damped least-squares step ``(J'^T J' + lam I)^-1 J'^T e``; joints at a limit that
-    the step pushes outwards are held (their Jacobian columns zeroed: projected LM)."""
-    def solve(J: list[Column]) -> list[Column]:
-        if s.position_only:
-            return list(s.solve(J, state.e, state.lam))
-        return list(s.solve(J, state.M, state.e, state.lam))
-
-    dq = solve(state.J)
+def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
+    """The damped least-squares step ``(J'^T J' + lam I)^-1 J'^T e`` (n entries) and the
+    decrease of the cost it predicts (the last entry); joints at a limit that the step
+    pushes outwards are held (their Jacobian columns zeroed: projected LM)."""
+    J = state.J
+    out = (s.solve(J, state.e, state.lam) if s.position_only
+           else s.solve(J, state.M, state.e, state.lam))
+    if not s.clip:
+        return out
     held: dict[int, Any] = {}
     for i in s.clip:
-        h = (((state.q[i] <= s.lower[i]) & (dq[i] < 0.0))
-             | ((state.q[i] >= s.upper[i]) & (dq[i] > 0.0)))
+        h = (((state.q[i] <= s.lower[i]) & (out[i] < 0.0))
+             | ((state.q[i] >= s.upper[i]) & (out[i] > 0.0)))
         if ops.any(h):
             held[i] = h
     if not held:
-        return dq
+        return out
     n = s.n
-    return solve([ops.where(held[k % n], 0.0, x) if k % n in held else x
-                  for k, x in enumerate(state.J)])
+    J = [ops.where(held[k % n], 0.0, x) if k % n in held else x for k, x in enumerate(J)]
+    return (s.solve(J, state.e, state.lam) if s.position_only
+            else s.solve(J, state.M, state.e, state.lam))
 
 
-def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None) -> _Finished:
+def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
+             start: int = 0) -> _Finished:
     """Run one attempt: LM (or DLS) steps until converged, stuck or out of iterations.
 
     The same code runs one target on floats (``size`` None) and a batch of ``size``
-    targets on columns; a batch iterates only on the targets that are not done yet.
+    targets on columns; a batch iterates only on the targets that are not done yet, and
+    hands the last :data:`_FEW` of them to the float path. ``start`` is the number of
+    iterations already done.
     """
     lm = s.method == "lm"
     tol2 = s.tol * s.tol
     out = _Finished(s.n, size)
     current: _Targets | None = state
-    it = 0
+    it = start
     while current is not None:
         done = current.cost < tol2
         if lm:  # stuck: the damping at its maximum, no descent left
@@ -354,19 +349,34 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None) -> _Fini
             current = out.retire(current, done, it)
             if current is None:
                 break
-        dq = _step(ops, s, current)
-        q_new = _project(ops, s, [a + b for a, b in zip(current.q, dq, strict=True)])
+        if out.index is not None and out.index.size <= _FEW:
+            for j, target in enumerate(out.index.tolist()):
+                one = _iterate(FLOAT, s, current.item(j), None, it)
+                out.q[:, target] = one.q[:, 0]
+                out.cost[target] = one.cost[0]
+                out.iterations[target] = one.iterations[0]
+            break
+        step = _step(ops, s, current)
+        predicted = step[-1]
+        q_new = _project(ops, s, [a + b for a, b in zip(current.q, step, strict=False)])
         e_new, cost_new, J_new, M_new = _evaluate(ops, s, q_new, current.target)
         it += 1
         accept: Any = cost_new < current.cost if lm else True
+        if lm:
+            # Nielsen's update from the gain ratio rho (actual / predicted decrease): the
+            # damping shrinks by max(0.01, 1 - (2 rho - 1)^3) after an accepted step (a
+            # good linear prediction allows a near Gauss-Newton step) and grows by nu, which
+            # doubles, after each rejected one (H. B. Nielsen, IMM-REP-1999-05)
+            gain = (current.cost - cost_new) / ops.where(predicted > 0.0, predicted, 1.0)
+            shrink = ops.maximum(_LM_SHRINK, 1.0 - (2.0 * gain - 1.0) ** 3)
+            current.lam = ops.minimum(ops.maximum(
+                current.lam * ops.where(accept, shrink, current.nu), _LM_MIN), _LM_MAX)
+            current.nu = ops.where(accept, 2.0, 2.0 * current.nu)
         current.q = _choose(ops, accept, q_new, current.q)
         current.e = _choose(ops, accept, e_new, current.e)
         current.J = _choose(ops, accept, J_new, current.J)
         current.M = _choose(ops, accept, M_new, current.M)
         current.cost = _choose(ops, accept, [cost_new], [current.cost])[0]
-        if lm:
-            current.lam = ops.minimum(ops.maximum(
-                current.lam * ops.where(accept, _LM_DOWN, _LM_UP), _LM_MIN), _LM_MAX)
     return out
 
 
@@ -389,7 +399,8 @@ def _run(s: _Settings, T: FloatArray, q: FloatArray, *, on_floats: bool
     e, cost, J, M = _evaluate(ops, s, q_cols, target)
     lam0 = _LM_START if s.method == "lm" else s.damping**2
     state = _Targets(q=q_cols, target=target, e=e, cost=cost, J=J, M=M,
-                     lam=lam0 if on_floats else np.full(k, lam0))
+                     lam=lam0 if on_floats else np.full(k, lam0),
+                     nu=2.0 if on_floats else np.full(k, 2.0))
     out = _iterate(ops, s, state, None if on_floats else k)
     return out.q.T, np.sqrt(out.cost), out.iterations
 
@@ -428,8 +439,9 @@ def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Me
         Start configurations (broadcast against the targets); projected into the limits.
     method : {"lm", "dls"}
         ``"lm"``: Levenberg-Marquardt, damped least squares whose damping adapts per target
-        (decreased after a step that lowers the error, increased and the step rejected
-        otherwise). ``"dls"``: damped least squares with the fixed damping ``damping``.
+        (decreased after a step that lowers the error, the more the better the linear model
+        predicted the decrease; increased and the step rejected otherwise). ``"dls"``:
+        damped least squares with the fixed damping ``damping``.
     position_only : bool
         Match only the TCP position (3 equations), e.g. for planar or redundant arms.
     max_iterations : int
@@ -510,44 +522,46 @@ def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Me
         batch = batch_shape(T, qa, ("T_target", "q0"))
         Tf = np.broadcast_to(T, (*batch, 4, 4)).reshape(-1, 4, 4)
         q = np.broadcast_to(qa, (*batch, n)).reshape(-1, n)
-    generator = rng_from(rng) if restarts else None
     settings = _settings(chain, method, bool(position_only), max_iterations, tol, damping)
-    N = q.shape[0]
-    best_q = q.copy()
-    best_res = np.full(N, np.inf)
-    iterations = np.zeros(N, dtype=np.int64)
-    attempts = np.zeros(N, dtype=np.int64)
-    todo = np.arange(N)
-    for attempt in range(restarts + 1):
-        if attempt and generator is not None:
+    best_q, best_res, iterations = _run(settings, Tf, q, on_floats=not batch)
+    attempts = np.ones(q.shape[0], dtype=np.int64)
+    if restarts and float(best_res.max()) >= tol:
+        generator = rng_from(rng)
+        todo = np.flatnonzero(best_res >= tol)
+        for _ in range(restarts):
             q_start = _restart_points(chain, Tf[todo], generator, settings.position_only)
-        else:
-            q_start = q[todo]
-        q_end, res, its = _run(settings, Tf[todo], q_start, on_floats=not batch)
-        iterations[todo] += its + (_PROBE_ITERATIONS if attempt else 0)
-        attempts[todo] += 1
-        better = res < best_res[todo]
-        best_q[todo[better]] = q_end[better]
-        best_res[todo[better]] = res[better]
-        todo = todo[best_res[todo] >= tol]
-        if todo.size == 0:
-            break
-    # unlimited revolute joints come back as their copy in (-pi, pi] (the same pose)
-    free = ~chain.prismatic & np.isinf(chain.lower) & np.isinf(chain.upper)
-    if free.any():
-        best_q[:, free] -= _TWO_PI * np.round(best_q[:, free] / _TWO_PI)
-    inside = np.all((best_q >= chain.lower) & (best_q <= chain.upper), axis=-1)
-    success = (best_res < tol) & inside
+            q_end, res, its = _run(settings, Tf[todo], q_start, on_floats=not batch)
+            iterations[todo] += its + _PROBE_ITERATIONS
+            attempts[todo] += 1
+            better = res < best_res[todo]
+            best_q[todo[better]] = q_end[better]
+            best_res[todo[better]] = res[better]
+            todo = todo[best_res[todo] >= tol]
+            if todo.size == 0:
+                break
+    free = chain.ranges.free  # revolute joints without limits come back in [-pi, pi]
     if not batch:
-        ok, res1, it1 = bool(success[0]), float(best_res[0]), int(iterations[0])
+        q1 = best_q[0].tolist()
+        for i in free:
+            q1[i] -= _TWO_PI * round(q1[i] / _TWO_PI)
+        inside = all(lo <= v <= hi for v, lo, hi in zip(q1, settings.lower, settings.upper,
+                                                        strict=True))
+        res1, it1, at1 = float(best_res[0]), int(iterations[0]), int(attempts[0])
+        ok = res1 < tol and inside
         if ok:
             msg = f"converged: residual {res1:.2e} after {it1} iterations"
         else:
             msg = (f"did not converge: residual {res1:.2e} after {it1} iterations in "
-                   f"{int(attempts[0])} attempt(s); the target may be unreachable or outside "
-                   "the joint limits")
-        return IKResult(q=best_q[0], success=ok, iterations=it1, residual=res1, message=msg,
-                        attempts=int(attempts[0]), within_limits=bool(inside[0]))
+                   f"{at1} attempt(s); the target may be unreachable or outside the joint "
+                   "limits")
+        return IKResult(q=np.array(q1), success=ok, iterations=it1, residual=res1,
+                        message=msg, attempts=at1, within_limits=inside)
+    if free:
+        cols = list(free)
+        best_q[:, cols] -= _TWO_PI * np.round(best_q[:, cols] / _TWO_PI)
+    inside = np.all((best_q >= chain.lower) & (best_q <= chain.upper), axis=-1)
+    success = (best_res < tol) & inside
+    N = q.shape[0]
     count = int(np.count_nonzero(success))
     msg = f"{count} of {N} targets converged (residual < {tol:g})"
     return IKResult(q=best_q.reshape(*batch, n), success=success.reshape(batch),

@@ -32,6 +32,8 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
+from robotik.transforms import invert_transform
+
 from ._opw_parameters import OPWParameters
 
 if TYPE_CHECKING:
@@ -138,7 +140,9 @@ def derive_opw(chain: Chain) -> OPWGeometry | None:
 
     Use the cached :attr:`Chain.opw <robotik.kinematics.Chain.opw>`.
     """
+    # imported here: the chain module imports this one (Chain.opw)
     from ._chain import joint_motion
+    from ._opw import opw_forward
 
     if chain.n_joints != 6 or bool(np.any(chain.prismatic)):
         return None
@@ -219,11 +223,6 @@ def derive_opw(chain: Chain) -> OPWGeometry | None:
     if float(F_flange[:3, 2] @ z6) > 1.0 - _GEOM_TOL:  # the flange's x fixes theta6
         xF = F_flange[:3, 0]
         theta[5] = math.atan2(float(xF @ y4), float(xF @ x5))
-    x6 = math.cos(theta[5]) * x5 + math.sin(theta[5]) * y4
-    y6 = np.cross(z6, x6)
-    T_link0_opw6 = _frame(x6, y6, z6, C + c4 * z6)
-    base = _identity_or(_frame(xB, yB, zB, OB))
-    flange = _identity_or(np.linalg.inv(T_link0_opw6) @ F_flange)
     signs = (s1, 1, s3, s4, s5, s6)
     # q = s (theta + o) with theta the model angle at q = 0: o = -theta
     offsets = tuple(_wrap(-t) for t in theta)
@@ -233,14 +232,20 @@ def derive_opw(chain: Chain) -> OPWGeometry | None:
                                signs=signs)
     except ValueError:  # no elbow (c2 = 0, or a2 = c3 = 0)
         return None
+    base = _identity_or(_frame(xB, np.cross(zB, xB), zB, OB))
+    # the OPW flange frame at q = 0 (rigid by construction): the flange's place in it
+    T_link0_opw6 = base @ opw_forward(params, np.zeros(6))
+    R = T_link0_opw6[:3, :3]
+    flange = np.eye(4)
+    flange[:3, :3] = R.T @ F_flange[:3, :3]
+    flange[:3, 3] = R.T @ (F_flange[:3, 3] - T_link0_opw6[:3, 3])
+    flange = _identity_or(flange)
     geometry = _with_world(chain, params, base, flange)
     return geometry if _reproduces(chain, geometry) else None
 
 
 def _with_world(chain: Chain, params: OPWParameters, base: FloatArray, flange: FloatArray
                 ) -> OPWGeometry:
-    from robotik.transforms import invert_transform
-
     eye = np.eye(4)
     front, back = chain.base @ base, flange @ chain.tool
     for a in (base, flange):
