@@ -53,7 +53,7 @@ def test_converges_from_a_nearby_start() -> None:
 
 @pytest.mark.parametrize("name", ["ur5", "panda"])
 def test_solve_rate_from_random_starts(name: str, request: pytest.FixtureRequest) -> None:
-    # issue 4: >= 99 % of 1000 random reachable poses with restarts=5 (counted, not timed)
+    # >= 99 % of 1000 random reachable poses with restarts=5 (counted, not timed)
     robot = request.getfixturevalue(name)
     rng = np.random.default_rng(4)
     n = 1000

@@ -19,7 +19,7 @@ def one_joint_chain(**arrays):
     return Chain(placements=[np.eye(4)], axes=[[0, 0, 1]], prismatic=[False], **arrays)
 
 
-# ------------------------------------------------------------------ inertials (issue 3)
+# ------------------------------------------------------------------ inertials
 @pytest.mark.parametrize("convention", sorted(FRONT_ENDS))
 def test_dh_keywords_with_a_bad_inertia_raise_naming_the_link(convention):
     build = FRONT_ENDS[convention]

@@ -27,6 +27,7 @@ from robotik._columns import (
     Emitter,
     Entry,
     GeneratedKernel,
+    Ops,
     clean,
     compile_kernel,
     format_entry,
@@ -35,7 +36,8 @@ from robotik._columns import (
 if TYPE_CHECKING:
     from ._chain import Chain, ChainLike
 
-__all__ = ["ChainKernels", "Kernel", "Traced", "damped_solve_kernel", "kernel_source"]
+__all__ = ["TRACED_OPS", "ChainKernels", "Kernel", "Traced", "TracingOps", "damped_solve_kernel",
+           "kernel_source"]
 
 FloatArray = NDArray[np.float64]
 Function = Callable[[Column], Column]
@@ -201,6 +203,58 @@ class Traced:
     def __neg__(self) -> Traced:
         return Traced(self.em, self.em.combine([(-1.0, self.entry, 1.0)]))
 
+    def _raw(self, expr: str) -> Traced:
+        return Traced(self.em, self.em.new(expr))
+
+    def __truediv__(self, other: object) -> Traced:
+        return self._raw(f"{format_entry(self.entry)} / {format_entry(self._of(other))}")
+
+    def __rtruediv__(self, other: object) -> Traced:
+        return self._raw(f"{format_entry(self._of(other))} / {format_entry(self.entry)}")
+
+    def __lt__(self, other: object) -> Traced:
+        return self._raw(f"{format_entry(self.entry)} < {format_entry(self._of(other))}")
+
+    def __le__(self, other: object) -> Traced:
+        return self._raw(f"{format_entry(self.entry)} <= {format_entry(self._of(other))}")
+
+    def __gt__(self, other: object) -> Traced:
+        return self._raw(f"{format_entry(self.entry)} > {format_entry(self._of(other))}")
+
+
+class TracingOps:
+    """The :class:`robotik._columns.Ops` functions a traced formula calls, as emitted calls
+    of the kernel's arguments ``sin, cos, atan2, sqrt0, where`` (see :data:`TRACED_OPS`).
+
+    Formulas traced with it must not branch on their values (``any`` is not available).
+    """
+
+    def __init__(self, em: Emitter) -> None:
+        self.em = em
+
+    def _call(self, name: str, *args: object) -> Traced:
+        text = ", ".join(format_entry(Traced._of(a)) for a in args)
+        return Traced(self.em, self.em.new(f"{name}({text})"))
+
+    def sin(self, x: object) -> Traced:
+        return self._call("sin", x)
+
+    def cos(self, x: object) -> Traced:
+        return self._call("cos", x)
+
+    def atan2(self, y: object, x: object) -> Traced:
+        return self._call("atan2", y, x)
+
+    def sqrt0(self, x: object) -> Traced:
+        return self._call("sqrt0", x)
+
+    def where(self, cond: object, a: object, b: object) -> Traced:
+        return self._call("where", cond, a, b)
+
+
+#: The argument names of a kernel traced with :class:`TracingOps`, after its data.
+TRACED_OPS = ("sin", "cos", "atan2", "sqrt0", "where")
+
 
 def damped_solve_kernel(m: int, n: int, corrected: bool = False) -> GeneratedKernel:
     """``solve(J, e, lam)`` -> the n entries of ``dq = (J^T J + lam I)^-1 J^T e`` and the
@@ -332,11 +386,14 @@ class ChainKernels:
         return [*(e for z, _ in parts for e in z), *(e for _, o in parts for e in o),
                 target[3], target[7], target[11], *R]
 
-    def residual(self, position_only: bool) -> GeneratedKernel:
-        """``residual(q, t, sin, cos)`` for numeric IK, against the 12 entries ``t`` of a
-        target pose (row-major 3x4): the position error ``p* - p`` (3 entries), unless
-        ``position_only`` the rotation error ``R* R^T`` (9 entries, row-major), then the
-        world Jacobian (6 x n, or its 3 x n position rows), sharing the frames."""
+    def residual(self, position_only: bool,
+                 rotation: Callable[[Ops, Sequence[Column]], Sequence[Column]]
+                 ) -> GeneratedKernel:
+        """``residual(q, t, sin, cos, atan2, sqrt0, where)`` for numeric IK, against the 12
+        entries ``t`` of a target pose (row-major 3x4): the position error ``p* - p`` (3
+        entries); unless ``position_only`` the rotation error ``E = R* R^T`` (9 entries,
+        row-major) and ``rotation(ops, E)`` traced; then the world Jacobian (6 x n, or its
+        3 x n position rows). One straight-line function sharing the frames."""
         key = ("residual", position_only)
         fn = self._built.get(key)
         if fn is None:
@@ -348,10 +405,13 @@ class ChainKernels:
             if position_only:
                 rows = rows[: 3 * self._chain.n_joints]
             else:  # entry (i, j) of R* R^T: row i of R* . row j of R
-                result += [em.combine([(1.0, t[4 * i + k], tcp[4 * j + k]) for k in range(3)])
-                           for i in range(3) for j in range(3)]
-            fn = self._built[key] = compile_kernel("residual", ("q", "t", "sin", "cos"),
-                                                   em.lines, [*result, *rows])
+                E = [em.combine([(1.0, t[4 * i + k], tcp[4 * j + k]) for k in range(3)])
+                     for i in range(3) for j in range(3)]
+                traced = rotation(cast(Ops, TracingOps(em)),
+                                  cast(list[Column], [Traced(em, e) for e in E]))
+                result += [*E, *(Traced._of(x) for x in traced)]
+            fn = self._built[key] = compile_kernel(
+                "residual", ("q", "t", *TRACED_OPS), em.lines, [*result, *rows])
         return fn
 
     @property

@@ -20,7 +20,7 @@ from typing import Any, Literal
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import ARRAY, FLOAT, Column, GeneratedKernel, Ops, assemble
+from robotik._columns import ARRAY, FLOAT, Column, GeneratedKernel, Ops, assemble, single
 from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.rotations import axis_angle_from_matrix
 from robotik.transforms import check_pose
@@ -136,54 +136,70 @@ def _rows_to_show(flagged: NDArray[np.bool_], total: int, limit: int = 10) -> li
 
 
 # ------------------------------------------------------------------ the residual model
-def _rotation_vector(ops: Ops, E: Sequence[Column]) -> tuple[list[Column], Column]:
-    """``log(E)^vee`` of rotation-matrix entries (row-major) and the angle, robust near pi."""
+def _rotation_error(ops: Ops, E: Sequence[Column]) -> list[Column]:
+    """``[phi (3), theta, cos theta, M (9)]`` of the rotation error ``E = R* R^T`` (row-major):
+    ``phi = log(E)^vee`` from the skew part of E (accurate except near theta = pi, see
+    :func:`_evaluate`) and ``M = Jr^-1(phi)`` (:func:`_correction`). Branch-free: traced into
+    the chain's residual kernel (:meth:`~robotik.kinematics._kernels.ChainKernels.residual`).
+    """
     wx, wy, wz = 0.5 * (E[7] - E[5]), 0.5 * (E[2] - E[6]), 0.5 * (E[3] - E[1])
     c = 0.5 * (E[0] + E[4] + E[8] - 1.0)
     s = ops.sqrt0(wx * wx + wy * wy + wz * wz)
-    angle = ops.atan2(s, c)
+    theta = ops.atan2(s, c)
     tiny = s <= 1e-12
-    scale = ops.where(tiny, 1.0, angle / ops.where(tiny, 1.0, s))
-    phi = [wx * scale, wy * scale, wz * scale]
-    far = c < _FAR
-    if ops.any(far):  # near pi the skew part loses the axis: the robust conversion
-        batch = None if ops is FLOAT else (np.size(phi[0]),)
-        axis, ang = axis_angle_from_matrix(assemble(E, batch, (3, 3)), atol=1e-6)
-        robust = axis * np.asarray(ang)[..., None]
-        phi = [ops.where(far, float(robust[..., r]) if batch is None else robust[..., r],
-                         phi[r]) for r in range(3)]
-    return phi, angle
+    scale = ops.where(tiny, 1.0, theta / ops.where(tiny, 1.0, s))
+    px, py, pz = wx * scale, wy * scale, wz * scale
+    return [px, py, pz, theta, c, *_correction(ops, px, py, pz, theta)]
 
 
-@dataclass(frozen=True)
+def _correction(ops: Ops, px: Column, py: Column, pz: Column, theta: Column) -> list[Column]:
+    """``Jr^-1(phi) = I + S/2 + k S^2`` (row-major) with ``S = [phi]x``, ``theta = |phi|``:
+    ``log(R_err exp(-w)) = phi - Jr^-1(phi) w`` for a small rotation w (the right Jacobian
+    of SO(3) inverted); ``S^2 = phi phi^T - theta^2 I``."""
+    small = theta < _SMALL_ANGLE
+    tt = ops.where(small, 1.0, theta)
+    k = ops.where(small, 1.0 / 12.0 + theta * theta / 720.0,
+                  1.0 / (tt * tt) - (1.0 + ops.cos(tt)) / (2.0 * tt * ops.sin(tt)))
+    d = 1.0 - k * theta * theta
+    kx, ky, kz = k * px, k * py, k * pz
+    return [d + kx * px, kx * py - 0.5 * pz, kx * pz + 0.5 * py,
+            kx * py + 0.5 * pz, d + ky * py, ky * pz - 0.5 * px,
+            kx * pz - 0.5 * py, ky * pz + 0.5 * px, d + kz * pz]
+
+
+def _robust_rotation_vector(ops: Ops, E: Sequence[Column]) -> list[Column]:
+    """``log(E)^vee`` by the robust axis-angle conversion (used near theta = pi, where the
+    skew part of E loses the axis)."""
+    batch = None if ops is FLOAT else (np.size(E[0]),)
+    axis, angle = axis_angle_from_matrix(assemble(E, batch, (3, 3)), atol=1e-6)
+    phi = axis * np.asarray(angle)[..., None]
+    return [float(phi[r]) for r in range(3)] if batch is None else [phi[:, r] for r in range(3)]
+
+
 class _Settings:
     """What one attempt needs, computed once per call (floats and kernels of the chain)."""
 
-    method: str
-    position_only: bool
-    max_iterations: int
-    tol: float
-    damping: float
-    n: int
-    lower: tuple[float, ...]
-    upper: tuple[float, ...]
-    #: joints with finite limits spanning a full turn (wrapped into the range) ...
-    wrap: tuple[int, ...]
-    #: ... and the other limited joints (clipped; held when a step pushes them outwards)
-    clip: tuple[int, ...]
-    residual: GeneratedKernel
-    solve: GeneratedKernel
+    __slots__ = ("clip", "damping", "lower", "max_iterations", "method", "n", "position_only",
+                 "residual", "solve", "tol", "upper", "wrap")
 
-
-def _settings(chain: Chain, method: str, position_only: bool, max_iterations: int,
-              tol: float, damping: float) -> _Settings:
-    ranges = chain.ranges
-    return _Settings(
-        method=method, position_only=position_only, max_iterations=max_iterations, tol=tol,
-        damping=damping, n=chain.n_joints, lower=ranges.lower, upper=ranges.upper,
-        wrap=ranges.wrap, clip=ranges.clip, residual=chain.kernels.residual(position_only),
-        solve=chain.kernels.damped_solve(3, False) if position_only
-        else chain.kernels.damped_solve(6, True))
+    def __init__(self, chain: Chain, method: str, position_only: bool, max_iterations: int,
+                 tol: float, damping: float) -> None:
+        ranges = chain.ranges
+        self.method = method
+        self.position_only = position_only
+        self.max_iterations = max_iterations
+        self.tol = tol
+        self.damping = damping
+        self.n = chain.n_joints
+        self.lower: tuple[float, ...] = ranges.lower
+        self.upper: tuple[float, ...] = ranges.upper
+        #: joints with finite limits spanning a full turn (wrapped into the range) ...
+        self.wrap: tuple[int, ...] = ranges.wrap
+        #: ... and the other limited joints (clipped; held when a step pushes them outwards)
+        self.clip: tuple[int, ...] = ranges.clip
+        self.residual: GeneratedKernel = chain.kernels.residual(position_only, _rotation_error)
+        self.solve: GeneratedKernel = (chain.kernels.damped_solve(3, False) if position_only
+                                       else chain.kernels.damped_solve(6, True))
 
 
 def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Column]
@@ -194,27 +210,22 @@ def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Colu
     3x4 target pose. The residual model is ``e(q + dq) = e(q) - J' dq``: the position rows of
     ``J'`` are the world Jacobian's, the rotation rows ``M J_w`` with ``M = Jr^-1(phi)`` the
     inverse right Jacobian of SO(3) at the error ``phi`` (9 entries, row-major; empty for
-    ``position_only``), since ``log(R_err exp(-w)) = phi - Jr^-1(phi) w``. Far from the target
-    this keeps the Gauss-Newton direction true to the error.
+    ``position_only``). Far from the target this keeps the Gauss-Newton direction true to
+    the error. One generated kernel computes it all (:func:`_rotation_error` traced in).
     """
-    out = s.residual(q, target, ops.sin, ops.cos)
+    out = s.residual(q, target, ops.sin, ops.cos, ops.atan2, ops.sqrt0, ops.where)
     dx, dy, dz = out[0], out[1], out[2]
     if s.position_only:
         return [dx, dy, dz], dx * dx + dy * dy + dz * dz, list(out[3:]), []
-    (px, py, pz), theta = _rotation_vector(ops, out[3:12])
-    e = [dx, dy, dz, px, py, pz]
+    px, py, pz, theta, c = out[12:17]
+    M = list(out[17:26])
+    far = c < _FAR
+    if ops.any(far):  # near pi the skew part of R* R^T loses the axis
+        robust = _robust_rotation_vector(ops, out[3:12])
+        px, py, pz = (ops.where(far, a, b) for a, b in zip(robust, (px, py, pz), strict=True))
+        M = _correction(ops, px, py, pz, theta)
     cost = dx * dx + dy * dy + dz * dz + px * px + py * py + pz * pz
-    # Jr^-1 = I + S/2 + k S^2 with S = [phi]x, S^2 = phi phi^T - theta^2 I
-    small = theta < _SMALL_ANGLE
-    tt = ops.where(small, 1.0, theta)
-    k = ops.where(small, 1.0 / 12.0 + theta * theta / 720.0,
-                  1.0 / (tt * tt) - (1.0 + ops.cos(tt)) / (2.0 * tt * ops.sin(tt)))
-    d = 1.0 - k * theta * theta
-    kx, ky, kz = k * px, k * py, k * pz
-    M = [d + kx * px, kx * py - 0.5 * pz, kx * pz + 0.5 * py,
-         kx * py + 0.5 * pz, d + ky * py, ky * pz - 0.5 * px,
-         kx * pz - 0.5 * py, ky * pz + 0.5 * px, d + kz * pz]
-    return e, cost, list(out[12:]), M
+    return [dx, dy, dz, px, py, pz], cost, list(out[26:]), M
 
 
 # ------------------------------------------------------------------ the iteration
@@ -282,23 +293,24 @@ class _Finished:
 
 
 def _choose(ops: Ops, cond: Any, a: list[Column], b: list[Column]) -> list[Column]:
-    """``a`` where ``cond`` holds, else ``b``, entry by entry (one branch for floats)."""
-    if cond is True or ops is FLOAT:
-        return a if cond else b
-    return [ops.where(cond, x, y) for x, y in zip(a, b, strict=True)]
+    """``a`` where ``cond`` holds, else ``b``, entry by entry (columns)."""
+    where = ops.where
+    return [where(cond, x, y) for x, y in zip(a, b, strict=True)]
 
 
 def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
     """Clip into the limits; joints whose range spans a full turn are wrapped instead."""
+    lower, upper, any_ = s.lower, s.upper, ops.any
     for i in s.wrap:
-        v, lo = q[i], s.lower[i]
-        outside = (v < lo) | (v > s.upper[i])
-        if ops.any(outside):
+        v, lo = q[i], lower[i]
+        outside = (v < lo) | (v > upper[i])
+        if outside is not False and any_(outside):  # (a float's test is a plain bool)
             q[i] = ops.where(outside, lo + (v - lo) % _TWO_PI, v)
     for i in s.clip:
         v = q[i]
-        if ops.any((v < s.lower[i]) | (v > s.upper[i])):
-            q[i] = ops.minimum(ops.maximum(v, s.lower[i]), s.upper[i])
+        outside = (v < lower[i]) | (v > upper[i])
+        if outside is not False and any_(outside):
+            q[i] = ops.minimum(ops.maximum(v, lower[i]), upper[i])
     return q
 
 
@@ -367,42 +379,69 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
             # damping shrinks by max(0.01, 1 - (2 rho - 1)^3) after an accepted step (a
             # good linear prediction allows a near Gauss-Newton step) and grows by nu, which
             # doubles, after each rejected one (H. B. Nielsen, IMM-REP-1999-05)
-            gain = (current.cost - cost_new) / ops.where(predicted > 0.0, predicted, 1.0)
+            where = ops.where
+            gain = (current.cost - cost_new) / where(predicted > 0.0, predicted, 1.0)
             shrink = ops.maximum(_LM_SHRINK, 1.0 - (2.0 * gain - 1.0) ** 3)
             current.lam = ops.minimum(ops.maximum(
-                current.lam * ops.where(accept, shrink, current.nu), _LM_MIN), _LM_MAX)
-            current.nu = ops.where(accept, 2.0, 2.0 * current.nu)
-        current.q = _choose(ops, accept, q_new, current.q)
-        current.e = _choose(ops, accept, e_new, current.e)
-        current.J = _choose(ops, accept, J_new, current.J)
-        current.M = _choose(ops, accept, M_new, current.M)
-        current.cost = _choose(ops, accept, [cost_new], [current.cost])[0]
+                current.lam * where(accept, shrink, current.nu), _LM_MIN), _LM_MAX)
+            current.nu = where(accept, 2.0, 2.0 * current.nu)
+        if ops is FLOAT or accept is True:  # one branch for a single target
+            if accept:
+                current.q, current.e, current.J, current.M = q_new, e_new, J_new, M_new
+                current.cost = cost_new
+        else:
+            current.q = _choose(ops, accept, q_new, current.q)
+            current.e = _choose(ops, accept, e_new, current.e)
+            current.J = _choose(ops, accept, J_new, current.J)
+            current.M = _choose(ops, accept, M_new, current.M)
+            current.cost = ops.where(accept, cost_new, current.cost)
     return out
+
+
+def _attempt(ops: Ops, s: _Settings, target: list[Column], q: list[Column],
+             size: int | None) -> _Finished:
+    """One attempt from the starts ``q`` (projected into the limits first) towards the 12
+    ``target`` entries (3x4, row-major): floats for one target (``size`` None), else
+    columns of ``size`` targets."""
+    q = _project(ops, s, q)
+    e, cost, J, M = _evaluate(ops, s, q, target)
+    lam = _LM_START if s.method == "lm" else s.damping**2
+    state = _Targets(q=q, target=target, e=e, cost=cost, J=J, M=M,
+                     lam=lam if size is None else np.full(size, lam),
+                     nu=2.0 if size is None else np.full(size, 2.0))
+    return _iterate(ops, s, state, size)
 
 
 def _run(s: _Settings, T: FloatArray, q: FloatArray, *, on_floats: bool
          ) -> tuple[FloatArray, FloatArray, NDArray[np.int64]]:
     """One attempt for targets ``T`` (k, 4, 4) from ``q`` (k, n): q, residual, iterations.
 
-    The starts are projected into the limits first. ``on_floats`` (k = 1): the iteration
-    runs on Python floats.
+    ``on_floats`` (k = 1): the iteration runs on Python floats.
     """
     k = T.shape[0]
-    ops = FLOAT if on_floats else ARRAY
     if on_floats:
-        target: list[Column] = T[0, :3].ravel().tolist()
-        q_cols: list[Column] = q[0].tolist()
+        out = _attempt(FLOAT, s, T[0, :3].ravel().tolist(), q[0].tolist(), None)
     else:
-        target = list(np.ascontiguousarray(T[:, :3].reshape(k, 12).T))
-        q_cols = list(np.ascontiguousarray(q.T))
-    q_cols = _project(ops, s, q_cols)
-    e, cost, J, M = _evaluate(ops, s, q_cols, target)
-    lam0 = _LM_START if s.method == "lm" else s.damping**2
-    state = _Targets(q=q_cols, target=target, e=e, cost=cost, J=J, M=M,
-                     lam=lam0 if on_floats else np.full(k, lam0),
-                     nu=2.0 if on_floats else np.full(k, 2.0))
-    out = _iterate(ops, s, state, None if on_floats else k)
+        out = _attempt(ARRAY, s, list(np.ascontiguousarray(T[:, :3].reshape(k, 12).T)),
+                       list(np.ascontiguousarray(q.T)), k)
     return out.q.T, np.sqrt(out.cost), out.iterations
+
+
+def _single_result(s: _Settings, free: tuple[int, ...], q: list[float], residual: float,
+                   iterations: int, attempts: int) -> IKResult:
+    """The :class:`IKResult` of one target (revolute joints without limits in [-pi, pi])."""
+    for i in free:
+        q[i] -= _TWO_PI * round(q[i] / _TWO_PI)
+    inside = all(lo <= v <= hi for v, lo, hi in zip(q, s.lower, s.upper, strict=True))
+    ok = residual < s.tol and inside
+    if ok:
+        msg = f"converged: residual {residual:.2e} after {iterations} iterations"
+    else:
+        msg = (f"did not converge: residual {residual:.2e} after {iterations} iterations in "
+               f"{attempts} attempt(s); the target may be unreachable or outside the joint "
+               "limits")
+    return IKResult(q=np.array(q), success=ok, iterations=iterations, residual=residual,
+                    message=msg, attempts=attempts, within_limits=inside)
 
 
 def _restart_points(chain: Chain, T: FloatArray, rng: np.random.Generator,
@@ -416,7 +455,7 @@ def _restart_points(chain: Chain, T: FloatArray, rng: np.random.Generator,
     lo = np.where(np.isfinite(chain.lower), chain.lower, -np.pi)
     hi = np.where(np.isfinite(chain.upper), chain.upper, np.pi)
     cands = rng.uniform(lo, hi, (M * _SAMPLES, n))
-    probe = _settings(chain, "lm", position_only, _PROBE_ITERATIONS, 0.0, 1.0)
+    probe = _Settings(chain, "lm", position_only, _PROBE_ITERATIONS, 0.0, 1.0)
     q, res, _ = _run(probe, np.repeat(T, _SAMPLES, axis=0), cands, on_floats=False)
     pick = np.argmin(res.reshape(M, _SAMPLES), axis=-1)
     return np.asarray(q.reshape(M, _SAMPLES, n)[np.arange(M), pick])
@@ -513,17 +552,26 @@ def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Me
     max_iterations = check_count(max_iterations, "max_iterations", 1)
     restarts = check_count(restarts, "restarts", 0)
     T = check_pose(T_target, "T_target")
-    qa = check_array(q0, "q0", (n,), what="joint values")
-    warn_if_degrees(chain, qa, "q0")
-    if T.ndim == 2 and qa.ndim == 1:  # one target
+    settings = _Settings(chain, method, bool(position_only), max_iterations, tol, damping)
+    free = chain.ranges.free  # revolute joints without limits come back in [-pi, pi]
+    values = single(q0, (n,)) if T.ndim == 2 else None
+    if values is not None:  # one target: on floats, and done if the first attempt is
+        warn_if_degrees(chain, values, "q0")
+        one = _attempt(FLOAT, settings, T[:3].ravel().tolist(), list[Column](values), None)
+        q1, res1, it1 = one.q[:, 0].tolist(), math.sqrt(one.cost[0]), int(one.iterations[0])
+        if res1 < tol or not restarts:
+            return _single_result(settings, free, q1, res1, it1, 1)
         batch: tuple[int, ...] = ()
-        Tf, q = T[None], qa[None]
+        Tf, q = T[None], np.array([values])
+        best_q, best_res = np.array([q1]), np.array([res1])
+        iterations = np.array([it1], dtype=np.int64)
     else:
+        qa = check_array(q0, "q0", (n,), what="joint values")
+        warn_if_degrees(chain, qa, "q0")
         batch = batch_shape(T, qa, ("T_target", "q0"))
         Tf = np.broadcast_to(T, (*batch, 4, 4)).reshape(-1, 4, 4)
         q = np.broadcast_to(qa, (*batch, n)).reshape(-1, n)
-    settings = _settings(chain, method, bool(position_only), max_iterations, tol, damping)
-    best_q, best_res, iterations = _run(settings, Tf, q, on_floats=not batch)
+        best_q, best_res, iterations = _run(settings, Tf, q, on_floats=not batch)
     attempts = np.ones(q.shape[0], dtype=np.int64)
     if restarts and float(best_res.max()) >= tol:
         generator = rng_from(rng)
@@ -539,23 +587,9 @@ def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Me
             todo = todo[best_res[todo] >= tol]
             if todo.size == 0:
                 break
-    free = chain.ranges.free  # revolute joints without limits come back in [-pi, pi]
     if not batch:
-        q1 = best_q[0].tolist()
-        for i in free:
-            q1[i] -= _TWO_PI * round(q1[i] / _TWO_PI)
-        inside = all(lo <= v <= hi for v, lo, hi in zip(q1, settings.lower, settings.upper,
-                                                        strict=True))
-        res1, it1, at1 = float(best_res[0]), int(iterations[0]), int(attempts[0])
-        ok = res1 < tol and inside
-        if ok:
-            msg = f"converged: residual {res1:.2e} after {it1} iterations"
-        else:
-            msg = (f"did not converge: residual {res1:.2e} after {it1} iterations in "
-                   f"{at1} attempt(s); the target may be unreachable or outside the joint "
-                   "limits")
-        return IKResult(q=np.array(q1), success=ok, iterations=it1, residual=res1,
-                        message=msg, attempts=at1, within_limits=inside)
+        return _single_result(settings, free, best_q[0].tolist(), float(best_res[0]),
+                              int(iterations[0]), int(attempts[0]))
     if free:
         cols = list(free)
         best_q[:, cols] -= _TWO_PI * np.round(best_q[:, cols] / _TWO_PI)

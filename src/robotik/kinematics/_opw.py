@@ -35,8 +35,6 @@ __all__ = ["forward_entries", "opw_forward", "opw_inverse", "pose_entries", "sol
 
 FloatArray = NDArray[np.float64]
 
-_PI = math.pi
-_TWO_PI = 2.0 * math.pi
 #: relative slack on the law-of-cosines argument before a pose counts as out of reach
 _REACH_TOL = 1e-12
 #: a law-of-cosines argument within this of +-1 is the stretched (folded) elbow itself: the
