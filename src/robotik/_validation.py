@@ -14,6 +14,7 @@ from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "check_array",
+    "check_choice",
     "check_count",
     "check_finite",
     "check_positive",
@@ -131,6 +132,33 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
     if nonnegative and not value >= 0:
         raise ValueError(f"Expected {name} >= 0, got {value}")
     return value
+
+
+def check_choice(value: Any, name: str, choices: Sequence[str]) -> str:
+    """``value`` if it is one of the strings ``choices``; else ``ValueError`` listing them.
+
+    A near miss (another case, surrounding blanks, or a number whose text is a choice) is
+    not accepted, but the message names the choice that was probably meant.
+
+    Examples
+    --------
+    >>> check_choice("urdf", "inertials", ("published", "urdf"))
+    'urdf'
+    >>> check_choice(0.58, "variant", ("0.58", "0.475"))
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected variant to be one of '0.58', '0.475', got 0.58 (a float); pass ...
+    """
+    if isinstance(value, str) and value in choices:
+        return value
+    accepted = ", ".join(repr(c) for c in choices)
+    msg = f"Expected {name} to be one of {accepted}, got {value!r}"
+    if not isinstance(value, str):
+        msg += f" (a {type(value).__name__})"
+    meant = [c for c in choices if str(value).strip().lower() == c.lower()]
+    if meant:
+        msg += f"; pass {name}={meant[0]!r}"
+    raise ValueError(msg)
 
 
 def check_count(value: Any, name: str, minimum: int = 0) -> int:

@@ -94,6 +94,9 @@ def planar(lengths: Sequence[float] | ArrayLike, *,
     >>> np.round(r.forward_kinematics([0.0, np.pi / 2])[:3, 3], 6)
     array([1. , 0.5, 0. ])
     """
+    if np.ndim(lengths) == 0:
+        raise ValueError(f"Expected lengths to be a sequence of link lengths in m, one per "
+                         f"joint (e.g. planar([0.5, 0.4]) for a 2R arm), got {lengths!r}")
     lengths_a = check_array(lengths, "lengths", (None,), batch=False)
     n = lengths_a.shape[0]
     if n < 1 or np.any(lengths_a <= 0):

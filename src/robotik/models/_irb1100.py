@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from robotik._validation import check_choice
 from robotik.kinematics._opw_parameters import OPWParameters
 from robotik.models._solids import box_inertia, cylinder_inertia, sphere_inertia
 from robotik.robots._serial import SerialRobot
@@ -22,9 +23,7 @@ _MASSES = [5.0, 4.0, 3.5, 2.0, 1.0, 0.5]
 
 
 def _lengths(variant: str) -> tuple[float, float]:
-    if variant not in _LENGTHS:
-        raise ValueError(f"Expected variant '0.475' or '0.58', got {variant!r}")
-    return _LENGTHS[variant]
+    return _LENGTHS[check_choice(variant, "variant", tuple(_LENGTHS))]
 
 
 def irb1100_dh_rows(variant: str = "0.58", convention: str = "modified") -> np.ndarray:
@@ -54,13 +53,11 @@ def irb1100_dh_rows(variant: str = "0.58", convention: str = "modified") -> np.n
     """
     L2, L3 = _lengths(variant)
     h = np.pi / 2
-    if convention == "modified":
+    if check_choice(convention, "convention", ("modified", "standard")) == "modified":
         return np.array([[0, 0, 0, _C1], [-h, 0, -h, 0], [0, L2, 0, 0], [-h, _ELBOW, 0, L3],
                          [h, 0, 0, 0], [-h, 0, np.pi, _C4]], dtype=float)
-    if convention == "standard":
-        return np.array([[0, _C1, 0, -h], [-h, 0, L2, 0], [0, 0, _ELBOW, -h], [0, L3, 0, h],
-                         [0, 0, 0, -h], [np.pi, _C4, 0, 0]], dtype=float)
-    raise ValueError(f"Expected convention 'modified' or 'standard', got {convention!r}")
+    return np.array([[0, _C1, 0, -h], [-h, 0, L2, 0], [0, 0, _ELBOW, -h], [0, L3, 0, h],
+                     [0, 0, 0, -h], [np.pi, _C4, 0, 0]], dtype=float)
 
 
 def _inertials(L2: float, L3: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from robotik._validation import check_choice
 from robotik.robots._serial import SerialRobot
 
 __all__ = ["ur3", "ur5", "ur10"]
@@ -110,14 +111,13 @@ _UR10 = _URData(
 def _build(data: _URData, inertials: str) -> SerialRobot:
     rows = np.column_stack([np.zeros(6), data.d, data.a, _ALPHA])
     moments = np.array(data.urdf_moments)
+    check_choice(inertials, "inertials", ("published", "urdf"))
     if inertials == "published":
         masses, coms = np.array(data.masses), np.array(data.coms)
         # the URDF's solid-cylinder tensors, scaled to the published masses
         moments = moments * (masses / np.array(data.urdf_masses))[:, None]
-    elif inertials == "urdf":
-        masses, coms = np.array(data.urdf_masses), np.array(data.urdf_coms)
     else:
-        raise ValueError(f"Expected inertials 'published' or 'urdf', got {inertials!r}")
+        masses, coms = np.array(data.urdf_masses), np.array(data.urdf_coms)
     inertias = np.array([np.diag(m) for m in moments])
     lower = np.array(data.lower)
     return SerialRobot.from_standard_dh(

@@ -8,7 +8,13 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
+from robotik.rotations._checks import (
+    ATOL,
+    angle_scale,
+    as_float_array,
+    check_flag,
+    check_rotation_matrix,
+)
 from robotik.rotations._ops import ARRAY, SCALAR, Ops, assemble, columns, run_columns
 
 __all__ = [
@@ -38,7 +44,8 @@ def unit_axis(axis: ArrayLike, name: str = "axis") -> FloatArray:
     return np.asarray(arr / norm[..., None])
 
 
-def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
+def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
+                           ) -> FloatArray:
     """Rotation by ``angle`` about ``axis`` (Rodrigues' formula).
 
     Parameters
@@ -51,6 +58,8 @@ def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     angle : float or array_like, shape (...)
         Rotation angle in radians (right-hand rule about ``axis``); broadcasts with
         ``axis[..., 0]``.
+    degrees : bool
+        If True, ``angle`` is in degrees.
 
     Returns
     -------
@@ -59,7 +68,7 @@ def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        On wrong shapes, NaN/inf, or a zero-length axis.
+        On wrong shapes, NaN/inf, a zero-length axis, or ``degrees`` not True or False.
 
     Notes
     -----
@@ -80,21 +89,29 @@ def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
+    >>> matrix_from_axis_angle([0, 0, 1], 90.0, degrees=True).round(12)
+    array([[ 0., -1.,  0.],
+           [ 1.,  0.,  0.],
+           [ 0.,  0.,  1.]])
     """
-    (x, y, z), theta, shape = axis_and_angle(axis, angle)
+    (x, y, z), theta, shape = axis_and_angle(axis, angle, degrees=degrees)
     ops = SCALAR if shape is None else ARRAY
     return assemble(_rodrigues(x, y, z, ops.cos(theta), ops.sin(theta)), shape, (3, 3))
 
 
-def axis_and_angle(axis: ArrayLike, angle: ArrayLike
+def axis_and_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
                    ) -> tuple[list[Any], Any, tuple[int, ...] | None]:
-    """The checked unit axis (x, y, z), the angle, and the batch shape they broadcast to.
+    """The checked unit axis (x, y, z), the angle (rad), and the batch shape they broadcast to.
 
     One axis and one angle come back as Python floats with shape ``None`` (for the
     :data:`SCALAR` kernels), anything else as numpy columns with the broadcast shape.
-    Raises on wrong shapes, NaN/inf, a zero-length axis or one whose length overflows.
+    ``degrees=True`` takes ``angle`` in degrees. Raises on wrong shapes, NaN/inf, a
+    zero-length axis or one whose length overflows.
     """
     theta = as_float_array(angle, "angle")
+    scale = 1.0 if degrees is False else angle_scale(degrees)
+    if scale != 1.0:
+        theta = theta * scale
     k = as_float_array(axis, "axis", (3,), what="axis")
     if k.ndim == 1 and theta.ndim == 0:
         x, y, z = k.tolist()
@@ -162,7 +179,8 @@ def axis_angle_kernel(r: list, ops: Ops):  # type: ignore[no-untyped-def, type-a
     )
 
 
-def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatArray, FloatArray]:
+def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL, degrees: bool = False
+                           ) -> tuple[FloatArray, FloatArray]:
     """Unit axis and angle in [0, pi] of rotation matrices, robust at 0 and near pi.
 
     Parameters
@@ -171,6 +189,8 @@ def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatAr
         Rotation matrices (orthonormal within ``atol``, det +1).
     atol : float
         Tolerance of the rotation-matrix check.
+    degrees : bool
+        If True, return the angle in degrees.
 
     Returns
     -------
@@ -179,12 +199,13 @@ def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatAr
         returned. At angle exactly pi, k and -k describe the same rotation; the sign is
         then chosen so that the first nonzero component is positive.
     angle : ndarray, shape (...)
-        Angle in [0, pi].
+        Angle in [0, pi] (in [0, 180] if ``degrees=True``).
 
     Raises
     ------
     ValueError
-        If ``R`` is not a rotation matrix (shape, NaN/inf, orthonormality, det -1).
+        If ``R`` is not a rotation matrix (shape, NaN/inf, orthonormality, det -1), or
+        ``degrees`` is not True or False.
 
     Notes
     -----
@@ -213,10 +234,14 @@ def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> tuple[FloatAr
     (array([0.7071, 0.7071, 0.    ]), 2.0)
     >>> axis_angle_from_matrix(np.eye(3))
     (array([0., 0., 1.]), array(0.))
+    >>> float(axis_angle_from_matrix(matrix_from_axis_angle([1, 1, 0], 2.0), degrees=True)[1])
+    114.59155902616465
     """
+    to_degrees = degrees is not False and check_flag(degrees, "degrees")
     arr = check_rotation_matrix(R, atol=atol)
     if arr.ndim == 2:
         x, y, z, angle = axis_angle_kernel(columns(arr, 2), SCALAR)
-        return np.array([x, y, z]), np.array(angle)
+        return np.array([x, y, z]), np.array(math.degrees(angle) if to_degrees else angle)
     out = run_columns(lambda c: axis_angle_kernel(c, ARRAY), arr, 2, 4)
-    return np.ascontiguousarray(out[..., :3]), np.ascontiguousarray(out[..., 3])
+    angles = np.ascontiguousarray(out[..., 3])
+    return np.ascontiguousarray(out[..., :3]), np.rad2deg(angles) if to_degrees else angles

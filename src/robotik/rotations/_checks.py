@@ -20,11 +20,15 @@ from robotik.rotations._ops import ARRAY, SCALAR, Ops, columns, run_columns
 
 __all__ = [
     "ATOL",
+    "DEGREE",
+    "angle_scale",
     "as_float_array",
+    "check_flag",
     "check_rotation_matrix",
     "is_rotation_matrix",
     "orthonormality_error",
     "project_to_rotation",
+    "repair_hint",
     "rotation_defects",
 ]
 
@@ -32,6 +36,21 @@ FloatArray = NDArray[np.float64]
 
 #: Default tolerance of the orthonormality test, max |R R^T - I| <= ATOL.
 ATOL = 1e-9
+
+#: One degree in radians (the factor of ``math.radians`` and ``np.deg2rad``).
+DEGREE = math.pi / 180.0
+
+
+def check_flag(value: Any, name: str) -> bool:
+    """``value`` as a bool, or ``ValueError`` naming ``name`` unless it is True or False."""
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"Expected {name} to be True or False, got {value!r}")
+    return bool(value)
+
+
+def angle_scale(degrees: Any) -> float:
+    """The factor that turns angles into radians: 1 for radians, pi/180 for ``degrees=True``."""
+    return DEGREE if check_flag(degrees, "degrees") else 1.0
 
 
 def as_float_array(
@@ -145,7 +164,7 @@ def check_rotation_matrix(R: ArrayLike, *, atol: float = ATOL, name: str = "R") 
         where = "" if arr.ndim == 2 else f" at index {index}"
         raise ValueError(
             f"Expected {name} to be a rotation matrix (orthonormal within atol={atol:g}), "
-            f"got max |R R^T - I| = {worst:.3g}{where}"
+            f"got max |R R^T - I| = {worst:.3g}{where}{repair_hint(worst, name)}"
         )
     if det.size and not np.all(det > 0):
         bad = float(np.min(det))
@@ -156,6 +175,20 @@ def check_rotation_matrix(R: ArrayLike, *, atol: float = ATOL, name: str = "R") 
             f"{where}"
         )
     return arr
+
+
+def repair_hint(error: float, name: str) -> str:
+    """What to do about an orthonormality error ``error`` of the matrix named ``name``.
+
+    A matrix typed in with 3-4 digits (from a printout or the sheet) is off by about 1e-4:
+    accept it with a larger ``atol`` or repair it with :func:`project_to_rotation`; a larger
+    error is no rounding, and only the nearest rotation is offered.
+    """
+    if math.isfinite(error) and error <= 1e-2:
+        suggest = 10.0 ** math.ceil(math.log10(error)) if error > 0 else ATOL
+        return (f"; if {name} was rounded (e.g. printed to 3-4 digits), pass atol={suggest:g} "
+                f"to accept it as it is or use project_to_rotation({name}) to repair it")
+    return f"; project_to_rotation({name}) gives the nearest rotation matrix"
 
 
 def is_rotation_matrix(R: ArrayLike, *, atol: float = ATOL) -> bool | NDArray[np.bool_]:

@@ -11,7 +11,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
+from robotik.rotations._checks import ATOL, angle_scale, as_float_array, check_rotation_matrix
 
 __all__ = [
     "compose",
@@ -27,13 +27,19 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 
 
-def elementary(axis: int, theta: ArrayLike, name: str = "theta") -> FloatArray:
-    """Rotation by ``theta`` about coordinate axis ``axis`` (0, 1, 2), shape (..., 3, 3)."""
+def elementary(axis: int, theta: ArrayLike, name: str = "theta", *, degrees: bool = False
+               ) -> FloatArray:
+    """Rotation by ``theta`` about coordinate axis ``axis`` (0, 1, 2), shape (..., 3, 3).
+
+    ``theta`` is in radians, or in degrees with ``degrees=True``.
+    """
     n, p = (axis + 1) % 3, (axis + 2) % 3
+    scale = 1.0 if degrees is False else angle_scale(degrees)
     if isinstance(theta, (float, int)) and not isinstance(theta, bool):
         t = float(theta)
         if not math.isfinite(t):
             as_float_array(t, name)
+        t = t * scale if scale != 1.0 else t
         c, s = math.cos(t), math.sin(t)
         out = np.zeros((3, 3))
         out[axis, axis] = 1.0
@@ -42,6 +48,8 @@ def elementary(axis: int, theta: ArrayLike, name: str = "theta") -> FloatArray:
         out[p, n] = s
         return out
     arr = as_float_array(theta, name)
+    if scale != 1.0:
+        arr = arr * scale
     c, s = np.cos(arr), np.sin(arr)
     out = np.zeros((*arr.shape, 3, 3))
     out[..., axis, axis] = 1.0
@@ -52,13 +60,15 @@ def elementary(axis: int, theta: ArrayLike, name: str = "theta") -> FloatArray:
     return out
 
 
-def rot_x(theta: ArrayLike) -> FloatArray:
+def rot_x(theta: ArrayLike, *, degrees: bool = False) -> FloatArray:
     """Rotation about the x axis (the sheet's R(X, theta)).
 
     Parameters
     ----------
     theta : float or array_like, shape (...)
         Angle(s) in radians, positive counter-clockwise looking down the axis.
+    degrees : bool
+        If True, ``theta`` is in degrees (as in scipy's ``Rotation.from_euler``).
 
     Returns
     -------
@@ -67,7 +77,7 @@ def rot_x(theta: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``theta`` has NaN or inf entries.
+        If ``theta`` has NaN or inf entries, or ``degrees`` is not True or False.
 
     Notes
     -----
@@ -83,17 +93,21 @@ def rot_x(theta: ArrayLike) -> FloatArray:
            [ 0.,  1.,  0.]])
     >>> rot_x([0.0, 0.1, 0.2]).shape
     (3, 3, 3)
+    >>> bool(np.allclose(rot_x(90.0, degrees=True), rot_x(np.pi / 2)))
+    True
     """
-    return elementary(0, theta)
+    return elementary(0, theta, degrees=degrees)
 
 
-def rot_y(theta: ArrayLike) -> FloatArray:
+def rot_y(theta: ArrayLike, *, degrees: bool = False) -> FloatArray:
     """Rotation about the y axis (the sheet's R(Y, theta)).
 
     Parameters
     ----------
     theta : float or array_like, shape (...)
-        Angle(s) in radians.
+        Angle(s) in radians (in degrees if ``degrees=True``).
+    degrees : bool
+        If True, ``theta`` is in degrees.
 
     Returns
     -------
@@ -102,7 +116,7 @@ def rot_y(theta: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``theta`` has NaN or inf entries.
+        If ``theta`` has NaN or inf entries, or ``degrees`` is not True or False.
 
     Notes
     -----
@@ -117,16 +131,18 @@ def rot_y(theta: ArrayLike) -> FloatArray:
            [ 0.,  1.,  0.],
            [-1.,  0.,  0.]])
     """
-    return elementary(1, theta)
+    return elementary(1, theta, degrees=degrees)
 
 
-def rot_z(theta: ArrayLike) -> FloatArray:
+def rot_z(theta: ArrayLike, *, degrees: bool = False) -> FloatArray:
     """Rotation about the z axis (the sheet's R(Z, theta)).
 
     Parameters
     ----------
     theta : float or array_like, shape (...)
-        Angle(s) in radians.
+        Angle(s) in radians (in degrees if ``degrees=True``).
+    degrees : bool
+        If True, ``theta`` is in degrees.
 
     Returns
     -------
@@ -135,7 +151,7 @@ def rot_z(theta: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``theta`` has NaN or inf entries.
+        If ``theta`` has NaN or inf entries, or ``degrees`` is not True or False.
 
     Notes
     -----
@@ -150,7 +166,7 @@ def rot_z(theta: ArrayLike) -> FloatArray:
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
     """
-    return elementary(2, theta)
+    return elementary(2, theta, degrees=degrees)
 
 
 def skew(v: ArrayLike) -> FloatArray:
@@ -272,7 +288,9 @@ def _frame(
     try:
         check_rotation_matrix(M, atol=atol, name=label)
     except ValueError as exc:
-        msg = str(exc).replace("a rotation matrix", "a right-handed orthonormal frame")
+        msg = str(exc).replace("a rotation matrix", "a right-handed orthonormal frame").replace(
+            f"project_to_rotation({label})",
+            f"project_to_rotation(np.stack([{', '.join(names)}], axis=-1))")
         raise ValueError(msg) from None
     return M
 

@@ -23,7 +23,13 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik.errors import GimbalLockWarning
-from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
+from robotik.rotations._checks import (
+    ATOL,
+    angle_scale,
+    as_float_array,
+    check_flag,
+    check_rotation_matrix,
+)
 from robotik.rotations._ops import ARRAY, SCALAR, Ops, run_columns
 from robotik.rotations._quaternion import (
     _canonical_sign,
@@ -80,12 +86,6 @@ def parse_sequence(seq: str) -> tuple[int, int, int]:
             f"'ZYZ' or 'XYZ'), got {seq!r}"
         )
     return i, j, k
-
-
-def _check_extrinsic(extrinsic: Any) -> bool:
-    if not isinstance(extrinsic, (bool, np.bool_)):
-        raise ValueError(f"Expected extrinsic to be True or False, got {extrinsic!r}")
-    return bool(extrinsic)
 
 
 def _parity(i: int, j: int, k: int) -> int:
@@ -230,7 +230,7 @@ def quaternion_plan(axes: tuple[int, int, int]) -> _Plan:
 
 def _intrinsic(seq: str, extrinsic: Any) -> tuple[tuple[int, int, int], bool]:
     i, j, k = parse_sequence(seq)
-    if _check_extrinsic(extrinsic):
+    if check_flag(extrinsic, "extrinsic"):
         return (k, j, i), True
     return (i, j, k), False
 
@@ -264,19 +264,22 @@ def _from_angles(angles: ArrayLike, plan: _Plan, scale: float, reverse: bool,
     return run_columns(lambda c: post(kernel(c), ARRAY), arr, 1, n_out), arr.shape[:-1]
 
 
-def matrix_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> FloatArray:
+def matrix_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool, degrees: bool = False
+                      ) -> FloatArray:
     """The rotation matrix of Euler angles, for any of the 12 sequences in either mode.
 
     Parameters
     ----------
     angles : array_like, shape (..., 3)
-        Angles (a, b, c) in radians, in the order of ``seq``.
+        Angles (a, b, c) in radians (degrees if ``degrees=True``), in the order of ``seq``.
     seq : str
         Three axis letters, e.g. ``"ZYZ"``, ``"zyx"`` or the sheet's ``"Z-Y-Z"`` (case and
         hyphens ignored). Tait-Bryan (three different axes) or proper Euler (first = last).
     extrinsic : bool
         Required. ``False``: intrinsic (rotating axes), ``R = R_i(a) R_j(b) R_k(c)``.
         ``True``: extrinsic (fixed axes), ``R = R_k(c) R_j(b) R_i(a)``.
+    degrees : bool
+        If True, ``angles`` are in degrees (as in scipy's ``Rotation.from_euler``).
 
     Returns
     -------
@@ -285,7 +288,8 @@ def matrix_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> FloatA
     Raises
     ------
     ValueError
-        On a wrong shape, NaN/inf, or an unknown or invalid sequence (e.g. ``"XXY"``).
+        On a wrong shape, NaN/inf, an unknown or invalid sequence (e.g. ``"XXY"``), or
+        ``extrinsic`` or ``degrees`` that is not True or False.
 
     Notes
     -----
@@ -318,25 +322,31 @@ def matrix_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> FloatA
     >>> R = matrix_from_euler([a, b, c], "xyz", extrinsic=True)
     >>> bool(np.allclose(R, rot.rot_z(c) @ rot.rot_y(b) @ rot.rot_x(a)))
     True
+    >>> bool(np.allclose(matrix_from_euler([30, 45, 60], "xyz", extrinsic=True, degrees=True), R))
+    True
     """
     axes, reverse = _intrinsic(seq, extrinsic)
-    out, shape = _from_angles(angles, matrix_plan(axes), 1.0, reverse)
+    scale = 1.0 if degrees is False else angle_scale(degrees)
+    out, shape = _from_angles(angles, matrix_plan(axes), scale, reverse)
     if shape is None:
         return np.array(out).reshape(3, 3)
     return np.asarray(out.reshape(*shape, 3, 3))
 
 
-def quaternion_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> FloatArray:
+def quaternion_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool,
+                          degrees: bool = False) -> FloatArray:
     """The unit quaternion (w, x, y, z) of Euler angles (any sequence, either mode).
 
     Parameters
     ----------
     angles : array_like, shape (..., 3)
-        Angles (a, b, c) in radians, in the order of ``seq``.
+        Angles (a, b, c) in radians (degrees if ``degrees=True``), in the order of ``seq``.
     seq : str
         Three axis letters, e.g. ``"ZYZ"`` or ``"x-y-z"`` (case and hyphens ignored).
     extrinsic : bool
         Required; see :func:`matrix_from_euler`.
+    degrees : bool
+        If True, ``angles`` are in degrees.
 
     Returns
     -------
@@ -346,7 +356,8 @@ def quaternion_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> Fl
     Raises
     ------
     ValueError
-        On a wrong shape, NaN/inf, or an invalid sequence.
+        On a wrong shape, NaN/inf, an invalid sequence, or ``extrinsic`` or ``degrees``
+        that is not True or False.
 
     Notes
     -----
@@ -360,9 +371,12 @@ def quaternion_from_euler(angles: ArrayLike, seq: str, *, extrinsic: bool) -> Fl
     >>> q = quaternion_from_euler([np.pi / 2, 0.0, 0.0], "ZYX", extrinsic=False)
     >>> q.round(4)
     array([0.7071, 0.    , 0.    , 0.7071])
+    >>> quaternion_from_euler([90, 0, 0], "ZYX", extrinsic=False, degrees=True).round(4)
+    array([0.7071, 0.    , 0.    , 0.7071])
     """
     axes, reverse = _intrinsic(seq, extrinsic)
-    out, shape = _from_angles(angles, quaternion_plan(axes), 0.5, reverse, _canonical)
+    scale = 0.5 if degrees is False else 0.5 * angle_scale(degrees)
+    out, shape = _from_angles(angles, quaternion_plan(axes), scale, reverse, _canonical)
     return np.array(out) if shape is None else np.asarray(out)
 
 
@@ -451,7 +465,7 @@ def _euler(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: A
 
 
 def euler_from_matrix(
-    R: ArrayLike, seq: str, *, extrinsic: bool, atol: float = ATOL
+    R: ArrayLike, seq: str, *, extrinsic: bool, atol: float = ATOL, degrees: bool = False
 ) -> FloatArray:
     """Euler angles of rotation matrices, for any of the 12 sequences in either mode.
 
@@ -465,18 +479,22 @@ def euler_from_matrix(
         Required; see :func:`matrix_from_euler`.
     atol : float
         Tolerance of the rotation-matrix check.
+    degrees : bool
+        If True, return the angles in degrees (as scipy's ``Rotation.as_euler``).
 
     Returns
     -------
     ndarray, shape (..., 3)
-        Angles (a, b, c) in the order of ``seq``: a and c in (-pi, pi]; b in [0, pi] for
-        proper Euler sequences, in [-pi/2, pi/2] for Tait-Bryan sequences.
+        Angles (a, b, c) in the order of ``seq``, in radians (degrees if ``degrees=True``):
+        a and c in (-pi, pi]; b in [0, pi] for proper Euler sequences, in [-pi/2, pi/2] for
+        Tait-Bryan sequences.
         ``matrix_from_euler(angles, seq, extrinsic=...)`` reproduces ``R`` to about 1e-15.
 
     Raises
     ------
     ValueError
-        If ``R`` is not a rotation matrix, or on an invalid sequence.
+        If ``R`` is not a rotation matrix, on an invalid sequence, or if ``extrinsic`` or
+        ``degrees`` is not True or False.
 
     Warns
     -----
@@ -523,6 +541,8 @@ def euler_from_matrix(
     >>> R = matrix_from_euler(np.deg2rad([30.0, 45.0, 60.0]), "ZYZ", extrinsic=False)
     >>> np.rad2deg(euler_from_matrix(R, "ZYZ", extrinsic=False)).round(9)
     array([30., 45., 60.])
+    >>> euler_from_matrix(R, "ZYZ", extrinsic=False, degrees=True).round(9)
+    array([30., 45., 60.])
     >>> import warnings
     >>> with warnings.catch_warnings(record=True) as caught:
     ...     warnings.simplefilter("always")
@@ -530,12 +550,13 @@ def euler_from_matrix(
     >>> angles, caught[0].category.__name__
     (array([0., 0., 0.]), 'GimbalLockWarning')
     """
+    to_degrees = degrees is not False and check_flag(degrees, "degrees")
     arr = check_rotation_matrix(R, atol=atol)
-    return _euler(arr, 2, _identity, seq, extrinsic)
+    return _in_units(_euler(arr, 2, _identity, seq, extrinsic), to_degrees)
 
 
 def euler_from_quaternion(
-    q: ArrayLike, seq: str, *, extrinsic: bool, atol: float = ATOL
+    q: ArrayLike, seq: str, *, extrinsic: bool, atol: float = ATOL, degrees: bool = False
 ) -> FloatArray:
     """Euler angles of unit quaternions (w, x, y, z); same ranges and gimbal-lock rule as
     :func:`euler_from_matrix`.
@@ -550,15 +571,19 @@ def euler_from_quaternion(
         Required; see :func:`matrix_from_euler`.
     atol : float
         Tolerance of the unit-norm check.
+    degrees : bool
+        If True, return the angles in degrees.
 
     Returns
     -------
     ndarray, shape (..., 3)
+        Angles in radians (degrees if ``degrees=True``).
 
     Raises
     ------
     ValueError
-        On a wrong shape, NaN/inf, a non-unit quaternion, or an invalid sequence.
+        On a wrong shape, NaN/inf, a non-unit quaternion, an invalid sequence, or
+        ``extrinsic`` or ``degrees`` that is not True or False.
 
     Warns
     -----
@@ -571,8 +596,14 @@ def euler_from_quaternion(
     >>> euler_from_quaternion(q, "xyz", extrinsic=True).round(12)
     array([0.1, 0.2, 0.3])
     """
+    to_degrees = degrees is not False and check_flag(degrees, "degrees")
     arr = check_unit_quaternion(q, atol=atol)
-    return _euler(arr, 1, _quaternion_entries, seq, extrinsic)
+    return _in_units(_euler(arr, 1, _quaternion_entries, seq, extrinsic), to_degrees)
+
+
+def _in_units(angles: FloatArray, to_degrees: bool) -> FloatArray:
+    """``angles`` (rad) as they are, or converted to degrees."""
+    return np.asarray(np.rad2deg(angles)) if to_degrees else angles
 
 
 def _identity(cols: list[Any]) -> list[Any]:

@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik.rotations._axis_angle import DEFAULT_AXIS, axis_and_angle
-from robotik.rotations._checks import ATOL, as_float_array, check_rotation_matrix
+from robotik.rotations._checks import ATOL, as_float_array, check_flag, check_rotation_matrix
 from robotik.rotations._ops import ARRAY, SCALAR, Ops, assemble, columns, run_columns
 
 __all__ = [
@@ -66,7 +66,9 @@ def check_unit_quaternion(q: ArrayLike, name: str = "q", *, atol: float = ATOL) 
         bad = float(np.ravel(norms)[np.argmax(np.ravel(dev))])
         raise ValueError(
             f"Expected {name} to be a unit quaternion (norm 1 within atol={atol:g}), got norm "
-            f"{bad:.12g}; use normalize_quaternion to normalize it"
+            f"{bad:.12g}; normalize_quaternion({name}) makes it a unit quaternion. robotik's "
+            f"quaternions are (w, x, y, z), scalar first: convert scipy's (x, y, z, w) with "
+            f"quaternion_wxyz_from_xyzw({name})"
         )
     return arr
 
@@ -445,7 +447,8 @@ def quaternion_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     return run_columns(lambda c: shepperd_kernel(c, ARRAY), arr, 2, 4)
 
 
-def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
+def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
+                               ) -> FloatArray:
     """The unit quaternion of a rotation by ``angle`` about ``axis``.
 
     Parameters
@@ -455,7 +458,9 @@ def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
         its direction matters), as in :func:`matrix_from_axis_angle`. A zero-length axis
         raises.
     angle : float or array_like, shape (...)
-        Angle in radians; broadcasts with ``axis[..., 0]``.
+        Angle in radians (degrees if ``degrees=True``); broadcasts with ``axis[..., 0]``.
+    degrees : bool
+        If True, ``angle`` is in degrees.
 
     Returns
     -------
@@ -465,7 +470,7 @@ def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        On wrong shapes, NaN/inf or a zero-length axis.
+        On wrong shapes, NaN/inf, a zero-length axis, or ``degrees`` not True or False.
 
     Notes
     -----
@@ -480,8 +485,10 @@ def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike) -> FloatArray:
     array([0.7071, 0.    , 0.    , 0.7071])
     >>> quaternion_from_axis_angle([0, 0, 5], np.pi / 2).round(4)
     array([0.7071, 0.    , 0.    , 0.7071])
+    >>> quaternion_from_axis_angle([0, 0, 1], 90.0, degrees=True).round(4)
+    array([0.7071, 0.    , 0.    , 0.7071])
     """
-    (x, y, z), theta, shape = axis_and_angle(axis, angle)
+    (x, y, z), theta, shape = axis_and_angle(axis, angle, degrees=degrees)
     ops = SCALAR if shape is None else ARRAY
     return assemble(_quaternion_of_axis_angle(x, y, z, theta, ops), shape, (4,))
 
@@ -495,7 +502,7 @@ def _quaternion_of_axis_angle(x: Any, y: Any, z: Any, theta: Any, ops: Ops) -> l
     return [w, x * s, y * s, z * s]
 
 
-def axis_angle_from_quaternion(q: ArrayLike, *, atol: float = ATOL
+def axis_angle_from_quaternion(q: ArrayLike, *, atol: float = ATOL, degrees: bool = False
                                ) -> tuple[FloatArray, FloatArray]:
     """Unit axis and angle in [0, pi] of unit quaternions.
 
@@ -505,6 +512,8 @@ def axis_angle_from_quaternion(q: ArrayLike, *, atol: float = ATOL
         Unit quaternions (w, x, y, z); q and -q give the same result.
     atol : float
         Tolerance of the unit-norm check.
+    degrees : bool
+        If True, return the angle in degrees.
 
     Returns
     -------
@@ -512,12 +521,13 @@ def axis_angle_from_quaternion(q: ArrayLike, *, atol: float = ATOL
         Unit axis; ``DEFAULT_AXIS`` = (0, 0, 1) at angle 0. At angle pi (w == 0) the
         axis is (x, y, z) with its first nonzero entry positive.
     angle : ndarray, shape (...)
-        Angle in [0, pi].
+        Angle in [0, pi] (in [0, 180] if ``degrees=True``).
 
     Raises
     ------
     ValueError
-        On a wrong shape, NaN/inf, a zero or a non-unit quaternion.
+        On a wrong shape, NaN/inf, a zero or a non-unit quaternion, or ``degrees`` not True
+        or False.
 
     Notes
     -----
@@ -531,13 +541,17 @@ def axis_angle_from_quaternion(q: ArrayLike, *, atol: float = ATOL
     >>> axis, angle = axis_angle_from_quaternion([np.cos(0.5), 0, np.sin(0.5), 0])
     >>> axis, round(float(angle), 12)
     (array([0., 1., 0.]), 1.0)
+    >>> round(float(axis_angle_from_quaternion([np.cos(0.5), 0, np.sin(0.5), 0],
+    ...                                        degrees=True)[1]), 9)
+    57.295779513
     """
+    to_degrees = degrees is not False and check_flag(degrees, "degrees")
     arr = check_unit_quaternion(q, atol=atol)
     if arr.ndim == 1:
         x, y, z, angle = _axis_angle_of_quaternion(arr.tolist(), SCALAR)
-        return np.array([x, y, z]), np.array(angle)
+        return np.array([x, y, z]), np.array(math.degrees(angle) if to_degrees else angle)
     *axis, angle = _axis_angle_of_quaternion(columns(arr, 1), ARRAY)
-    return np.stack(axis, axis=-1), np.asarray(angle)
+    return np.stack(axis, axis=-1), np.rad2deg(angle) if to_degrees else np.asarray(angle)
 
 
 def _axis_angle_of_quaternion(q: list[Any], ops: Ops) -> list[Any]:

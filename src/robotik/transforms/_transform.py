@@ -380,8 +380,8 @@ def _translation(axis: int, d: ArrayLike) -> FloatArray:
     return out
 
 
-def _rotation(axis: int, theta: ArrayLike) -> FloatArray:
-    R = elementary(axis, theta)
+def _rotation(axis: int, theta: ArrayLike, degrees: bool) -> FloatArray:
+    R = elementary(axis, theta, degrees=degrees)
     out = np.zeros((*R.shape[:-2], 4, 4))
     out[..., :3, :3] = R
     out[..., 3, 3] = 1.0
@@ -463,13 +463,15 @@ def trans_z(d: ArrayLike) -> FloatArray:
     return _translation(2, d)
 
 
-def rot_x(theta: ArrayLike) -> FloatArray:
+def rot_x(theta: ArrayLike, *, degrees: bool = False) -> FloatArray:
     """Rotation about x by ``theta`` as a 4x4 transform (the sheet's T_rot(X, theta)).
 
     Parameters
     ----------
     theta : float or array_like, shape (...)
-        Angle(s) in radians.
+        Angle(s) in radians (in degrees if ``degrees=True``).
+    degrees : bool
+        If True, ``theta`` is in degrees.
 
     Returns
     -------
@@ -478,7 +480,7 @@ def rot_x(theta: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``theta`` has NaN or inf entries.
+        If ``theta`` has NaN or inf entries, or ``degrees`` is not True or False.
 
     Examples
     --------
@@ -488,16 +490,18 @@ def rot_x(theta: ArrayLike) -> FloatArray:
            [ 0.,  1.,  0.,  0.],
            [ 0.,  0.,  0.,  1.]])
     """
-    return _rotation(0, theta)
+    return _rotation(0, theta, degrees)
 
 
-def rot_y(theta: ArrayLike) -> FloatArray:
+def rot_y(theta: ArrayLike, *, degrees: bool = False) -> FloatArray:
     """Rotation about y by ``theta`` as a 4x4 transform (the sheet's T_rot(Y, theta)).
 
     Parameters
     ----------
     theta : float or array_like, shape (...)
-        Angle(s) in radians.
+        Angle(s) in radians (in degrees if ``degrees=True``).
+    degrees : bool
+        If True, ``theta`` is in degrees.
 
     Returns
     -------
@@ -506,23 +510,25 @@ def rot_y(theta: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``theta`` has NaN or inf entries.
+        If ``theta`` has NaN or inf entries, or ``degrees`` is not True or False.
 
     Examples
     --------
     >>> rot_y([0.0, 0.1]).shape
     (2, 4, 4)
     """
-    return _rotation(1, theta)
+    return _rotation(1, theta, degrees)
 
 
-def rot_z(theta: ArrayLike) -> FloatArray:
+def rot_z(theta: ArrayLike, *, degrees: bool = False) -> FloatArray:
     """Rotation about z by ``theta`` as a 4x4 transform (the sheet's T_rot(Z, theta)).
 
     Parameters
     ----------
     theta : float or array_like, shape (...)
-        Angle(s) in radians.
+        Angle(s) in radians (in degrees if ``degrees=True``).
+    degrees : bool
+        If True, ``theta`` is in degrees.
 
     Returns
     -------
@@ -531,7 +537,7 @@ def rot_z(theta: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``theta`` has NaN or inf entries.
+        If ``theta`` has NaN or inf entries, or ``degrees`` is not True or False.
 
     Examples
     --------
@@ -539,6 +545,8 @@ def rot_z(theta: ArrayLike) -> FloatArray:
     array([[ 0., -1.,  0.],
            [ 1.,  0.,  0.],
            [ 0.,  0.,  1.]])
+    >>> bool(np.allclose(rot_z(30.0, degrees=True), rot_z(np.pi / 6)))
+    True
     """
-    return _rotation(2, theta)
+    return _rotation(2, theta, degrees)
 
