@@ -9,9 +9,13 @@ Examples
 >>> from robotik.errors import RobotikError, NoPathFoundError
 >>> issubclass(NoPathFoundError, RobotikError)
 True
+>>> import numpy as np
+>>> from robotik.errors import SingularityError
+>>> issubclass(SingularityError, np.linalg.LinAlgError)
+True
 """
 
-from __future__ import annotations
+from numpy.linalg import LinAlgError as _LinAlgError
 
 __all__ = [
     "ConvergenceError",
@@ -39,8 +43,12 @@ class UnreachablePoseError(RobotikError, ValueError):
     """
 
 
-class SingularityError(RobotikError):
-    """An operation needs a regular configuration but the configuration is singular."""
+class SingularityError(RobotikError, _LinAlgError):
+    """An operation needs a regular configuration but the configuration is singular.
+
+    It is also a :class:`numpy.linalg.LinAlgError` (and so a :class:`ValueError`), the
+    error numpy raises for a singular matrix: ``except np.linalg.LinAlgError`` catches both.
+    """
 
 
 class ConvergenceError(RobotikError):

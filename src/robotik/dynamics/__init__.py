@@ -16,8 +16,6 @@ Every function takes a :class:`~robotik.kinematics.Chain` or a
 serves one state, shape (n,), or a batch, shape (..., n).
 """
 
-from __future__ import annotations
-
 from robotik.dynamics._cartesian import (
     CartesianDynamics,
     cartesian_dynamics,

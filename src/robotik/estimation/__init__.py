@@ -25,8 +25,6 @@ Examples
 1.0
 """
 
-from __future__ import annotations
-
 from robotik.estimation._consistency import consistency_bounds, nees, nis
 from robotik.estimation._ekf import ExtendedKalmanFilter
 from robotik.estimation._history import FilterRun, FilterStep

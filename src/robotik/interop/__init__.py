@@ -10,6 +10,4 @@ Importing :mod:`robotik.interop` itself needs none of them.
 []
 """
 
-from __future__ import annotations
-
 __all__: list[str] = []

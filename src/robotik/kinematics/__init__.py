@@ -4,8 +4,6 @@ The kernels work on the arrays of a :class:`Chain`; :class:`robotik.robots.Seria
 methods delegate to them.
 """
 
-from __future__ import annotations
-
 from robotik.kinematics._chain import Chain, chain_frames
 from robotik.kinematics._forward import forward_kinematics, link_frames
 from robotik.kinematics._ik import IKSolutions, analytic_inverse_kinematics, confdata_from_joints

@@ -9,10 +9,10 @@ centred there); world points are ``(x, y)`` with ``x = origin_x + col * resoluti
 ``y = origin_y + row * resolution``; outside the map is occupied. Planners return a
 :class:`Path` or raise :class:`~robotik.errors.NoPathFoundError`. The vehicle models
 ``Bicycle``, ``DifferentialDrive`` and ``Unicycle`` of :mod:`robotik.vehicles` can be imported
-from here too; they are documented (and listed in ``__all__``) there only.
+from here too (on first use); they are documented (and listed in ``__all__``) there only.
 """
 
-from __future__ import annotations
+from typing import Any as _Any
 
 from robotik.mobile._bug import bug1, bug2, digital_line
 from robotik.mobile._distance import distance_transform, distance_transform_path, grid_graph
@@ -22,7 +22,6 @@ from robotik.mobile._maps import MAP_NAMES, load_map
 from robotik.mobile._path import BugPath, Path, RRTPath
 from robotik.mobile._prm import PRM, sample_free
 from robotik.mobile._rrt import RRT, RRTTree, arc_poses
-from robotik.vehicles import Bicycle, DifferentialDrive, Unicycle  # noqa: F401 - re-exported
 
 __all__ = [
     "MAP_NAMES",
@@ -46,3 +45,14 @@ __all__ = [
     "sample_free",
     "shortest_path",
 ]
+
+#: names of :mod:`robotik.vehicles` that can be imported from here too (not in ``__all__``)
+_VEHICLES = ("Bicycle", "DifferentialDrive", "Unicycle")
+
+
+def __getattr__(name: str) -> _Any:
+    if name in _VEHICLES:
+        import robotik.vehicles
+
+        return getattr(robotik.vehicles, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -9,8 +9,6 @@
 6
 """
 
-from __future__ import annotations
-
 from robotik.models._classic import planar, puma560, scara
 from robotik.models._irb1100 import irb1100, irb1100_dh_rows
 from robotik.models._ur import ur3, ur5, ur10

@@ -19,8 +19,6 @@ Examples
 array([ 0.05, -0.02, -0.7 ])
 """
 
-from __future__ import annotations
-
 from robotik.parallel._delta import DeltaRobot
 from robotik.parallel._stewart import StewartForwardResult, StewartPlatform
 

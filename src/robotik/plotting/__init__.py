@@ -23,8 +23,6 @@ array([0., 0., 0.])
 >>> plt.close("all")
 """
 
-from __future__ import annotations
-
 from robotik.plotting._animation import (
     RobotAnimation,
     VehicleAnimation,

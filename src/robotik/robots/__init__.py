@@ -6,8 +6,6 @@
 2
 """
 
-from __future__ import annotations
-
 from robotik.robots._dh import DHTable, dh_modified, dh_standard
 from robotik.robots._serial import SerialRobot
 

@@ -14,8 +14,6 @@ Examples
 True
 """
 
-from __future__ import annotations
-
 from robotik.rotations._axis_angle import axis_angle_from_matrix, matrix_from_axis_angle
 from robotik.rotations._checks import check_rotation_matrix, is_rotation_matrix, project_to_rotation
 from robotik.rotations._elementary import compose, matrix_from_axes, rot_x, rot_y, rot_z, skew

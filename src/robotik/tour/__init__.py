@@ -5,14 +5,14 @@ Each chapter lives in its own module ``robotik.tour._<name>`` with a function
 ``ctx.plots_dir`` is set, saves its figures with ``ctx.save_figure(fig, name)``.
 """
 
-from __future__ import annotations
-
-import importlib
-import time
-from collections.abc import Callable
-from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any, TextIO
+import importlib as _importlib
+import time as _time
+from collections.abc import Callable as _Callable
+from dataclasses import dataclass as _dataclass
+from dataclasses import field as _field
+from pathlib import Path as _Path
+from typing import Any as _Any
+from typing import TextIO as _TextIO
 
 __all__ = ["CHAPTERS", "TourContext", "run_tour"]
 
@@ -30,15 +30,15 @@ CHAPTERS: dict[str, tuple[str, str]] = {
 }
 
 
-@dataclass
+@_dataclass
 class TourContext:
     """What a chapter gets: where to print and where (if anywhere) to save figures."""
 
-    stream: TextIO
-    plots_dir: Path | None = None
-    saved: list[Path] = field(default_factory=list)
+    stream: _TextIO
+    plots_dir: _Path | None = None
+    saved: list[_Path] = _field(default_factory=list)
 
-    def print(self, *args: Any) -> None:
+    def print(self, *args: _Any) -> None:
         """Print to the tour's output stream."""
         print(*args, file=self.stream)
 
@@ -48,7 +48,7 @@ class TourContext:
         self.print(title)
         self.print("=" * len(title))
 
-    def save_figure(self, fig: Any, name: str) -> Path | None:
+    def save_figure(self, fig: _Any, name: str) -> _Path | None:
         """Save a matplotlib figure as ``<plots_dir>/<name>.png`` (if plots are wanted)."""
         if self.plots_dir is None:
             return None
@@ -63,15 +63,15 @@ class TourContext:
         return path
 
 
-def chapter_runner(name: str) -> Callable[[TourContext], None]:
+def _chapter_runner(name: str) -> _Callable[[TourContext], None]:
     """The ``run`` function of chapter ``name``."""
     module_name, _ = CHAPTERS[name]
-    module = importlib.import_module(module_name)
+    module = _importlib.import_module(module_name)
     return module.run  # type: ignore[no-any-return]
 
 
-def run_tour(stream: TextIO, *, chapters: list[str] | None = None,
-             plots_dir: Path | None = None) -> TourContext:
+def run_tour(stream: _TextIO, *, chapters: list[str] | None = None,
+             plots_dir: _Path | None = None) -> TourContext:
     """Run the given chapters (all by default) and return the context."""
     if plots_dir is not None:
         import matplotlib
@@ -82,9 +82,9 @@ def run_tour(stream: TextIO, *, chapters: list[str] | None = None,
     for name in names:
         if name not in CHAPTERS:
             raise ValueError(f"Unknown chapter {name!r}; expected one of {', '.join(CHAPTERS)}")
-    start = time.perf_counter()
+    start = _time.perf_counter()
     for name in names:
-        chapter_runner(name)(ctx)
+        _chapter_runner(name)(ctx)
     ctx.print()
-    ctx.print(f"Tour finished in {time.perf_counter() - start:.1f} s.")
+    ctx.print(f"Tour finished in {_time.perf_counter() - start:.1f} s.")
     return ctx

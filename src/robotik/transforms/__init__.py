@@ -11,8 +11,6 @@ Examples
 array([1., 1., 0.])
 """
 
-from __future__ import annotations
-
 from robotik.transforms._transform import (
     apply_transform,
     check_transform,

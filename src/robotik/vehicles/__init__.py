@@ -18,8 +18,6 @@ Examples
 array([3., 0.])
 """
 
-from __future__ import annotations
-
 from robotik.vehicles._angles import wrap_angle
 from robotik.vehicles._motion import Bicycle, DifferentialDrive, Unicycle
 from robotik.vehicles._range_bearing import range_bearing, range_bearing_jacobian

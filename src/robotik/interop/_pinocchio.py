@@ -1,0 +1,101 @@
+"""The implementation of :mod:`robotik.interop.pinocchio` (see there)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+import pinocchio as pin
+
+from robotik.kinematics._chain import joint_motion
+
+if TYPE_CHECKING:
+    from robotik.robots import SerialRobot
+
+__all__ = ["to_pinocchio"]
+
+_AXIS_JOINTS = {
+    (False, 0): pin.JointModelRX, (False, 1): pin.JointModelRY, (False, 2): pin.JointModelRZ,
+    (True, 0): pin.JointModelPX, (True, 1): pin.JointModelPY, (True, 2): pin.JointModelPZ,
+}
+
+
+def _joint_model(axis: np.ndarray, prismatic: bool) -> Any:
+    for k in range(3):
+        unit = np.zeros(3)
+        unit[k] = 1.0
+        if np.allclose(axis, unit, atol=1e-15, rtol=0.0):
+            return _AXIS_JOINTS[(prismatic, k)]()
+    if prismatic:
+        return pin.JointModelPrismaticUnaligned(*axis)
+    return pin.JointModelRevoluteUnaligned(*axis)
+
+
+def _se3(T: np.ndarray) -> Any:
+    return pin.SE3(np.array(T[:3, :3]), np.array(T[:3, 3]))
+
+
+def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
+    """Build a Pinocchio model of a serial robot.
+
+    Parameters
+    ----------
+    robot : SerialRobot
+        The robot (its chain, names and limits are used).
+
+    Returns
+    -------
+    model : pinocchio.Model
+        One joint per robot joint (``model.nq == robot.n_joints``, same joint order and
+        names), with limits, friction, inertias and the frames ``"base"``, ``"flange"`` and
+        ``"tcp"``.
+    tool_frame_id : int
+        The id of the ``"tcp"`` frame: ``data.oMf[tool_frame_id]`` is ``T_world_TCP``.
+
+    Notes
+    -----
+    Pinocchio has no joint offsets: ``motion_i(q_i + offset_i) = motion_i(offset_i)
+    motion_i(q_i)`` for a joint about or along a fixed axis, so the offset is folded into
+    the joint placement and Pinocchio's configuration equals robotik's q.
+
+    Examples
+    --------
+    >>> import pinocchio as pin
+    >>> from robotik.models import irb1100
+    >>> robot = irb1100()
+    >>> model, tcp = to_pinocchio(robot)
+    >>> data = model.createData()
+    >>> q = np.deg2rad([10, 20, -30, 40, 50, 60])
+    >>> pin.framesForwardKinematics(model, data, q)
+    >>> bool(np.allclose(data.oMf[tcp].homogeneous, robot.forward_kinematics(q)))
+    True
+    """
+    chain = robot.chain
+    names = robot.joint_names
+    model = pin.Model()
+    model.name = str(robot.name)
+    # the offsets folded into the placements: placement_i @ motion_i(offset_i)
+    placements = chain.placements @ joint_motion(chain, np.zeros(chain.n_joints))
+    parent = 0
+    for i in range(chain.n_joints):
+        axis, prismatic = chain.axes[i], bool(chain.prismatic[i])
+        placement = chain.base @ placements[i] if i == 0 else placements[i]
+        joint_id = model.addJoint(
+            parent, _joint_model(axis, prismatic), _se3(placement), str(names[i]),
+            np.array([robot.effort_limits[i]]), np.array([robot.velocity_limits[i]]),
+            np.array([robot.lower[i]]), np.array([robot.upper[i]]))
+        model.appendBodyToJoint(joint_id, pin.Inertia(float(chain.masses[i]),
+                                                      np.array(chain.coms[i]),
+                                                      np.array(chain.inertias[i])),
+                                pin.SE3.Identity())
+        model.addJointFrame(joint_id)
+        parent = joint_id
+    model.damping = np.array(chain.viscous, dtype=float)
+    model.friction = np.array(chain.coulomb, dtype=float)
+    model.addFrame(pin.Frame("base", 0, 0, _se3(chain.base), pin.FrameType.OP_FRAME))
+    last_frame = model.getFrameId(str(names[-1])) if chain.n_joints else 0
+    flange = model.addFrame(pin.Frame("flange", parent, last_frame, _se3(chain.flange),
+                                      pin.FrameType.OP_FRAME))
+    tcp = model.addFrame(pin.Frame("tcp", parent, flange, _se3(chain.flange @ chain.tool),
+                                   pin.FrameType.OP_FRAME))
+    return model, int(tcp)
