@@ -6,7 +6,9 @@ times two callables (robotik's and the reference's) on the same prepared input w
 reference_time / robotik_time,
 so a ratio above 1 means robotik is faster. ``target`` is the ratio the issue asks for
 (e.g. 3.0 for "at least 3x faster", 1.0 for "at least as fast"); an absolute time target
-in seconds can be given as ``max_seconds`` instead (or in addition).
+in seconds can be given as ``max_seconds`` instead (or in addition), and a bound on the time
+robotik may take beyond the reference's as ``max_extra_seconds`` (e.g. an import that
+includes the reference's own import).
 """
 
 from __future__ import annotations
@@ -27,6 +29,7 @@ class Case:
     reference_name: str = ""
     target: float | None = None
     max_seconds: float | None = None
+    max_extra_seconds: float | None = None
     per: int = 1  # number of items per call, to report time per item
     note: str = ""
     setup: Callable[[], None] | None = field(default=None, repr=False)
@@ -70,9 +73,12 @@ def run_case(case: Case, *, quick: bool = False) -> dict[str, Any]:
         ok = ratio >= case.target
     if case.max_seconds is not None:
         ok = ok and (t_r / case.per) <= case.max_seconds
+    if case.max_extra_seconds is not None and t_ref is not None:
+        ok = ok and t_r - t_ref <= case.max_extra_seconds
     return {"name": case.name, "robotik": t_r, "reference": t_ref, "ref_name": case.reference_name,
             "ratio": ratio, "target": case.target, "max_seconds": case.max_seconds,
-            "per": case.per, "ok": ok, "note": case.note}
+            "max_extra_seconds": case.max_extra_seconds, "per": case.per, "ok": ok,
+            "note": case.note}
 
 
 def _fmt_time(t: float | None) -> str:
@@ -94,6 +100,8 @@ def format_table(rows: list[dict[str, Any]]) -> str:
             target.append(f">= {r['target']:g}x")
         if r["max_seconds"] is not None:
             target.append(f"<= {_fmt_time(r['max_seconds'])}/item")
+        if r.get("max_extra_seconds") is not None:
+            target.append(f"<= reference + {_fmt_time(r['max_extra_seconds'])}")
         ref = _fmt_time(r["reference"]) + (f" ({r['ref_name']})" if r["ref_name"] else "")
         lines.append((
             r["name"], _fmt_time(r["robotik"]), ref,
@@ -118,6 +126,8 @@ def format_markdown(rows: list[dict[str, Any]]) -> str:
             target.append(f">= {r['target']:g}x")
         if r["max_seconds"] is not None:
             target.append(f"<= {_fmt_time(r['max_seconds'])}/item")
+        if r.get("max_extra_seconds") is not None:
+            target.append(f"<= reference + {_fmt_time(r['max_extra_seconds'])}")
         ref = _fmt_time(r["reference"]) + (f" ({r['ref_name']})" if r["ref_name"] else "")
         ratio = "-" if r["ratio"] is None else f"{r['ratio']:.2f}x"
         lines.append(f"| {r['name']} | {_fmt_time(r['robotik'])} | {ref} | {ratio} | "

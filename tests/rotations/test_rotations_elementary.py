@@ -25,7 +25,7 @@ def test_elementary_rotation_matches_scipy(fn, axis, rng) -> None:
     expected = Rotation.from_euler(axis, theta[:, None]).as_matrix()
     np.testing.assert_allclose(fn(theta), expected, atol=1e-15)
     for t in theta[:5]:
-        np.testing.assert_allclose(fn(float(t)), Rotation.from_euler(axis, [t]).as_matrix(),
+        np.testing.assert_allclose(fn(float(t)), Rotation.from_euler(axis, t).as_matrix(),
                                    atol=1e-15)
 
 

@@ -9,7 +9,6 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.integrate import solve_ivp
 
 from robotik._validation import check_array, check_scalar
 from robotik.dynamics._batch import check_time_span
@@ -197,6 +196,8 @@ class LinearDrive:
         >>> float(np.abs(result.x).max()), bool(result.stuck.all())
         (0.0, True)
         """
+        from scipy.integrate import solve_ivp  # imported on use: it is slow to import
+
         t0, t1 = check_time_span(t_span)
         x = check_scalar(x0, "x0")
         v = check_scalar(v0, "v0")
@@ -276,6 +277,8 @@ class LinearDrive:
     def _stick_until(self, F: Callable[[float, float, float], float], t: float, t1: float,
                      x: float, rtol: float, atol: float) -> float:
         """End of a stick phase: first time after t with |F(t, x, 0) - g| > f_c (or t1)."""
+        from scipy.integrate import solve_ivp  # imported on use: it is slow to import
+
         g, fc = self.weight, self.coulomb
         tol = 1e-12 * max(1.0, fc)  # the same margin as the stick test
 

@@ -8,10 +8,11 @@ LAPACK call overhead). Batches go through the column kernels and a vectorized so
 from __future__ import annotations
 
 import math
+from functools import cache
+from types import ModuleType
 from typing import Any
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
@@ -113,15 +114,23 @@ def _cholesky_solve_floats(M: list[list[float]], b: list[float]) -> list[float]:
     return x
 
 
+@cache
+def scipy_linalg() -> ModuleType:
+    """``scipy.linalg``, imported on first use: its import alone costs more than numpy's."""
+    import scipy.linalg
+
+    return scipy.linalg
+
+
 def _cholesky_solve(M: FloatArray, b: FloatArray) -> FloatArray:
     """:func:`cholesky_solve` for checked float arrays."""
     if M.ndim == 2:
         try:
-            factor = scipy.linalg.cho_factor(M, lower=True, check_finite=False)
+            factor = scipy_linalg().cho_factor(M, lower=True, check_finite=False)
         except np.linalg.LinAlgError as exc:
             raise SingularityError(_NOT_SPD) from exc
         if b.ndim <= 2:  # one vector, or a stack of right-hand sides as rows
-            return np.asarray(scipy.linalg.cho_solve(factor, b.T, check_finite=False).T)
+            return np.asarray(scipy_linalg().cho_solve(factor, b.T, check_finite=False).T)
     try:
         L = np.linalg.cholesky(M)
     except np.linalg.LinAlgError as exc:

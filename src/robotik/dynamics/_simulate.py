@@ -30,11 +30,11 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar, check_vector
 from robotik.dynamics._batch import base_gravity, check_states, check_time_span
+from robotik.dynamics._forward import scipy_linalg
 from robotik.dynamics._kernels import crba_columns, rnea_columns
 from robotik.dynamics._model import as_chain, dynamics_model
 from robotik.dynamics._spatial import world_axes_and_inertias
@@ -166,10 +166,10 @@ class _Dynamics:
             return qdd
         Mf = M[np.ix_(free, free)] if not free.all() else M
         try:
-            factor = scipy.linalg.cho_factor(Mf, lower=True, check_finite=False)
+            factor = scipy_linalg().cho_factor(Mf, lower=True, check_finite=False)
         except np.linalg.LinAlgError as exc:
             raise SingularityError("mass matrix is not positive definite") from exc
-        qdd[free] = scipy.linalg.cho_solve(factor, rhs[free], check_finite=False)
+        qdd[free] = scipy_linalg().cho_solve(factor, rhs[free], check_finite=False)
         return qdd
 
 

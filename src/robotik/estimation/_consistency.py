@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import stats
 
 from robotik._validation import check_array, check_scalar
 from robotik.estimation._checks import check_covariance
@@ -171,6 +170,8 @@ def consistency_bounds(dim: int, runs: int = 1, confidence: float = 0.95) -> tup
     c = check_scalar(confidence, "confidence")
     if not 0.0 < c < 1.0:
         raise ValueError(f"Expected confidence in (0, 1), got {c}")
+    from scipy import stats  # imported on use: it is slow to import
+
     dof = int(dim) * int(runs)
     low, high = stats.chi2.ppf([(1.0 - c) / 2.0, (1.0 + c) / 2.0], dof) / int(runs)
     return float(low), float(high)

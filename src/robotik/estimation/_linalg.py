@@ -10,15 +10,29 @@ systems. None of them inverts a matrix.
 
 from __future__ import annotations
 
+from functools import cache
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lapack
 
 from robotik.errors import SingularityError
 
 FloatArray = NDArray[np.float64]
 
-_dposv = lapack.dposv
+
+
+@cache
+def _lapack_dposv() -> Any:
+    """LAPACK's dposv from scipy, imported on first use: scipy.linalg is slow to import."""
+    from scipy.linalg.lapack import dposv
+
+    return dposv
+
+
+def _dposv(S: FloatArray, B: FloatArray) -> Any:
+    """LAPACK's Cholesky solve ``dposv(S, B) -> (factor, X, info)``."""
+    return _lapack_dposv()(S, B)
 
 
 def tr(M: FloatArray) -> FloatArray:

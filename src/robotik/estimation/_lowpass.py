@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy import signal as _signal
 
 from robotik._validation import check_array, check_scalar
 
@@ -64,6 +63,8 @@ def lowpass(signal: ArrayLike, dt: float, cutoff: float) -> FloatArray:
     a = -np.expm1(-2.0 * np.pi * fc * dt_)
     b_coef, a_coef = np.array([a]), np.array([1.0, a - 1.0])
     zi = (1.0 - a) * x[:1]  # steady state at the first sample: y_{-1} = x_0
+    from scipy import signal as _signal  # imported on use: it is slow to import
+
     y, _ = _signal.lfilter(b_coef, a_coef, x, axis=0, zi=zi)
     return np.asarray(y, dtype=np.float64)
 

@@ -3,15 +3,17 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
 
 from robotik.errors import NoPathFoundError
 from robotik.mobile._grid import OccupancyGrid
 from robotik.mobile._path import Path, check_cell, make_path
+
+if TYPE_CHECKING:
+    from scipy.sparse import csr_matrix
 
 __all__ = ["distance_transform", "distance_transform_path", "grid_graph"]
 
@@ -81,6 +83,8 @@ def grid_graph(grid: OccupancyGrid, *, corner_cutting: bool = False) -> csr_matr
     offsets = np.array([dr * n_cols + dc for dr, dc in MOVES], dtype=np.int32)
     indices = (np.arange(n, dtype=np.int32)[:, None] + offsets)[ok]
     data = np.broadcast_to(np.array([1.0] * 4 + [SQRT2] * 4), (n, 8))[ok]
+    from scipy.sparse import csr_matrix  # imported on use: it is slow to import
+
     return csr_matrix((data, indices, indptr), shape=(n, n))
 
 
@@ -141,6 +145,8 @@ def distance_transform(grid: OccupancyGrid, goal: ArrayLike, *,
     """
     r, c = check_cell(grid, goal, "goal")
     graph = grid_graph(grid, corner_cutting=corner_cutting)
+    from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra  # imported on use (slow)
+
     dist = csgraph_dijkstra(graph, directed=True, indices=r * grid.shape[1] + c)
     return np.asarray(dist, dtype=np.float64).reshape(grid.shape)
 

@@ -8,7 +8,6 @@ from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.spatial import cKDTree
 
 from robotik._validation import check_scalar, rng_from
 from robotik.errors import NoPathFoundError
@@ -154,6 +153,8 @@ class PRM:
         self.k_nearest = k_nearest
         self.nodes = sample_free(grid, n, rng)
         self.nodes.setflags(write=False)
+        from scipy.spatial import cKDTree  # imported on use: it is slow to import
+
         self._tree = cKDTree(self.nodes)
         pairs = self._candidate_pairs()
         ok = grid.segment_free(self.nodes[pairs[:, 0]], self.nodes[pairs[:, 1]])
