@@ -258,7 +258,7 @@ def vehicle_outline(pose: ArrayLike, length: float) -> FloatArray:
     x, y, th = (float(v) for v in np.asarray(pose, dtype=float)[:3])
     body = length * np.array([[0.6, 0.0], [-0.4, 0.3], [-0.2, 0.0], [-0.4, -0.3]])
     c, s = np.cos(th), np.sin(th)
-    return body @ np.array([[c, s], [-s, c]]) + [x, y]
+    return np.asarray(body @ np.array([[c, s], [-s, c]]) + [x, y])
 
 
 def plot_vehicle(

@@ -344,7 +344,7 @@ def plot_bug_trace(
         res, origin = _affine_from_result(result)
 
     def world(cells: ArrayLike) -> FloatArray:
-        return origin + res * np.asarray(cells, dtype=float).reshape(-1, 2)[:, ::-1]
+        return np.asarray(origin + res * np.asarray(cells, dtype=float).reshape(-1, 2)[:, ::-1])
 
     ax = axes_2d(ax)
     grid_art = plot_grid(grid, ax=ax) if grid is not None else None

@@ -129,7 +129,7 @@ def axis_and_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
     return [k[..., 0], k[..., 1], k[..., 2]], theta, shape
 
 
-def _rodrigues(x, y, z, c, s):  # type: ignore[no-untyped-def]
+def _rodrigues(x: Any, y: Any, z: Any, c: Any, s: Any) -> list[Any]:
     v = 1.0 - c
     xv, yv, zv = x * v, y * v, z * v
     xs, ys, zs = x * s, y * s, z * s
@@ -140,7 +140,7 @@ def _rodrigues(x, y, z, c, s):  # type: ignore[no-untyped-def]
     ]
 
 
-def axis_angle_kernel(r: list, ops: Ops):  # type: ignore[no-untyped-def, type-arg]
+def axis_angle_kernel(r: list[Any], ops: Ops) -> tuple[Any, Any, Any, Any]:
     """Unit axis (x, y, z) and angle of rotation-matrix entries ``r`` (row-major, 9)."""
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = r
     vx, vy, vz = r21 - r12, r02 - r20, r10 - r01  # 2 sin(theta) k

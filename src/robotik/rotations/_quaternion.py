@@ -198,7 +198,7 @@ def quaternion_inverse(q: ArrayLike) -> FloatArray:
     n2 = np.asarray(_norm_sq(arr))
     if np.any(n2 <= 1e-300):
         raise ValueError("Expected q (quaternion) with nonzero norm, got norm 0")
-    return quaternion_conjugate(arr) / n2[..., None]
+    return np.asarray(quaternion_conjugate(arr) / n2[..., None])
 
 
 def _hamilton(p: list[Any], q: list[Any]) -> list[Any]:

@@ -57,7 +57,7 @@ def run(ctx: Any) -> None:
     start = 20  # skip the first 2 s (start-up transient from P0)
 
     def rms(e: np.ndarray) -> np.ndarray:
-        return np.sqrt(np.nanmean(e[start:] ** 2, axis=(0, 1)))
+        return np.asarray(np.sqrt(np.nanmean(e[start:] ** 2, axis=(0, 1))))
 
     held = zs[..., 0].copy()  # a low-pass filter needs every sample: hold the last one
     for k in range(1, steps):

@@ -244,7 +244,7 @@ def invert_transform(T: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """
     arr = check_transform(T, atol=atol)
     if arr.ndim == 2:
-        out = np.eye(4)
+        out: FloatArray = np.eye(4)
         out[:3, :3] = Rt = arr[:3, :3].T
         out[:3, 3] = -(Rt @ arr[:3, 3])
         return out
