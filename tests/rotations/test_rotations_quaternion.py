@@ -288,7 +288,7 @@ def test_bad_quaternions_are_rejected() -> None:
         rot.normalize_quaternion(np.zeros((2, 4)))
     with pytest.raises(ValueError, match="nonzero norm"):
         rot.quaternion_inverse([0.0, 0.0, 0.0, 0.0])
-    with pytest.raises(ValueError, match=r"unit quaternion .*got norm 2; use normalize_quaternion"):
+    with pytest.raises(ValueError, match=r"unit quaternion .*got norm 2; normalize_quaternion"):
         rot.matrix_from_quaternion([2.0, 0.0, 0.0, 0.0])
     with pytest.raises(ValueError, match="unit quaternion"):
         rot.matrix_from_quaternion(np.array([[1.0, 0, 0, 0]] * 3 + [[1.0, 1.0, 0, 0]]))
