@@ -7,6 +7,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 import robotik
@@ -78,3 +79,44 @@ def test_main_runs_one_chapter(capsys: pytest.CaptureFixture[str]) -> None:
 def test_run_tour_rejects_unknown_chapters() -> None:
     with pytest.raises(ValueError, match="Unknown chapter 'x'"):
         run_tour(io.StringIO(), chapters=["x"])
+
+
+def test_tour_into_a_reader_that_stops_early_exits_quietly() -> None:
+    """``python -m robotik tour | head -n 3``: no BrokenPipeError, the status of SIGPIPE."""
+    proc = subprocess.Popen(
+        [sys.executable, "-u", "-m", "robotik", "tour", "--chapter", "rotations", "--chapter",
+         "dh"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+        env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"})
+    assert proc.stdout is not None and proc.stderr is not None
+    head = [proc.stdout.readline() for _ in range(3)]
+    proc.stdout.close()  # the reader goes away while the tour still has chapters to print
+    status = proc.wait(timeout=300)
+    stderr = proc.stderr.read()
+    assert head[1].startswith("Rotations")
+    assert stderr == ""
+    assert status == 141
+
+
+def test_tour_prints_the_whole_homogeneous_transform_where_it_says_t() -> None:
+    from robotik.models import irb1100
+
+    stream = io.StringIO()
+    run_tour(stream, chapters=["dh", "ik"])
+    text = stream.getvalue()
+    robot = irb1100("0.58")
+    for q in (np.zeros(6), np.deg2rad([20.0, 10.0, -30.0, 40.0, 50.0, 60.0])):
+        T = robot.forward_kinematics(q)
+        rows = ["    " + " ".join(f"{v:>8.4f}" for v in row) for row in np.round(T, 4) + 0.0]
+        block = "\n".join(rows)
+        assert text.count(block) == (2 if q.any() else 1), block  # dh (and ik) chapter
+    assert "T_base_tool0 =\n" in text and "TCP pose T = T_base_tool0" in text
+
+
+@pytest.mark.parametrize(("chapter", "figure"), [("rotations", "rotations_zyz.png"),
+                                                  ("transforms", "transforms_chain.png")])
+def test_rotations_and_transforms_chapters_write_a_figure(chapter: str, figure: str,
+                                                          tmp_path: Path) -> None:
+    ctx = run_tour(io.StringIO(), chapters=[chapter], plots_dir=tmp_path)
+    assert [p.name for p in ctx.saved] == [figure]
+    assert (tmp_path / figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (tmp_path / figure).stat().st_size > 10_000

@@ -3,7 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import functools
+import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 import robotik
@@ -29,6 +32,32 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+#: exit status when the reader of the output goes away, as for a command killed by SIGPIPE
+#: (128 + 13), which is what ``yes | head`` and other command-line tools report
+EXIT_BROKEN_PIPE = 141
+
+
+def _quiet_on_broken_pipe(run: Callable[[list[str] | None], int]
+                          ) -> Callable[[list[str] | None], int]:
+    """``run``, but a reader that stops early (``python -m robotik tour | head``) ends it
+    quietly with :data:`EXIT_BROKEN_PIPE` instead of a ``BrokenPipeError`` traceback."""
+
+    @functools.wraps(run)
+    def wrapper(argv: list[str] | None = None) -> int:
+        try:
+            status = run(argv)
+            sys.stdout.flush()  # a closed pipe shows up here at the latest
+        except BrokenPipeError:
+            # the interpreter flushes stdout once more at exit: let that go to /dev/null
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return EXIT_BROKEN_PIPE
+        return status
+
+    return wrapper
+
+
+@_quiet_on_broken_pipe
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)

@@ -17,9 +17,10 @@ def _table(robot: SerialRobot) -> str:
 
 
 def _pose_lines(T: np.ndarray, indent: str = "    ") -> list[str]:
-    R = np.round(T[:3, :3], 4) + 0.0
+    """The whole 4x4 transform (translation in m), then the position in mm."""
+    M = np.round(T, 4) + 0.0  # no "-0.0000"
     p = np.round(T[:3, 3] * 1000, 1) + 0.0
-    lines = [indent + " ".join(f"{v:>8.4f}" for v in row) for row in R]
+    lines = [indent + " ".join(f"{v:>8.4f}" for v in row) for row in M]
     lines.append(indent + f"position (mm): ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f})")
     return lines
 
@@ -63,7 +64,7 @@ def run(ctx: Any) -> None:
 
     q = np.deg2rad([20.0, 10.0, -30.0, 40.0, 50.0, 60.0])
     ctx.print()
-    ctx.print("q = (20, 10, -30, 40, 50, 60) deg:")
+    ctx.print("q = (20, 10, -30, 40, 50, 60) deg: T_base_tool0 =")
     Tq = robot.forward_kinematics(q)
     for line in _pose_lines(Tq):
         ctx.print(line)

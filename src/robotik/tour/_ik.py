@@ -19,8 +19,10 @@ def run(ctx: Any) -> None:
     T = robot.forward_kinematics(q)
     ctx.heading("Inverse kinematics: one pose of the IRB 1100, eight configurations")
     ctx.print("'gibt meistens mehrere Loesungen, beim ABB IRB1100 gibt es 8 Konfigurationen'")
-    ctx.print(f"TCP pose from q = {np.rad2deg(q).round(1).tolist()} deg; "
-              "robot.inverse_kinematics(T):")
+    ctx.print(f"TCP pose T = T_base_tool0 from q = {np.rad2deg(q).round(1).tolist()} deg:")
+    for row in np.round(T, 4) + 0.0:
+        ctx.print("    " + " ".join(f"{v:>8.4f}" for v in row))
+    ctx.print("robot.inverse_kinematics(T):")
     sols = robot.inverse_kinematics(T)
     ctx.print(sols)
     errors = [np.abs(robot.forward_kinematics(x) - T).max() for x in sols]

@@ -89,3 +89,31 @@ def run(ctx: Any) -> None:
     half = rot.quaternion_slerp([1.0, 0.0, 0.0, 0.0], p, 0.5)
     _, angle = rot.axis_angle_from_quaternion(half)
     ctx.print(f"  slerp halfway from identity to R(Z, 90 deg): angle {np.degrees(angle):.1f} deg")
+    if ctx.plots_dir is not None:
+        _zyz_figure(ctx)
+
+
+def _zyz_figure(ctx: Any) -> None:
+    """The intrinsic Z-Y-Z turns (30, 45, 60) deg one by one, each about the moved axes."""
+    import matplotlib.pyplot as plt
+
+    from robotik.plotting import plot_rotation
+
+    a, b, g = np.deg2rad([30.0, 45.0, 60.0])
+    steps = [("R(Z, 30 deg)", rot.rot_z(a)),
+             ("R(Z, 30) R(Y, 45): about the new y", rot.rot_z(a) @ rot.rot_y(b)),
+             ("R(Z, 30) R(Y, 45) R(Z, 60): the newest z",
+              rot.matrix_from_euler([a, b, g], "ZYZ", extrinsic=False))]
+    fig = plt.figure(figsize=(12, 4.2))
+    before = np.eye(3)
+    for k, (title, R) in enumerate(steps):
+        ax = fig.add_subplot(1, 3, k + 1, projection="3d")
+        plot_rotation(before, ax=ax, alpha=0.3)
+        plot_rotation(R, ax=ax, linewidth=3.0)
+        for set_lim in (ax.set_xlim, ax.set_ylim, ax.set_zlim):
+            set_lim(-1.0, 1.0)
+        ax.view_init(elev=20, azim=-25)
+        ax.set_title(title, fontsize=10)
+        before = R
+    fig.suptitle("Z-Y-Z Euler angles, intrinsic (faint: the frame before each turn)")
+    ctx.save_figure(fig, "rotations_zyz")

@@ -42,3 +42,14 @@ def run(ctx: Any) -> None:
     err = np.abs(T_0_3 @ T_3_0 - np.eye(4)).max()
     ctx.print(f"  T_3_0 maps p_0 back to {np.round(back, 4) + 0}")
     ctx.print(f"  max |T_0_3 T_3_0 - I| = {err:.1e}")
+    if ctx.plots_dir is not None:
+        from robotik.plotting import plot_frame
+
+        frames = np.stack([np.eye(4), T_0_1, T_0_1 @ T_1_2, T_0_3])
+        art = plot_frame(frames, length=0.1, label=["0", "1", "2", "3"])
+        ax = art.x.axes
+        ax.plot(*tf.translation_of(frames).T, color="0.5", linestyle="--", linewidth=1)
+        ax.scatter(*p_0, color="k", s=30)
+        ax.text(*(p_0 + 0.02), "p", color="k")
+        ax.set_title("T_0_3 = T_0_1 T_1_2 T_2_3 and the point p_0 = T_0_3 p_3")
+        ctx.save_figure(ax.figure, "transforms_chain")
