@@ -8,6 +8,7 @@ import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
+from typing import ParamSpec
 
 import robotik
 from robotik.tour import CHAPTERS, run_tour
@@ -37,15 +38,17 @@ def build_parser() -> argparse.ArgumentParser:
 EXIT_BROKEN_PIPE = 141
 
 
-def _quiet_on_broken_pipe(run: Callable[[list[str] | None], int]
-                          ) -> Callable[[list[str] | None], int]:
+_P = ParamSpec("_P")
+
+
+def _quiet_on_broken_pipe(run: Callable[_P, int]) -> Callable[_P, int]:
     """``run``, but a reader that stops early (``python -m robotik tour | head``) ends it
     quietly with :data:`EXIT_BROKEN_PIPE` instead of a ``BrokenPipeError`` traceback."""
 
     @functools.wraps(run)
-    def wrapper(argv: list[str] | None = None) -> int:
+    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> int:
         try:
-            status = run(argv)
+            status = run(*args, **kwargs)
             sys.stdout.flush()  # a closed pipe shows up here at the latest
         except BrokenPipeError:
             # the interpreter flushes stdout once more at exit: let that go to /dev/null
