@@ -137,6 +137,21 @@ class FilterBase:
         """Measurement noise covariance (read-only)."""
         return self._R
 
+    def __repr__(self) -> str:
+        """Size, the current estimate with its standard deviations, and the history."""
+        x, P = self._x, self._P
+        n, m = x.shape[-1], self._R.shape[-1]
+        parts = [f"n={n} states", f"m={m} measurements"]
+        if x.ndim == 1:
+            sd = np.sqrt(np.clip(np.diagonal(P), 0.0, None))
+            parts += [f"x={np.array2string(x, precision=4, separator=', ')}",
+                      f"sd={np.array2string(sd, precision=4, separator=', ')}"]
+        else:
+            parts.append(f"batch of {x.shape[:-1]} filters")
+        recorded = not isinstance(self.history, DiscardedHistory)
+        parts.append(f"{len(self.history)} steps in history" if recorded else "no history")
+        return f"{type(self).__name__}({', '.join(parts)})"
+
     def _init_state(self, x0: ArrayLike, P0: ArrayLike, record_history: bool = True) -> int:
         x = check_state(x0, "x0")
         n = x.shape[-1]

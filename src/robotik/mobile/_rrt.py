@@ -97,6 +97,15 @@ class RRTTree:
         for array in (self.poses, self.parents, self.curvatures, self.arc_lengths):
             array.setflags(write=False)  # a result, read-only like a Path
 
+    def __repr__(self) -> str:
+        depth = np.zeros(len(self.parents), dtype=np.int64)
+        for i, parent in enumerate(self.parents.tolist()):  # parents precede their children
+            depth[i] = depth[parent] + 1 if parent >= 0 else 0
+        x, y, theta = self.poses[0].tolist()
+        return (f"RRTTree({len(self.poses)} nodes, depth {int(depth.max())}, edges "
+                f"{float(self.arc_lengths.sum()):.4g} m in total, root at ({x:.4g}, {y:.4g}, "
+                f"{theta:.4g}))")
+
     def __len__(self) -> int:
         return int(self.poses.shape[0])
 
@@ -229,6 +238,15 @@ class RRT:
                                                nonnegative=True)
         self.rng = rng_from(rng)
         self.tree: RRTTree | None = None
+
+    def __repr__(self) -> str:
+        vehicle = "None (holonomic, straight edges)" if self.vehicle is None else type(
+            self.vehicle).__name__
+        tree = "no plan yet" if self.tree is None else f"last tree {len(self.tree)} nodes"
+        return (f"RRT(vehicle={vehicle}, step={self.step:g}, max_iterations="
+                f"{self.max_iterations}, goal_tolerance={self.goal_tolerance:g}, goal_bias="
+                f"{self.goal_bias:g}, min_turning_radius={self.min_turning_radius:g}, {tree}, "
+                f"grid {self.grid.shape[0]}x{self.grid.shape[1]})")
 
     @property
     def holonomic(self) -> bool:
