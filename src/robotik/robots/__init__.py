@@ -8,5 +8,6 @@
 
 from robotik.robots._dh import DHTable, dh_modified, dh_standard
 from robotik.robots._serial import SerialRobot
+from robotik.robots._urdf import LinkVisual
 
-__all__ = ["DHTable", "SerialRobot", "dh_modified", "dh_standard"]
+__all__ = ["DHTable", "LinkVisual", "SerialRobot", "dh_modified", "dh_standard"]

@@ -3,8 +3,24 @@
 Only the standard library's XML parser is used. Supported joint types: ``revolute``,
 ``continuous`` (revolute without position limits), ``prismatic`` and ``fixed``. ``floating``
 and ``planar`` joints may appear elsewhere in the file (a mobile base, a loose object) but
-not on the chain between ``base_link`` and ``tip_link``. Geometry (``visual``,
-``collision``, meshes), transmissions and Gazebo tags are ignored.
+not on the chain between ``base_link`` and ``tip_link``.
+
+Every element is either read, or skipped knowingly, or refused, never half-read:
+
+- read: ``<link>``, ``<joint>`` (``origin``, ``parent``, ``child``, ``axis``, ``limit``,
+  ``dynamics``), ``<inertial>`` (``origin``, ``mass``, ``inertia``), and ``<visual>``, whose
+  geometry, placement and colour are kept as plain data (:class:`LinkVisual`,
+  ``SerialRobot.visuals``) for viewers;
+- skipped, since they change neither the kinematics nor the rigid-body dynamics:
+  ``<collision>``, ``<material>``, ``<transmission>``, ``<gazebo>``, ``<sensor>``,
+  ``<ros2_control>``, simulator contact and surface parameters of links (``<contact>``,
+  ``<surface>``, ``<self_filter>``, ``<collision_checking>``), a joint's ``<calibration>``
+  and ``<safety_controller>``;
+- refused with a ``ValueError`` that names the element, the joint or link and the file: a
+  ``<mimic>`` joint on the chain (robotik has no coupled joints), Gazebo's ``<gravity>0`` or
+  ``<kinematic>1`` on a link, a link ``<origin>`` other than the identity (links have no
+  placement of their own in URDF), and any element robotik does not know inside
+  ``<robot>``, ``<link>``, ``<joint>`` or ``<inertial>``.
 
 Conventions (URDF specification):
 
@@ -37,11 +53,25 @@ from numpy.typing import NDArray
 from robotik.kinematics._chain import Chain
 from robotik.rotations import matrix_from_euler
 
-__all__ = ["matrix_from_rpy", "robot_fields_from_urdf"]
+__all__ = ["LinkVisual", "matrix_from_rpy", "robot_fields_from_urdf"]
 
 FloatArray = NDArray[np.float64]
 _MOVABLE = ("revolute", "continuous", "prismatic")
 _OFF_CHAIN_ONLY = ("floating", "planar")  # valid URDF, allowed outside the chosen chain
+#: elements that change neither the kinematics nor the rigid-body dynamics: skipped knowingly
+_SKIPPED = {
+    "robot": {"material", "gazebo", "transmission", "sensor", "ros2_control"},
+    "link": {"collision", "contact", "surface", "self_filter", "collision_checking"},
+    "joint": {"calibration", "safety_controller"},
+    "inertial": set(),
+}
+#: elements that are read
+_READ = {
+    "robot": {"link", "joint"},
+    "link": {"inertial", "visual", "origin", "gravity", "kinematic"},  # the last 3: checked
+    "joint": {"origin", "parent", "child", "axis", "limit", "dynamics", "mimic"},
+    "inertial": {"origin", "mass", "inertia"},
+}
 
 
 def matrix_from_rpy(rpy: tuple[float, float, float]) -> FloatArray:
@@ -60,6 +90,43 @@ def matrix_from_rpy(rpy: tuple[float, float, float]) -> FloatArray:
     return matrix_from_euler(rpy, "xyz", extrinsic=True)
 
 
+@dataclass(frozen=True, eq=False)  # eq=False: compared by identity (an array field)
+class LinkVisual:
+    """The visual geometry of one URDF ``<visual>``, as plain data (for viewers).
+
+    Attributes
+    ----------
+    link : str
+        The URDF link it belongs to.
+    body : int
+        The robot body that carries it: 0 for the base (``base_link`` and the links fixed
+        to it), i for the body that moves with joint i (the child link of joint i and the
+        links fixed to it). Its frame is ``robot.link_frames(q)[body]``.
+    origin : ndarray, shape (4, 4)
+        ``T_body_visual``: the pose of the geometry in that body's frame.
+    kind : str
+        ``"mesh"``, ``"box"``, ``"cylinder"`` or ``"sphere"``.
+    filename : str or None
+        A mesh's file name as written in the URDF (e.g. ``package://...``), else None.
+    scale : tuple of 3 float
+        A mesh's scale factors (1, 1, 1 otherwise).
+    size : tuple of float
+        ``(x, y, z)`` of a box, ``(radius, length)`` of a cylinder (along its z axis),
+        ``(radius,)`` of a sphere, ``()`` for a mesh (m).
+    rgba : tuple of 4 float or None
+        The material colour if the URDF gives one (inline or by material name).
+    """
+
+    link: str
+    body: int
+    origin: FloatArray
+    kind: str
+    filename: str | None = None
+    scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
+    size: tuple[float, ...] = ()
+    rgba: tuple[float, float, float, float] | None = None
+
+
 @dataclass
 class _Joint:
     name: str
@@ -74,6 +141,7 @@ class _Joint:
     velocity: float = math.inf
     damping: float = 0.0
     friction: float = 0.0
+    mimic: str | None = None  # the joint it follows
 
 
 @dataclass
@@ -86,7 +154,10 @@ class _Inertial:
 @dataclass
 class _Tree:
     name: str
+    source: str  # "file '<path>'" or "the URDF text", for messages
     links: dict[str, _Inertial | None] = field(default_factory=dict)
+    visuals: dict[str, list[tuple[ET.Element, str]]] = field(default_factory=dict)
+    colours: dict[str, tuple[float, float, float, float]] = field(default_factory=dict)
     joints: dict[str, _Joint] = field(default_factory=dict)  # by child link
     children: dict[str, list[_Joint]] = field(default_factory=dict)  # by parent link
 
@@ -149,13 +220,43 @@ def _parse_inertial(link: ET.Element, name: str) -> _Inertial | None:
     return _Inertial(mass, T[:3, 3].copy(), R @ inertia @ R.T)
 
 
-def _parse_joint(elem: ET.Element) -> _Joint:
+def _check_children(elem: ET.Element, scope: str, what: str, source: str) -> None:
+    """Refuse, by name, a child element of ``elem`` that robotik neither reads nor skips."""
+    for child in elem:
+        if child.tag not in _READ[scope] and child.tag not in _SKIPPED[scope]:
+            raise ValueError(
+                f"URDF element <{child.tag}> in {what} of {source} is not one robotik reads or "
+                f"knows to be harmless, so the file cannot be read faithfully; robotik reads "
+                f"{', '.join(f'<{t}>' for t in sorted(_READ[scope]))} there and skips "
+                f"{', '.join(f'<{t}>' for t in sorted(_SKIPPED[scope])) or 'nothing'}")
+
+
+def _check_link_extras(link: ET.Element, name: str, source: str) -> None:
+    """Gazebo's per-link flags and a link <origin>: refused unless they change nothing."""
+    where = f"link {name!r} of {source}"
+    for tag, harmless in (("gravity", ("1", "true")), ("kinematic", ("0", "false"))):
+        for elem in link.findall(tag):
+            if (elem.text or "").strip().lower() not in harmless:
+                raise ValueError(
+                    f"URDF element <{tag}>{(elem.text or '').strip()}</{tag}> in {where} "
+                    f"changes the link's dynamics (a Gazebo extension), which robotik does not "
+                    f"model; remove it to read the link as an ordinary rigid body")
+    for elem in link.findall("origin"):
+        if not np.allclose(_origin(elem, where), np.eye(4), rtol=0.0, atol=1e-12):
+            raise ValueError(
+                f"URDF element <origin> directly in {where}: URDF links have no placement of "
+                f"their own (joints place them), so robotik cannot tell what it means; move "
+                f"it into the joint's <origin>")
+
+
+def _parse_joint(elem: ET.Element, source: str = "the URDF text") -> _Joint:
     name = elem.get("name", "")
     kind = elem.get("type", "")
     where = f"joint {name!r}"
+    _check_children(elem, "joint", where, source)
     if kind not in (*_MOVABLE, "fixed", *_OFF_CHAIN_ONLY):
-        raise ValueError(f"Unsupported joint type {kind!r} of {where}; expected revolute, "
-                         "continuous, prismatic or fixed")
+        raise ValueError(f"Unsupported joint type {kind!r} of {where} in {source}; expected "
+                         "revolute, continuous, prismatic or fixed")
     parent, child = elem.find("parent"), elem.find("child")
     if parent is None or child is None or not parent.get("link") or not child.get("link"):
         raise ValueError(f"Expected <parent link> and <child link> in {where}")
@@ -175,6 +276,9 @@ def _parse_joint(elem: ET.Element) -> _Joint:
     joint.velocity = _attr(limit, "velocity", f"<limit> of {where}", math.inf)
     joint.damping = _attr(dynamics, "damping", f"<dynamics> of {where}", 0.0, finite=True)
     joint.friction = _attr(dynamics, "friction", f"<dynamics> of {where}", 0.0, finite=True)
+    mimic = elem.find("mimic")
+    if mimic is not None:
+        joint.mimic = mimic.get("joint") or "?"
     return joint
 
 
@@ -195,16 +299,40 @@ def _read_root(source: str | os.PathLike[str]) -> ET.Element:
     return root
 
 
+def _source_label(source: str | os.PathLike[str]) -> str:
+    text = os.fspath(source)
+    return "the URDF text" if text.lstrip().startswith("<") else f"file {text!r}"
+
+
+def _colour(material: ET.Element | None) -> tuple[float, float, float, float] | None:
+    colour = None if material is None else material.find("color")
+    if colour is None or colour.get("rgba") is None:
+        return None
+    r, g, b, a = _numbers(colour.get("rgba"), 4, "<color rgba>", "")
+    return (r, g, b, a)
+
+
 def _parse(source: str | os.PathLike[str]) -> _Tree:
     root = _read_root(source)
-    tree = _Tree(name=root.get("name", "robot"))
+    label = _source_label(source)
+    tree = _Tree(name=root.get("name", "robot"), source=label)
+    _check_children(root, "robot", "<robot>", label)
+    for material in root.findall("material"):
+        rgba = _colour(material)
+        if material.get("name") and rgba is not None:
+            tree.colours[material.get("name", "")] = rgba
     for link in root.findall("link"):
         name = link.get("name")
         if not name:
             raise ValueError("Expected every <link> to have a name")
+        _check_children(link, "link", f"link {name!r}", label)
+        _check_link_extras(link, name, label)
+        for inertial in link.findall("inertial"):
+            _check_children(inertial, "inertial", f"the <inertial> of link {name!r}", label)
         tree.links[name] = _parse_inertial(link, name)
+        tree.visuals[name] = [(v, name) for v in link.findall("visual")]
     for elem in root.findall("joint"):
-        joint = _parse_joint(elem)
+        joint = _parse_joint(elem, label)
         for role, link_name in (("parent", joint.parent), ("child", joint.child)):
             if link_name not in tree.links:
                 raise ValueError(f"Joint {joint.name!r} refers to a missing {role} link "
@@ -281,10 +409,26 @@ def _merge(parts: list[tuple[_Inertial, FloatArray]]) -> tuple[float, FloatArray
 
 def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | None = None,
                            tip_link: str | None = None) -> dict[str, Any]:
-    """The :class:`~robotik.robots.SerialRobot` fields of a URDF chain (constructor helper)."""
-    from robotik.dynamics._model import check_inertials  # imported on use (scipy)
+    """The :class:`~robotik.robots.SerialRobot` fields of a URDF chain (constructor helper).
+
+    Every ``ValueError`` names the file (or says it was URDF text).
+    """
+    label = _source_label(source)
+    try:
+        return _robot_fields(source, base_link, tip_link)
+    except ValueError as exc:
+        if label in str(exc):
+            raise
+        raise ValueError(f"{exc} (in {label})") from None
+
+
+def _robot_fields(source: str | os.PathLike[str], base_link: str | None,
+                  tip_link: str | None) -> dict[str, Any]:
+    from robotik.dynamics._model import check_inertials  # imported on use
 
     tree = _parse(source)
+    if not tree.links:
+        raise ValueError("URDF has no <link> (an empty <robot>)")
     roots = [name for name in tree.links if name not in tree.joints]
     if base_link is None:
         if len(roots) != 1:
@@ -297,8 +441,16 @@ def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | N
     for joint in path:
         if joint.kind in _OFF_CHAIN_ONLY:
             raise ValueError(f"Unsupported joint type {joint.kind!r} of joint {joint.name!r} "
-                             f"between {base_link!r} and {tip!r}; expected revolute, "
-                             "continuous, prismatic or fixed (choose a base_link below it)")
+                             f"between {base_link!r} and {tip!r} in {tree.source}; expected "
+                             "revolute, continuous, prismatic or fixed (choose a base_link "
+                             "below it)")
+        if joint.mimic is not None and joint.kind in _MOVABLE:
+            raise ValueError(
+                f"URDF element <mimic> of joint {joint.name!r} (it follows joint "
+                f"{joint.mimic!r}) on the chain from {base_link!r} to {tip!r} in "
+                f"{tree.source}: robotik has no coupled joints, so it would read the joint as "
+                f"an independent one; choose a tip_link before it, or remove the <mimic> if "
+                f"an independent joint is what you want")
     movable = [j for j in path if j.kind in _MOVABLE]
     if not movable:
         raise ValueError(f"URDF has no movable joint between {base_link!r} and {tip!r}")
@@ -326,8 +478,51 @@ def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | N
                   coulomb=np.array([j.friction for j in movable]))
     # name the URDF links in messages (the robot checks again with the joint names)
     check_inertials(chain, tuple(j.child for j in movable))
+    visuals = _visuals(tree, base_link, movable)
     return {"chain": chain, "name": tree.name, "joint_names": tuple(j.name for j in movable),
             "lower": np.array([j.lower for j in movable]),
             "upper": np.array([j.upper for j in movable]),
             "velocity_limits": np.array([j.velocity for j in movable]),
-            "effort_limits": np.array([j.effort for j in movable])}
+            "effort_limits": np.array([j.effort for j in movable]),
+            "visuals": visuals}
+
+
+def _visuals(tree: _Tree, base_link: str, movable: list[_Joint]) -> tuple[LinkVisual, ...]:
+    """The ``<visual>`` elements of the bodies of the chain, in the bodies' frames."""
+    out = []
+    bodies = [base_link] + [j.child for j in movable]
+    for body, root_link in enumerate(bodies):
+        for name, T in _body_links(tree, root_link, np.eye(4)):
+            for elem, _ in tree.visuals.get(name, []):
+                visual = _visual(elem, name, body, T, tree)
+                if visual is not None:
+                    out.append(visual)
+    return tuple(out)
+
+
+def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray, tree: _Tree
+            ) -> LinkVisual | None:
+    where = f"the <visual> of link {link!r}"
+    origin = T_body_link @ _origin(elem.find("origin"), where)
+    origin.setflags(write=False)
+    material = elem.find("material")
+    rgba = _colour(material)
+    if rgba is None and material is not None:
+        rgba = tree.colours.get(material.get("name", ""))
+    geometry = elem.find("geometry")
+    shape = None if geometry is None or len(geometry) == 0 else geometry[0]
+    if shape is None:
+        return None
+    if shape.tag == "mesh":
+        sx, sy, sz = _numbers(shape.get("scale"), 3, f"<mesh scale> of {where}", "1 1 1")
+        return LinkVisual(link, body, origin, "mesh", shape.get("filename"), (sx, sy, sz),
+                          rgba=rgba)
+    if shape.tag == "box":
+        size = tuple(_numbers(shape.get("size"), 3, f"<box size> of {where}", ""))
+    elif shape.tag == "cylinder":
+        size = (_attr(shape, "radius", where, 0.0), _attr(shape, "length", where, 0.0))
+    elif shape.tag == "sphere":
+        size = (_attr(shape, "radius", where, 0.0),)
+    else:  # e.g. <capsule>: no geometry robotik knows how to draw; nothing kinematic either
+        return None
+    return LinkVisual(link, body, origin, shape.tag, size=size, rgba=rgba)
