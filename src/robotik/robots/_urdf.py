@@ -424,8 +424,6 @@ def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | N
 
 def _robot_fields(source: str | os.PathLike[str], base_link: str | None,
                   tip_link: str | None) -> dict[str, Any]:
-    from robotik.dynamics._model import check_inertials  # imported on use
-
     tree = _parse(source)
     if not tree.links:
         raise ValueError("URDF has no <link> (an empty <robot>)")
@@ -475,9 +473,8 @@ def _robot_fields(source: str | os.PathLike[str], base_link: str | None,
                   prismatic=np.array([j.kind == "prismatic" for j in movable]), flange=flange,
                   masses=np.array(masses), coms=np.array(coms), inertias=np.array(inertias),
                   viscous=np.array([j.damping for j in movable]),
-                  coulomb=np.array([j.friction for j in movable]))
-    # name the URDF links in messages (the robot checks again with the joint names)
-    check_inertials(chain, tuple(j.child for j in movable))
+                  coulomb=np.array([j.friction for j in movable]),
+                  names=[j.child for j in movable])  # messages name the URDF links
     visuals = _visuals(tree, base_link, movable)
     return {"chain": chain, "name": tree.name, "joint_names": tuple(j.name for j in movable),
             "lower": np.array([j.lower for j in movable]),

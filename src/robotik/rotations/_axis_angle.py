@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import ARRAY, FLOAT, assemble, columns, run_items
 from robotik.rotations._checks import (
     ATOL,
     angle_scale,
@@ -15,7 +16,6 @@ from robotik.rotations._checks import (
     check_flag,
     check_rotation_matrix,
 )
-from robotik.rotations._ops import ARRAY, SCALAR, Ops, assemble, columns, run_columns
 
 __all__ = [
     "DEFAULT_AXIS",
@@ -95,7 +95,7 @@ def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool =
            [ 0.,  0.,  1.]])
     """
     (x, y, z), theta, shape = axis_and_angle(axis, angle, degrees=degrees)
-    ops = SCALAR if shape is None else ARRAY
+    ops = FLOAT if shape is None else ARRAY
     return assemble(_rodrigues(x, y, z, ops.cos(theta), ops.sin(theta)), shape, (3, 3))
 
 
@@ -104,7 +104,7 @@ def axis_and_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
     """The checked unit axis (x, y, z), the angle (rad), and the batch shape they broadcast to.
 
     One axis and one angle come back as Python floats with shape ``None`` (for the
-    :data:`SCALAR` kernels), anything else as numpy columns with the broadcast shape.
+    :data:`FLOAT` kernels), anything else as numpy columns with the broadcast shape.
     ``degrees=True`` takes ``angle`` in degrees. Raises on wrong shapes, NaN/inf, a
     zero-length axis or one whose length overflows.
     """
@@ -140,11 +140,15 @@ def _rodrigues(x: Any, y: Any, z: Any, c: Any, s: Any) -> list[Any]:
     ]
 
 
-def axis_angle_kernel(r: list[Any], ops: Ops) -> tuple[Any, Any, Any, Any]:
-    """Unit axis (x, y, z) and angle of rotation-matrix entries ``r`` (row-major, 9)."""
+def axis_angle_kernel(r: list[Any], ops: Any) -> tuple[Any, Any, Any, Any]:
+    """Unit axis (x, y, z) and angle of rotation-matrix entries ``r`` (row-major, 9).
+
+    ``ops`` is :data:`FLOAT` or :data:`ARRAY` (typed Any: the kernel passes bool columns to
+    ``where`` as values, which the Ops protocol does not spell).
+    """
     r00, r01, r02, r10, r11, r12, r20, r21, r22 = r
     vx, vy, vz = r21 - r12, r02 - r20, r10 - r01  # 2 sin(theta) k
-    sin2 = ops.sqrt(vx * vx + vy * vy + vz * vz)  # 2 sin(theta) >= 0
+    sin2 = ops.sqrt0(vx * vx + vy * vy + vz * vz)  # 2 sin(theta) >= 0
     cos2 = r00 + r11 + r22 - 1.0  # 2 cos(theta)
     angle = ops.atan2(sin2, cos2)
     # Small and medium angles (cos >= 0): the axis is v / |v|; at angle 0 the default axis.
@@ -161,7 +165,7 @@ def axis_angle_kernel(r: list[Any], ops: Ops) -> tuple[Any, Any, Any, Any]:
     m1 = (kk1 > kk0) & (kk1 >= kk2) if ops is ARRAY else (kk1 > kk0 and kk1 >= kk2)
     m2 = (kk2 > kk0) & (kk2 > kk1) if ops is ARRAY else (kk2 > kk0 and kk2 > kk1)
     s01, s02, s12 = 0.5 * (r01 + r10) / den, 0.5 * (r02 + r20) / den, 0.5 * (r12 + r21) / den
-    km = ops.sqrt(ops.where(m2, kk2, ops.where(m1, kk1, kk0)))
+    km = ops.sqrt0(ops.where(m2, kk2, ops.where(m1, kk1, kk0)))
     km_safe = ops.where(km > 0.0, km, 1.0)
     bx = ops.where(m2, s02 / km_safe, ops.where(m1, s01 / km_safe, km))
     by = ops.where(m2, s12 / km_safe, ops.where(m1, km, s01 / km_safe))
@@ -240,8 +244,8 @@ def axis_angle_from_matrix(R: ArrayLike, *, atol: float = ATOL, degrees: bool = 
     to_degrees = degrees is not False and check_flag(degrees, "degrees")
     arr = check_rotation_matrix(R, atol=atol)
     if arr.ndim == 2:
-        x, y, z, angle = axis_angle_kernel(columns(arr, 2), SCALAR)
+        x, y, z, angle = axis_angle_kernel(columns(arr, 2), FLOAT)
         return np.array([x, y, z]), np.array(math.degrees(angle) if to_degrees else angle)
-    out = run_columns(lambda c: axis_angle_kernel(c, ARRAY), arr, 2, 4)
+    out = run_items(lambda c: axis_angle_kernel(c, ARRAY), arr, 2, 4)
     angles = np.ascontiguousarray(out[..., 3])
     return np.ascontiguousarray(out[..., :3]), np.rad2deg(angles) if to_degrees else angles
