@@ -29,7 +29,7 @@ SUBPACKAGES = sorted(
     p.name for p in (ROOT / "src" / "robotik").iterdir()
     if p.is_dir() and (p / "__init__.py").is_file() and not p.name.startswith("_")
     and p.name != "plotting")
-QUICK = ("rotations", "estimation")
+QUICK = ("estimation",)  # --quick (and the test suite): one subpackage and plotting
 MATPLOTLIB = "import matplotlib.pyplot, matplotlib.animation, mpl_toolkits.mplot3d"
 
 

@@ -29,6 +29,9 @@ REFUSALS = re.compile("|".join([
     r"for link \d+ \([^)]+\)",                      # a non-physical inertial, by link
 ]))
 MOVABLE = ("revolute", "continuous", "prismatic")
+#: chains asked for per file besides the default one (spread over the leaves: a humanoid with
+#: hands has dozens; the cap keeps the sweep at a few seconds)
+MAX_CHAINS = 8
 
 
 def test_example_robot_data_ships_many_urdfs() -> None:
@@ -93,7 +96,8 @@ def test_every_chain_loads_and_matches_pinocchio_or_is_refused_by_name(path: Pat
         model = pin.buildModelFromUrdf(str(path))
     except (RuntimeError, ValueError):
         model = None  # Pinocchio cannot read it either; robotik must refuse it by name
-    for tip in [None, *leaf_chains(path)]:
+    leaves = leaf_chains(path)
+    for tip in [None, *leaves[:: max(1, len(leaves) // MAX_CHAINS)]]:
         try:
             robot = SerialRobot.from_urdf(path, tip_link=tip)
         except ValueError as exc:
