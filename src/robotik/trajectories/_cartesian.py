@@ -1,0 +1,134 @@
+"""A straight TCP line with slerp orientation, timed along its length, in joint space."""
+
+from __future__ import annotations
+
+import math
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from robotik._validation import check_array, check_count, check_scalar
+from robotik.kinematics import cartesian_path
+from robotik.rotations import quaternion_from_matrix
+
+from ._pieces import compose
+from ._profiles import scurve, trapezoidal
+from ._trajectory import JointTrajectory
+from ._via import spline
+
+__all__ = ["cartesian_line"]
+
+#: default path resolution: one pose per millimetre or per half degree, at least 21
+_STEP_LENGTH = 1e-3
+_STEP_ANGLE = math.radians(0.5)
+
+
+def cartesian_line(robot: Any, T0: ArrayLike, T1: ArrayLike, *, v_max: float, a_max: float,
+                   j_max: float | None = None, omega_max: float | None = None,
+                   alpha_max: float | None = None, q_start: ArrayLike | None = None,
+                   cfx: int | None = None, n_steps: int | None = None) -> JointTrajectory:
+    """A straight-line TCP move in one arm configuration, with a velocity profile along it.
+
+    Parameters
+    ----------
+    robot : SerialRobot
+        An arm with an analytic IK (``opw_parameters``), e.g. :func:`robotik.models.irb1100`.
+    T0, T1 : array_like, shape (4, 4)
+        Start and goal TCP poses ``T_world_TCP``.
+    v_max, a_max : float
+        TCP speed (m/s) and acceleration (m/s^2) limits along the line (> 0).
+    j_max : float, optional
+        TCP jerk limit (m/s^3): an S-curve (:func:`scurve`) along the line; without it a
+        trapezoidal profile (:func:`trapezoidal`).
+    omega_max, alpha_max : float, optional
+        Angular speed (rad/s) and acceleration (rad/s^2) limits of the orientation change;
+        needed when the move is a pure rotation.
+    q_start : array_like, shape (6,), optional
+        Joint angles at the start; fixes the configuration (see
+        :func:`robotik.kinematics.cartesian_path`).
+    cfx : int, optional
+        The configuration (ABB cfx) to keep.
+    n_steps : int, optional
+        Poses solved along the line (default: one per millimetre or half degree, >= 21);
+        the joint path is the not-a-knot cubic spline through their IK solutions.
+
+    Returns
+    -------
+    JointTrajectory
+        The joint motion (exact composition of the joint spline with the time law).
+
+    Raises
+    ------
+    SingularityError
+        If the line passes through (or next to) a singularity or needs a configuration
+        change: reported, never crossed silently (the message names the step and type).
+    UnreachablePoseError
+        If a pose of the line is out of reach or outside the joint ranges.
+    ValueError
+        On bad limits or poses, or a pure rotation without ``omega_max`` and ``alpha_max``.
+
+    Notes
+    -----
+    The position runs along :math:`p(s) = (1 - s) p_0 + s p_1`, the orientation along
+    :math:`\\operatorname{slerp}(\\epsilon_0, \\epsilon_1, s)`, so the TCP speed is
+    :math:`L \\dot s` and the angular speed :math:`\\theta \\dot s` (:math:`L` the length,
+    :math:`\\theta` the rotation angle). The time law s(t) is a rest-to-rest profile from 0
+    to 1 with limits :math:`\\min(v_{max}/L, \\omega_{max}/\\theta)` and so on. Between the
+    solved poses the TCP leaves the line by the spline's interpolation error (below a
+    micrometre at the default resolution).
+
+    Examples
+    --------
+    >>> from robotik.models import irb1100
+    >>> robot = irb1100()
+    >>> T0 = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, 40, 0]))
+    >>> T1 = T0.copy()
+    >>> T1[1, 3] += 0.1                                # 10 cm sideways
+    >>> traj = cartesian_line(robot, T0, T1, v_max=0.1, a_max=0.5)
+    >>> round(traj.duration, 6)                        # 0.1/0.1 + 0.1/0.5
+    1.2
+    >>> p = robot.forward_kinematics(traj.q)[:, :3, 3]
+    >>> bool(np.abs(p[:, [0, 2]] - T0[[0, 2], 3]).max() < 1e-6)   # x, z stay: on the line
+    True
+    >>> bool(np.allclose(robot.forward_kinematics(traj.q[-1]), T1, atol=1e-9))
+    True
+    """
+    A = check_array(T0, "T0", (4, 4), batch=False)
+    B = check_array(T1, "T1", (4, 4), batch=False)
+    v = check_scalar(v_max, "v_max", positive=True)
+    a = check_scalar(a_max, "a_max", positive=True)
+    L = float(np.linalg.norm(B[:3, 3] - A[:3, 3]))
+    e0 = quaternion_from_matrix(A[:3, :3], atol=1e-6)
+    e1 = quaternion_from_matrix(B[:3, :3], atol=1e-6)
+    theta = 2.0 * math.acos(min(1.0, abs(float(np.dot(e0, e1)))))
+    if L == 0.0 and theta < 1e-12:
+        raise ValueError("Expected T1 to differ from T0, got the same pose")
+    rates: list[float] = []
+    accels: list[float] = []
+    if L > 0:
+        rates.append(v / L)
+        accels.append(a / L)
+    if theta > 1e-12 and (omega_max is not None or alpha_max is not None or L == 0):
+        if omega_max is None or alpha_max is None:
+            raise ValueError("Expected omega_max and alpha_max (rad/s, rad/s^2) for the "
+                             "orientation change" + (" of a pure rotation" if L == 0 else ""))
+        rates.append(check_scalar(omega_max, "omega_max", positive=True) / theta)
+        accels.append(check_scalar(alpha_max, "alpha_max", positive=True) / theta)
+    vs, as_ = min(rates), min(accels)
+    if j_max is None:
+        timing = trapezoidal(0.0, 1.0, v_max=vs, a_max=as_)
+    else:
+        if L == 0:
+            raise ValueError("Expected no j_max for a pure rotation (j_max is a TCP jerk "
+                             "along the line, m/s^3)")
+        timing = scurve(0.0, 1.0, v_max=vs, a_max=as_,
+                        j_max=check_scalar(j_max, "j_max", positive=True) / L)
+    if n_steps is None:
+        steps = max(21, math.ceil(L / _STEP_LENGTH) + 1, math.ceil(theta / _STEP_ANGLE) + 1)
+    else:
+        steps = check_count(n_steps, "n_steps", 4)
+    path = cartesian_path(robot, A, B, steps, cfx=cfx, q_start=q_start)
+    geometry = spline(path.s, path.q, bc_type="not-a-knot")
+    out = compose(geometry, timing, "Cartesian line")
+    return JointTrajectory(out.breaks, out.coefficients, name="Cartesian line")
