@@ -125,7 +125,8 @@ def test_every_record_names_its_axes() -> None:
             assert record.ax not in (ax2d, ax3d), name
     returns_record = {n for n in rp.__all__ if n.startswith(("plot_", "animate_"))}
     # the rest return a figure with its axes (grids of panels)
-    assert returns_record - seen == {"plot_configurations", "plot_trajectory", "plot_filter"}
+    assert returns_record - seen == {"plot_configurations", "plot_trajectory", "plot_filter",
+                                     "plot_drive_report", "plot_tracking"}
 
 
 def test_gallery_has_one_figure_script_per_function() -> None:

@@ -1,15 +1,15 @@
-"""Dynamics: the 1-DOF drive with friction and the multibody equation of motion.
+"""Dynamics: the multibody equation of motion.
 
-The formula sheet's chapter *Roboterdynamik*:
+The formula sheet's chapter *Roboterdynamik* (the 1-DOF drive ``F = m a + f_v v + f_c
+sign(v) + g``, :class:`robotik.drives.LinearDrive`, lives in :mod:`robotik.drives`):
 
-- :class:`LinearDrive`: ``F = m a + f_v v + f_c sign(v) + g`` with inverse and direct
-  dynamics and a stick-slip simulation;
 - the multibody terms of ``tau = M(q) qdd + V(q, qd) qd + F(qd) + G(q) + J(q)^T f``:
   :func:`inverse_dynamics` (recursive Newton-Euler), :func:`mass_matrix` (composite rigid
   bodies), :func:`coriolis_matrix`, :func:`velocity_torques`, :func:`gravity_torques`,
   :func:`friction_torques`, :func:`tcp_force_torques`;
 - :func:`forward_dynamics` (Cholesky solve), :func:`simulate` (fixed-step integration with
-  stiction), :func:`cartesian_dynamics` (operational-space inertia), :func:`with_payload`.
+  stiction, a :class:`SimulationResult`), :func:`cartesian_dynamics` (operational-space
+  inertia), :func:`with_payload`.
 
 Every function takes a :class:`~robotik.kinematics.Chain` or a
 :class:`~robotik.robots.SerialRobot` (whose methods of the same names delegate here) and
@@ -18,17 +18,19 @@ serves one state, shape (n,), or a batch, shape (..., n).
 
 from __future__ import annotations
 
+import warnings
+from typing import Any
+
 from robotik.dynamics._cartesian import (
     CartesianDynamics,
     cartesian_dynamics,
     jacobian_derivative_times_velocity,
 )
 from robotik.dynamics._coriolis import coriolis_matrix, mass_matrix_derivatives
-from robotik.dynamics._drive import DriveTrajectory, LinearDrive
 from robotik.dynamics._forward import cholesky_solve, forward_dynamics
 from robotik.dynamics._model import check_inertials
 from robotik.dynamics._payload import combine_inertias, with_friction, with_payload
-from robotik.dynamics._simulate import Trajectory, mechanical_energy, simulate
+from robotik.dynamics._simulate import SimulationResult, mechanical_energy, simulate
 from robotik.dynamics._terms import (
     friction_torques,
     gravity_torques,
@@ -40,9 +42,7 @@ from robotik.dynamics._terms import (
 
 __all__ = [
     "CartesianDynamics",
-    "DriveTrajectory",
-    "LinearDrive",
-    "Trajectory",
+    "SimulationResult",
     "cartesian_dynamics",
     "check_inertials",
     "cholesky_solve",
@@ -62,3 +62,24 @@ __all__ = [
     "with_friction",
     "with_payload",
 ]
+
+#: names kept for one release: old name -> (module, new name, what to write instead)
+_DEPRECATED = {
+    "Trajectory": ("robotik.dynamics._simulate", "SimulationResult",
+                   "robotik.dynamics.SimulationResult (the result of simulate)"),
+    "LinearDrive": ("robotik.drives", "LinearDrive", "robotik.drives.LinearDrive"),
+    "DriveTrajectory": ("robotik.drives", "DriveTrajectory",
+                        "robotik.drives.DriveTrajectory"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    """Deprecated names, resolved on use (dynamics does not import drives when loaded)."""
+    if name in _DEPRECATED:
+        import importlib
+
+        module, new, hint = _DEPRECATED[name]
+        warnings.warn(f"robotik.dynamics.{name} is deprecated and will be removed in the next "
+                      f"release: use {hint}", DeprecationWarning, stacklevel=2)
+        return getattr(importlib.import_module(module), new)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -19,7 +19,7 @@ located to within one step):
   largest excess breaks loose and slips in the direction the other torques push it.
 
 So a joint at rest stays at rest as long as the torques on it stay below its Coulomb level,
-as in :class:`~robotik.dynamics.LinearDrive`.
+as in :class:`~robotik.drives.LinearDrive`.
 """
 
 from __future__ import annotations
@@ -41,7 +41,7 @@ from robotik.dynamics._spatial import world_axes_and_inertias
 from robotik.dynamics._terms import GRAVITY, mass_matrix
 from robotik.errors import SingularityError
 
-__all__ = ["Trajectory", "mechanical_energy", "simulate"]
+__all__ = ["SimulationResult", "mechanical_energy", "simulate"]
 
 FloatArray = NDArray[np.float64]
 
@@ -49,8 +49,11 @@ _METHODS = ("rk4", "euler")
 
 
 @dataclass(frozen=True)
-class Trajectory:
-    """A simulated joint trajectory on a uniform time grid.
+class SimulationResult:
+    """What :func:`simulate` computed: the simulated motion on a uniform time grid.
+
+    (Called ``Trajectory`` before; that name, deprecated, is kept for one release. A
+    *planned* motion is a :class:`robotik.trajectories.JointTrajectory`.)
 
     Attributes
     ----------
@@ -198,12 +201,12 @@ def simulate(
     q0: ArrayLike,
     qd0: ArrayLike,
     torque: Any,
-    t_span: tuple[float, float],
+    t_span: tuple[float, float] | None = None,
     *,
     dt: float | None = None,
     method: str = "rk4",
     gravity: ArrayLike = GRAVITY,
-) -> Trajectory:
+) -> SimulationResult:
     """Simulate the robot under given drive torques (the sheet's direct dynamics over time).
 
     Parameters
@@ -215,9 +218,12 @@ def simulate(
     torque : float, array_like or callable
         Drive torques: a constant (scalar or shape (n,)), an array of shape (N + 1, n) on the
         time grid (held over each step), or a function ``torque(t, q, qd) -> (n,)`` (e.g. a
-        computed-torque controller), evaluated at every integrator stage.
-    t_span : (float, float)
-        Start and end time (s).
+        controller of :mod:`robotik.control`), evaluated at every integrator stage. (A
+        :class:`~robotik.trajectories.JointTrajectory` is a motion, not a torque: give it
+        to a controller.)
+    t_span : (float, float), optional
+        Start and end time (s). Default for a controller with a reference trajectory
+        (``torque.trajectory``): that trajectory's time span.
     dt : float, optional
         Step (s); default 1 ms. The grid has ``N = round((t1 - t0) / dt)`` equal steps.
     method : {"rk4", "euler"}
@@ -227,13 +233,15 @@ def simulate(
 
     Returns
     -------
-    Trajectory
+    SimulationResult
         ``t, q, qd, qdd, tau, energy, stuck``.
 
     Raises
     ------
     ValueError
-        On bad shapes, NaN, a non-positive step or an unknown method.
+        On bad shapes, NaN, a non-positive step or an unknown method, or no t_span.
+    TypeError
+        If ``torque`` is a JointTrajectory (a motion, not a torque).
     SingularityError
         If the mass matrix is not positive definite.
 
@@ -266,6 +274,16 @@ def simulate(
     qd = check_vector(qd0, "qd0", n).tolist()
     if method not in _METHODS:
         raise ValueError(f"Expected method in {_METHODS}, got {method!r}")
+    if hasattr(torque, "breaks") and hasattr(torque, "sample"):
+        raise TypeError("Expected torque as torques or a controller torque(t, q, qd), got a "
+                        "JointTrajectory (a motion): track it with a controller, e.g. "
+                        "robotik.control.computed_torque(robot, trajectory, kp, kd)")
+    if t_span is None:
+        reference = getattr(torque, "trajectory", None)
+        if reference is None or not hasattr(reference, "breaks"):
+            raise ValueError("Expected t_span = (t0, t1) (only a controller with a reference "
+                             "trajectory supplies its own)")
+        t_span = (float(reference.breaks[0]), float(reference.breaks[-1]))
     t0, t1 = check_time_span(t_span)
     h = 1e-3 if dt is None else check_scalar(dt, "dt", positive=True)
     steps = max(1, round((t1 - t0) / h))
@@ -348,5 +366,5 @@ def simulate(
             v_new = dyn.stop(q_new.tolist(), v_new, stopped | stuck)
         q, qd = q_new.tolist(), v_new.tolist()
     energy = mechanical_energy(chain, Q, QD, gravity=gravity)
-    return Trajectory(t=T, q=Q, qd=QD, qdd=QDD, tau=TAU, energy=energy, stuck=STUCK,
-                      method=method, dt=h)
+    return SimulationResult(t=T, q=Q, qd=QD, qdd=QDD, tau=TAU, energy=energy, stuck=STUCK,
+                            method=method, dt=h)

@@ -40,6 +40,12 @@ from robotik.plotting._ellipses import (
 )
 from robotik.plotting._frames import FrameArtists, plot_frame, plot_rotation
 from robotik.plotting._maps import GridArtists, VehicleArtists, plot_grid, plot_vehicle
+from robotik.plotting._motion import (
+    DriveReportArtists,
+    TrackingArtists,
+    plot_drive_report,
+    plot_tracking,
+)
 from robotik.plotting._parallel import ParallelArtists, plot_parallel
 from robotik.plotting._planners import (
     BugTraceArtists,
@@ -69,6 +75,7 @@ __all__ = [
     "BugTraceArtists",
     "ConfigurationsArtists",
     "CovarianceEllipseArtists",
+    "DriveReportArtists",
     "EllipsoidArtists",
     "FilterArtists",
     "FrameArtists",
@@ -77,6 +84,7 @@ __all__ = [
     "RoadmapArtists",
     "RobotAnimation",
     "RobotArtists",
+    "TrackingArtists",
     "TrajectoryArtists",
     "TreeArtists",
     "VehicleAnimation",
@@ -87,6 +95,7 @@ __all__ = [
     "plot_bug_trace",
     "plot_configurations",
     "plot_covariance_ellipse",
+    "plot_drive_report",
     "plot_ellipsoid",
     "plot_filter",
     "plot_frame",
@@ -95,6 +104,7 @@ __all__ = [
     "plot_roadmap",
     "plot_robot",
     "plot_rotation",
+    "plot_tracking",
     "plot_trajectory",
     "plot_tree",
     "plot_vehicle",

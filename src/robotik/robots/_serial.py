@@ -656,12 +656,13 @@ class SerialRobot:
         return _forward.forward_dynamics(self.chain, q, qd, tau, f_tcp=f_tcp, gravity=gravity)
 
     def simulate(self, q0: ArrayLike, qd0: ArrayLike, torque: Any,
-                 t_span: tuple[float, float], *, dt: float | None = None,
+                 t_span: tuple[float, float] | None = None, *, dt: float | None = None,
                  method: str = "rk4", gravity: ArrayLike = (0.0, 0.0, -9.81)) -> Any:
         """Simulate under drive torques (constant, sampled or ``torque(t, q, qd)``).
 
-        Returns a :class:`robotik.dynamics.Trajectory` (t, q, qd, qdd, tau, energy, stuck).
-        See :func:`robotik.dynamics.simulate`.
+        Returns a :class:`robotik.dynamics.SimulationResult` (t, q, qd, qdd, tau, energy,
+        stuck); ``t_span`` defaults to a controller's reference trajectory. See
+        :func:`robotik.dynamics.simulate`.
         """
         from robotik.dynamics import _simulate
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import warnings
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
@@ -12,12 +13,43 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.integrate import solve_ivp
 
 from robotik._validation import check_array, check_scalar
-from robotik.dynamics._batch import check_time_span
 from robotik.errors import ConvergenceError
 
 __all__ = ["DriveTrajectory", "LinearDrive"]
 
 FloatArray = NDArray[np.float64]
+
+
+def _time_span(t_span: Any) -> tuple[float, float]:
+    """``(t0, t1)`` as finite floats with ``t1 > t0``."""
+    if isinstance(t_span, (str, bytes)) or np.shape(t_span) != (2,):
+        raise ValueError(f"Expected t_span = (t0, t1), got {t_span!r}")
+    t0 = check_scalar(t_span[0], "t_span[0]")
+    t1 = check_scalar(t_span[1], "t_span[1]")
+    if not t1 > t0:
+        raise ValueError(f"Expected t_span[1] > t_span[0], got {t_span!r}")
+    return t0, t1
+
+
+def _keywords(method: str, args: tuple[Any, ...], names: tuple[str, str],
+              given: tuple[Any, Any]) -> tuple[Any, Any]:
+    """The two arguments of ``method``, by keyword; positional use warns (deprecated)."""
+    if len(args) > 2:
+        raise TypeError(f"{method}() takes 2 arguments ({', '.join(names)}), got {len(args)}")
+    values = list(given)
+    if args:
+        warnings.warn(f"LinearDrive.{method}() with positional arguments is deprecated and "
+                      f"will be removed in the next release: write {method}("
+                      f"{names[0]}=..., {names[1]}=...) (their order is easy to swap)",
+                      DeprecationWarning, stacklevel=3)
+        for k, value in enumerate(args):
+            if values[k] is not None:
+                raise TypeError(f"{method}() got {names[k]} both by position and by keyword")
+            values[k] = value
+    for k, name in enumerate(names):
+        if values[k] is None:
+            raise TypeError(f"{method}() missing the keyword argument {name}=")
+    return values[0], values[1]
 
 
 @dataclass(frozen=True)
@@ -75,9 +107,9 @@ class LinearDrive:
     Examples
     --------
     >>> drive = LinearDrive(mass=10.0, viscous=2.0, coulomb=5.0)
-    >>> float(drive.force(1.0, 0.5))  # 10 * 1 + 2 * 0.5 + 5
+    >>> float(drive.force(acceleration=1.0, velocity=0.5))  # 10 * 1 + 2 * 0.5 + 5
     16.0
-    >>> float(drive.acceleration(16.0, 0.5))
+    >>> float(drive.acceleration(force=16.0, velocity=0.5))
     1.0
     """
 
@@ -94,13 +126,16 @@ class LinearDrive:
                            check_scalar(self.coulomb, "coulomb", nonnegative=True))
         object.__setattr__(self, "weight", check_scalar(self.weight, "weight"))
 
-    def force(self, acceleration: ArrayLike, velocity: ArrayLike) -> FloatArray:
+    def force(self, *args: ArrayLike, acceleration: ArrayLike | None = None,
+              velocity: ArrayLike | None = None) -> FloatArray:
         """Drive force for a given motion (inverse dynamics), ``F = m a + f_v v + f_c sign(v) + g``.
 
         Parameters
         ----------
         acceleration, velocity : array_like, shape (...)
-            Acceleration (m/s^2) and velocity (m/s); shapes broadcast.
+            Acceleration (m/s^2) and velocity (m/s), by keyword; shapes broadcast.
+            (Positional ``force(a, v)`` still works for one release, with a
+            DeprecationWarning: the two are easy to swap.)
 
         Returns
         -------
@@ -109,20 +144,25 @@ class LinearDrive:
 
         Examples
         --------
-        >>> LinearDrive(2.0, 0.0, 1.0, weight=19.62).force([0.0, 1.0], [0.0, -1.0])
+        >>> LinearDrive(2.0, 0.0, 1.0, weight=19.62).force(acceleration=[0.0, 1.0],
+        ...                                                velocity=[0.0, -1.0])
         array([19.62, 20.62])
         """
+        acceleration, velocity = _keywords("force", args, ("acceleration", "velocity"),
+                                           (acceleration, velocity))
         a = check_array(acceleration, "acceleration")
         v = check_array(velocity, "velocity")
         return self.mass * a + self.viscous * v + self.coulomb * np.sign(v) + self.weight
 
-    def acceleration(self, force: ArrayLike, velocity: ArrayLike) -> FloatArray:
+    def acceleration(self, *args: ArrayLike, force: ArrayLike | None = None,
+                     velocity: ArrayLike | None = None) -> FloatArray:
         """Acceleration for a given force (direct dynamics), with ``sign(0) = 0``.
 
         Parameters
         ----------
         force, velocity : array_like, shape (...)
-            Drive force (N) and velocity (m/s); shapes broadcast.
+            Drive force (N) and velocity (m/s), by keyword; shapes broadcast. (Positional
+            use is deprecated, as for :meth:`force`.)
 
         Returns
         -------
@@ -131,9 +171,11 @@ class LinearDrive:
 
         Examples
         --------
-        >>> LinearDrive(2.0, 1.0, 0.0).acceleration(4.0, [0.0, 2.0])
+        >>> LinearDrive(2.0, 1.0, 0.0).acceleration(force=4.0, velocity=[0.0, 2.0])
         array([2., 1.])
         """
+        force, velocity = _keywords("acceleration", args, ("force", "velocity"),
+                                    (force, velocity))
         F = check_array(force, "force")
         v = check_array(velocity, "velocity")
         return (F - self.viscous * v - self.coulomb * np.sign(v) - self.weight) / self.mass
@@ -197,7 +239,7 @@ class LinearDrive:
         >>> float(np.abs(result.x).max()), bool(result.stuck.all())
         (0.0, True)
         """
-        t0, t1 = check_time_span(t_span)
+        t0, t1 = _time_span(t_span)
         x = check_scalar(x0, "x0")
         v = check_scalar(v0, "v0")
         if t_eval is None:

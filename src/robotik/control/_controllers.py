@@ -1,0 +1,366 @@
+"""Joint controllers on a reference trajectory: PD, PD + gravity, PID + feed-forward, CTC."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from robotik._validation import check_array
+from robotik.trajectories import JointTrajectory
+
+__all__ = ["Controller", "computed_torque", "pd", "pd_gravity", "pid_feedforward"]
+
+FloatArray = NDArray[np.float64]
+
+_LAWS = {
+    "pd": "PD",
+    "pd_gravity": "PD + gravity compensation",
+    "pid_feedforward": "PID + inverse-dynamics feed-forward",
+    "computed_torque": "computed torque",
+}
+
+
+def _gain(value: ArrayLike, name: str, n: int) -> FloatArray:
+    """A gain as an (n, n) matrix: a scalar, a diagonal (n,) or a full (n, n)."""
+    K = check_array(value, name)
+    if K.ndim == 0 or K.shape == (1,):
+        K = np.full(n, float(K.reshape(-1)[0]))
+    if K.shape == (n,):
+        K = np.diag(K)
+    if K.shape != (n, n):
+        raise ValueError(f"Expected {name} as a scalar, shape ({n},) or ({n}, {n}), got shape "
+                         f"{np.shape(value)}")
+    if np.any(np.diag(K) < 0):
+        raise ValueError(f"Expected {name} with non-negative diagonal, got {np.diag(K).tolist()}")
+    return K
+
+
+def _limits(tau_max: ArrayLike | None, n: int) -> FloatArray | None:
+    if tau_max is None:
+        return None
+    lim = check_array(tau_max, "tau_max", finite=False)
+    if lim.ndim > 1 or lim.size not in (1, n) or np.any(np.isnan(lim)) or np.any(lim <= 0):
+        raise ValueError(f"Expected tau_max > 0 as a scalar or with shape ({n},), got "
+                         f"{np.asarray(tau_max).tolist()}")
+    return np.array(np.broadcast_to(lim.reshape(-1), (n,)), dtype=np.float64)
+
+
+def _check_reference(trajectory: Any) -> JointTrajectory:
+    if not isinstance(trajectory, JointTrajectory):
+        raise TypeError(f"Expected trajectory to be a JointTrajectory, got "
+                        f"{type(trajectory).__name__}")
+    return trajectory
+
+
+def _check_model(robot: Any, model: Any, n: int) -> Any:
+    used = robot if model is None else model
+    if getattr(used, "n_joints", None) != n or not hasattr(used, "inverse_dynamics"):
+        raise ValueError(f"Expected a robot model with {n} joints (like the trajectory), got "
+                         f"{type(used).__name__} with {getattr(used, 'n_joints', '?')} joints")
+    return used
+
+
+class Controller:
+    """A joint-space controller: ``controller(t, q, qd) -> tau``, shape (n,).
+
+    Made by :func:`pd`, :func:`pd_gravity`, :func:`pid_feedforward` or
+    :func:`computed_torque`; :func:`robotik.dynamics.simulate` (and ``robot.simulate``)
+    call it at every integrator stage.
+
+    Attributes
+    ----------
+    law : str
+        ``"pd"``, ``"pd_gravity"``, ``"pid_feedforward"`` or ``"computed_torque"``.
+    trajectory : JointTrajectory
+        The reference ``q_ref(t)`` (with ``qd_ref``, ``qdd_ref``).
+    model : SerialRobot or None
+        The dynamics model the controller compensates with (None for plain PD).
+    kp, ki, kd : ndarray, shape (n, n)
+        The gains (``ki`` zero except for PID).
+    tau_max : ndarray, shape (n,), or None
+        Actuator saturation: the torque is clipped to ``[-tau_max, tau_max]``.
+    """
+
+    def __init__(self, law: str, trajectory: JointTrajectory, kp: FloatArray, kd: FloatArray,
+                 ki: FloatArray | None = None, model: Any = None,
+                 tau_max: FloatArray | None = None) -> None:
+        self.law = law
+        self.trajectory = trajectory
+        self.kp = kp
+        self.kd = kd
+        n = trajectory.n_joints
+        self.ki = np.zeros((n, n)) if ki is None else ki
+        self.model = model
+        self.tau_max = tau_max
+        self._integral = np.zeros(n)
+        self._t_last: float | None = None
+        chain = getattr(model, "chain", None)
+        self._coulomb = np.zeros(n) if chain is None else np.asarray(chain.coulomb, float)
+
+    @property
+    def n_joints(self) -> int:
+        """Number of joints n."""
+        return self.trajectory.n_joints
+
+    def reset(self) -> None:
+        """Clear the integrator (done by itself when time runs backwards: a new run)."""
+        self._integral = np.zeros(self.n_joints)
+        self._t_last = None
+
+    def __call__(self, t: float, q: ArrayLike, qd: ArrayLike) -> FloatArray:
+        n = self.n_joints
+        qa = np.asarray(q, dtype=np.float64)
+        va = np.asarray(qd, dtype=np.float64)
+        if qa.shape != (n,) or va.shape != (n,):
+            raise ValueError(f"Expected q and qd with shape ({n},), got {qa.shape} and "
+                             f"{va.shape}")
+        q_ref, qd_ref, qdd_ref = self.trajectory.sample(float(t))
+        e = q_ref - qa
+        ed = qd_ref - va
+        law = self.law
+        if law == "computed_torque":
+            tau = self.model.inverse_dynamics(qa, va, qdd_ref + self.kp @ e + self.kd @ ed)
+            resting = (va == 0.0) & (qd_ref != 0.0)
+            if resting.any():  # break away: Coulomb friction in the reference's direction
+                tau = tau + np.where(resting, self._coulomb * np.sign(qd_ref), 0.0)
+        else:
+            tau = self.kp @ e + self.kd @ ed
+            if law == "pd_gravity":
+                tau = tau + self.model.gravity_torques(qa)
+            elif law == "pid_feedforward":
+                tau = tau + self.model.inverse_dynamics(q_ref, qd_ref, qdd_ref)
+                step = self._integrate(float(t), e)
+                tau = tau + self.ki @ self._integral
+        if self.tau_max is not None:
+            clipped = np.clip(tau, -self.tau_max, self.tau_max)
+            if law == "pid_feedforward" and np.any(clipped != tau):
+                self._integral -= step  # no wind-up while saturated
+            tau = clipped
+        return np.asarray(tau, dtype=np.float64)
+
+    def _integrate(self, t: float, e: FloatArray) -> FloatArray:
+        """Add ``e * (t - t_last)`` to the error integral; returns the increment."""
+        if self._t_last is None or t < self._t_last:
+            self.reset()
+            self._t_last = t
+        step = e * (t - self._t_last)
+        self._integral = self._integral + step
+        self._t_last = t
+        return step
+
+    def __repr__(self) -> str:
+        sat = "" if self.tau_max is None else ", saturated"
+        model = "" if self.model is None else f", model {getattr(self.model, 'name', '?')!r}"
+        return (f"Controller({_LAWS[self.law]}: {self.n_joints} joints, reference "
+                f"{self.trajectory.duration:.6g} s{model}{sat})")
+
+
+def pd(trajectory: JointTrajectory, kp: ArrayLike, kd: ArrayLike, *,
+       tau_max: ArrayLike | None = None) -> Controller:
+    """PD control on a reference: ``tau = K_p (q_ref - q) + K_d (qd_ref - qd)``.
+
+    Parameters
+    ----------
+    trajectory : JointTrajectory
+        The reference.
+    kp, kd : float or array_like, shape (n,) or (n, n)
+        Gains (N m/rad and N m s/rad); a scalar or a vector is a diagonal matrix.
+    tau_max : float or array_like, shape (n,), optional
+        Actuator saturation (N m), e.g. ``[d.peak_joint_torque for d in drives]``.
+
+    Returns
+    -------
+    Controller
+        ``controller(t, q, qd) -> tau`` for :func:`robotik.dynamics.simulate`.
+
+    Raises
+    ------
+    TypeError
+        If ``trajectory`` is not a JointTrajectory.
+    ValueError
+        On gains or limits of the wrong shape, or negative.
+
+    Notes
+    -----
+    Without a model the drives only react to an error: the controller needs an error
+    :math:`e = K_p^{-1}(M\\ddot q + V\\dot q + F + G)` to produce the torque the motion
+    needs, so it lags behind a moving reference and sags under gravity.
+
+    Examples
+    --------
+    >>> from robotik.trajectories import quintic
+    >>> ctrl = pd(quintic(0.0, 1.0, 1.0), kp=100.0, kd=20.0)
+    >>> ctrl(0.5, [0.4], [1.875])                # 100 (0.5 - 0.4) + 20 * 0
+    array([10.])
+    """
+    traj = _check_reference(trajectory)
+    n = traj.n_joints
+    return Controller("pd", traj, _gain(kp, "kp", n), _gain(kd, "kd", n),
+                      tau_max=_limits(tau_max, n))
+
+
+def pd_gravity(robot: Any, trajectory: JointTrajectory, kp: ArrayLike, kd: ArrayLike, *,
+               model: Any = None, tau_max: ArrayLike | None = None) -> Controller:
+    """PD control plus gravity compensation: ``tau = K_p e + K_d e_dot + G(q)``.
+
+    Parameters
+    ----------
+    robot : SerialRobot
+        The robot (its model compensates gravity unless ``model`` is given).
+    trajectory : JointTrajectory
+        The reference.
+    kp, kd : float or array_like, shape (n,) or (n, n)
+        Gains (N m/rad, N m s/rad).
+    model : SerialRobot, optional
+        A different model for the compensation (a wrong payload, say).
+    tau_max : float or array_like, shape (n,), optional
+        Actuator saturation (N m).
+
+    Returns
+    -------
+    Controller
+
+    Raises
+    ------
+    TypeError, ValueError
+        As for :func:`pd`, and for a model with another number of joints.
+
+    Notes
+    -----
+    The gravity torque :math:`G(q)` of the sheet's equation of motion at the measured q;
+    at rest the arm holds its pose without an error (plain PD sags by
+    :math:`K_p^{-1} G`).
+
+    Examples
+    --------
+    >>> from robotik.models import irb1100
+    >>> from robotik.trajectories import quintic
+    >>> robot = irb1100()
+    >>> q0 = np.deg2rad([0, 30, -20, 0, 40, 0])
+    >>> ctrl = pd_gravity(robot, quintic(q0, q0, 1.0), kp=400.0, kd=40.0)
+    >>> bool(np.allclose(ctrl(0.0, q0, np.zeros(6)), robot.gravity_torques(q0)))
+    True
+    """
+    traj = _check_reference(trajectory)
+    n = traj.n_joints
+    return Controller("pd_gravity", traj, _gain(kp, "kp", n), _gain(kd, "kd", n),
+                      model=_check_model(robot, model, n), tau_max=_limits(tau_max, n))
+
+
+def pid_feedforward(robot: Any, trajectory: JointTrajectory, kp: ArrayLike, ki: ArrayLike,
+                    kd: ArrayLike, *, model: Any = None,
+                    tau_max: ArrayLike | None = None) -> Controller:
+    """PID control plus the inverse dynamics of the reference as feed-forward.
+
+    ``tau = ID(q_ref, qd_ref, qdd_ref) + K_p e + K_i integral(e) + K_d e_dot``
+
+    Parameters
+    ----------
+    robot : SerialRobot
+        The robot (its model gives the feed-forward unless ``model`` is given).
+    trajectory : JointTrajectory
+        The reference.
+    kp, ki, kd : float or array_like, shape (n,) or (n, n)
+        Gains (N m/rad, N m/(rad s), N m s/rad).
+    model : SerialRobot, optional
+        A different model for the feed-forward (wrong payload or friction).
+    tau_max : float or array_like, shape (n,), optional
+        Actuator saturation (N m); while saturated the integrator holds (no wind-up).
+
+    Returns
+    -------
+    Controller
+        Keeps the error integral between calls (rectangle rule over the call times); it
+        starts from zero again when time runs backwards (a new simulation) or on
+        ``reset()``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As for :func:`pd_gravity`.
+
+    Notes
+    -----
+    The sheet's "Regelung mit Kompensation der dynamischen Kräfte": the feed-forward
+    :math:`\\tau_{ff} = M(q_d)\\ddot q_d + V(q_d, \\dot q_d)\\dot q_d + F(\\dot q_d) +
+    G(q_d)` supplies the torque the motion needs in advance, so the feedback only
+    corrects what the model gets wrong; the integral removes a constant remainder (a
+    wrong weight, say).
+
+    Examples
+    --------
+    >>> from robotik.models import irb1100
+    >>> from robotik.trajectories import quintic
+    >>> robot = irb1100()
+    >>> traj = quintic(np.zeros(6), np.deg2rad([30, 20, -10, 0, 30, 0]), 1.0)
+    >>> ctrl = pid_feedforward(robot, traj, kp=400.0, ki=100.0, kd=40.0)
+    >>> q, qd, qdd = traj.sample(0.3)
+    >>> bool(np.allclose(ctrl(0.3, q, qd), robot.inverse_dynamics(q, qd, qdd)))
+    True
+    """
+    traj = _check_reference(trajectory)
+    n = traj.n_joints
+    return Controller("pid_feedforward", traj, _gain(kp, "kp", n), _gain(kd, "kd", n),
+                      ki=_gain(ki, "ki", n), model=_check_model(robot, model, n),
+                      tau_max=_limits(tau_max, n))
+
+
+def computed_torque(robot: Any, trajectory: JointTrajectory, kp: ArrayLike, kd: ArrayLike,
+                    *, model: Any = None, tau_max: ArrayLike | None = None) -> Controller:
+    """Computed-torque control (feedback linearisation) on a reference trajectory.
+
+    ``tau = M(q) (qdd_ref + K_p e + K_d e_dot) + V(q, qd) qd + F(qd) + G(q)``, one
+    inverse-dynamics call with the commanded acceleration.
+
+    Parameters
+    ----------
+    robot : SerialRobot
+        The robot (its model unless ``model`` is given).
+    trajectory : JointTrajectory
+        The reference.
+    kp, kd : float or array_like, shape (n,) or (n, n)
+        Gains of the error dynamics (1/s^2 and 1/s): ``kp = w^2, kd = 2 w`` is critically
+        damped with bandwidth w (rad/s).
+    model : SerialRobot, optional
+        A different model (a wrong payload or friction): the linearisation is then only
+        approximate.
+    tau_max : float or array_like, shape (n,), optional
+        Actuator saturation (N m).
+
+    Returns
+    -------
+    Controller
+
+    Raises
+    ------
+    TypeError, ValueError
+        As for :func:`pd_gravity`.
+
+    Notes
+    -----
+    A joint at rest (``qd = 0``) whose reference moves gets the model's Coulomb torque in
+    the direction of the reference velocity: with :math:`\operatorname{sign}(0) = 0` a
+    stuck joint would need a large error before the feedback alone overcomes stiction
+    (for a light wrist axis, :math:`e > f_c / (M_{jj} K_p)`, tenths of a radian).
+    With the exact model the closed loop is :math:`\\ddot e + K_d \\dot e + K_p e = 0`
+    for every joint, independent of the pose: a start on the reference stays on it. With a
+    wrong model, :math:`\\ddot e + K_d\\dot e + K_p e = \\hat M^{-1}(\\tilde M \\ddot q +
+    \\tilde h)` (the model errors act as a disturbance).
+
+    Examples
+    --------
+    >>> from robotik.models import irb1100
+    >>> from robotik.trajectories import quintic
+    >>> robot = irb1100()
+    >>> traj = quintic(np.zeros(6), np.deg2rad([30, 20, -10, 0, 30, 0]), 1.0)
+    >>> ctrl = computed_torque(robot, traj, kp=400.0, kd=40.0)
+    >>> q, qd, qdd = traj.sample(0.3)
+    >>> bool(np.allclose(ctrl(0.3, q, qd), robot.inverse_dynamics(q, qd, qdd)))
+    True
+    """
+    traj = _check_reference(trajectory)
+    n = traj.n_joints
+    return Controller("computed_torque", traj, _gain(kp, "kp", n), _gain(kd, "kd", n),
+                      model=_check_model(robot, model, n), tau_max=_limits(tau_max, n))

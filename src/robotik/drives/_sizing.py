@@ -1,0 +1,461 @@
+"""Drive sizing ("Auslegung von Antrieben"): motors and gears checked against a motion."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from robotik._validation import check_array, check_scalar
+
+from ._linear import LinearDrive
+
+__all__ = ["Drive", "DriveReport", "Motor", "choose_motors", "size_drives"]
+
+FloatArray = NDArray[np.float64]
+
+#: the criteria of a drive check, in the order of the report
+CRITERIA = ("rms torque", "peak torque", "speed", "torque-speed envelope")
+
+
+@dataclass(frozen=True)
+class Motor:
+    """A motor's data sheet: torques, speed, rotor inertia, optionally its envelope.
+
+    Parameters
+    ----------
+    rated_torque : float
+        Continuous (thermal, S1) torque M_N (N m), > 0: the RMS torque must stay below it.
+    peak_torque : float
+        Short-time peak torque M_max (N m), >= rated_torque.
+    max_speed : float
+        Maximum speed (rad/s), > 0.
+    rotor_inertia : float
+        Rotor moment of inertia J_M (kg m^2), >= 0.
+    torque_constant : float, optional
+        k_t (N m/A); then :meth:`current` gives the motor current.
+    envelope : (speeds, torques), optional
+        Peak torque (N m) available up to each speed (rad/s): points of the torque-speed
+        curve, speeds increasing from 0 to ``max_speed``, linearly interpolated. Default:
+        ``peak_torque`` up to ``max_speed``.
+    name : str
+        Catalogue name.
+
+    Raises
+    ------
+    ValueError
+        On non-positive or NaN values, ``peak_torque < rated_torque`` or a bad envelope.
+
+    Examples
+    --------
+    >>> m = Motor(rated_torque=1.3, peak_torque=3.8, max_speed=600.0,
+    ...           rotor_inertia=1.1e-4, envelope=([0, 300, 600], [3.8, 3.8, 1.9]))
+    >>> m.available_torque([0.0, 450.0, -450.0, 700.0])
+    array([3.8 , 2.85, 2.85, 0.  ])
+    """
+
+    rated_torque: float
+    peak_torque: float
+    max_speed: float
+    rotor_inertia: float = 0.0
+    torque_constant: float | None = None
+    envelope: tuple[Any, Any] | None = None
+    name: str = ""
+
+    def __post_init__(self) -> None:
+        rated = check_scalar(self.rated_torque, "rated_torque", positive=True)
+        peak = check_scalar(self.peak_torque, "peak_torque", positive=True)
+        if peak < rated:
+            raise ValueError(f"Expected peak_torque >= rated_torque, got {peak} < {rated}")
+        object.__setattr__(self, "rated_torque", rated)
+        object.__setattr__(self, "peak_torque", peak)
+        object.__setattr__(self, "max_speed",
+                           check_scalar(self.max_speed, "max_speed", positive=True))
+        object.__setattr__(self, "rotor_inertia",
+                           check_scalar(self.rotor_inertia, "rotor_inertia", nonnegative=True))
+        if self.torque_constant is not None:
+            object.__setattr__(self, "torque_constant", check_scalar(
+                self.torque_constant, "torque_constant", positive=True))
+        if self.envelope is not None:
+            if len(self.envelope) != 2:
+                raise ValueError("Expected envelope = (speeds, torques)")
+            w = check_array(self.envelope[0], "envelope speeds", (None,), batch=False)
+            m = check_array(self.envelope[1], "envelope torques", (w.size,), batch=False)
+            if w.size < 2 or w[0] != 0 or np.any(np.diff(w) <= 0) or np.any(m < 0):
+                raise ValueError("Expected envelope speeds increasing from 0 (at least two) "
+                                 "and torques >= 0")
+            w.setflags(write=False)
+            m.setflags(write=False)
+            object.__setattr__(self, "envelope", (w, m))
+
+    def available_torque(self, speed: ArrayLike) -> FloatArray:
+        """Peak torque available at the speeds (N m); 0 beyond the envelope or max_speed."""
+        w = np.abs(check_array(speed, "speed"))
+        if self.envelope is None:
+            avail = np.full(w.shape, self.peak_torque)
+        else:
+            avail = np.interp(w, self.envelope[0], self.envelope[1], right=0.0)
+        return np.where(w <= self.max_speed, avail, 0.0)
+
+    def current(self, torque: ArrayLike) -> FloatArray:
+        """Motor current ``I = M / k_t`` (A) for the torques (N m)."""
+        if self.torque_constant is None:
+            raise ValueError(f"motor {self.name!r} has no torque_constant")
+        return check_array(torque, "torque") / self.torque_constant
+
+
+@dataclass(frozen=True)
+class Drive:
+    """A motor behind a gear: ratio i = motor speed / joint speed, efficiency eta.
+
+    Parameters
+    ----------
+    motor : Motor
+    gear_ratio : float
+        i > 0 (dimensionless for a revolute joint; rad/m for a linear axis, e.g.
+        ``2 pi / lead`` of a ball screw).
+    efficiency : float
+        eta in (0, 1].
+
+    Notes
+    -----
+    Motor side of a joint torque :math:`\\tau` (force for a linear axis) at joint speed
+    :math:`\\dot q` and acceleration :math:`\\ddot q`:
+
+    .. math::
+
+        \\omega_M = i \\dot q, \\qquad
+        M = J_M i \\ddot q + \\begin{cases} \\tau / (i \\eta) & \\tau \\dot q \\ge 0
+        \\text{ (motoring)} \\\\ \\tau \\eta / i & \\text{otherwise (the load drives)}
+        \\end{cases}
+
+    so the rotor inertia reflected to the joint is :math:`i^2 J_M` and the gear losses
+    always cost the motor torque.
+
+    Examples
+    --------
+    >>> d = Drive(Motor(1.3, 3.8, 600.0, rotor_inertia=1e-4), gear_ratio=100.0,
+    ...           efficiency=0.8)
+    >>> w, M = d.motor_side(qd=[1.0], qdd=[0.0], tau=[80.0])
+    >>> float(w[0]), float(M[0])             # 100 rad/s, 80 / (100 * 0.8)
+    (100.0, 1.0)
+    >>> float(d.peak_joint_torque)           # 3.8 * 100 * 0.8
+    304.0
+    """
+
+    motor: Motor
+    gear_ratio: float
+    efficiency: float = 1.0
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.motor, Motor):
+            raise TypeError(f"Expected motor to be a Motor, got {type(self.motor).__name__}")
+        object.__setattr__(self, "gear_ratio",
+                           check_scalar(self.gear_ratio, "gear_ratio", positive=True))
+        eta = check_scalar(self.efficiency, "efficiency", positive=True)
+        if eta > 1.0:
+            raise ValueError(f"Expected efficiency in (0, 1], got {eta}")
+        object.__setattr__(self, "efficiency", eta)
+
+    @property
+    def peak_joint_torque(self) -> float:
+        """The joint torque at the motor's peak torque, ``M_max i eta`` (N m or N)."""
+        return self.motor.peak_torque * self.gear_ratio * self.efficiency
+
+    def motor_side(self, qd: ArrayLike, qdd: ArrayLike, tau: ArrayLike,
+                   ) -> tuple[FloatArray, FloatArray]:
+        """Motor speed (rad/s) and torque (N m) for joint speed, acceleration and torque."""
+        v = check_array(qd, "qd")
+        acc = check_array(qdd, "qdd")
+        t = check_array(tau, "tau")
+        i, eta = self.gear_ratio, self.efficiency
+        gear = np.where(t * v >= 0, t / (i * eta), t * eta / i)
+        return i * v, self.motor.rotor_inertia * i * acc + gear
+
+
+@dataclass(frozen=True, eq=False)
+class DriveReport:
+    """What :func:`size_drives` found, per joint (arrays of shape (n,)) and over time.
+
+    Attributes
+    ----------
+    peak_torque, rms_torque : ndarray, shape (n,)
+        Largest absolute and root-mean-square motor torque (N m).
+    peak_speed : ndarray, shape (n,)
+        Largest absolute motor speed (rad/s).
+    peak_power : ndarray, shape (n,)
+        Largest mechanical motor power ``M omega`` (W).
+    energy : ndarray, shape (n,)
+        Mechanical energy the motor delivers, ``integral of max(M omega, 0) dt`` (J; energy
+        fed back while braking is not credited).
+    ok : ndarray of bool, shape (n,)
+        Whether the drive passes every criterion.
+    margin : ndarray, shape (n,)
+        Smallest relative reserve over the criteria (``1 - value / limit``; < 0 fails).
+    limiting : tuple of str
+        The criterion with the smallest reserve per joint (``"rms torque"``,
+        ``"peak torque"``, ``"speed"`` or ``"torque-speed envelope"``).
+    t : ndarray, shape (N,)
+    speed, torque : ndarray, shape (N, n)
+        Motor speed and torque over time.
+    joint_torque : ndarray, shape (N, n)
+        Joint torques (N m) or forces (N) from the inverse dynamics.
+    drives : tuple of Drive
+    names : tuple of str
+    """
+
+    peak_torque: FloatArray
+    rms_torque: FloatArray
+    peak_speed: FloatArray
+    peak_power: FloatArray
+    energy: FloatArray
+    ok: NDArray[np.bool_]
+    margin: FloatArray
+    limiting: tuple[str, ...]
+    t: FloatArray
+    speed: FloatArray
+    torque: FloatArray
+    joint_torque: FloatArray
+    drives: tuple[Drive, ...]
+    names: tuple[str, ...] = field(default=())
+
+    @property
+    def all_ok(self) -> bool:
+        """Whether every drive passes."""
+        return bool(np.all(self.ok))
+
+    def table(self) -> str:
+        """The report as a plain-text table, one row per joint."""
+        head = (f"{'joint':<8}{'motor':<12}{'peak M':>9}{'rated':>8}{'RMS M':>8}"
+                f"{'peak w':>9}{'P peak':>9}{'energy':>9}{'margin':>8}  result")
+        units = (f"{'':<8}{'':<12}{'(N m)':>9}{'(N m)':>8}{'(N m)':>8}{'(rad/s)':>9}"
+                 f"{'(W)':>9}{'(J)':>9}{'':>8}")
+        rows = [head, units]
+        for j, d in enumerate(self.drives):
+            result = "ok" if self.ok[j] else f"FAILS ({self.limiting[j]})"
+            rows.append(f"{self.names[j]:<8}{d.motor.name[:11]:<12}"
+                        f"{self.peak_torque[j]:>9.3g}{d.motor.rated_torque:>8.3g}"
+                        f"{self.rms_torque[j]:>8.3g}{self.peak_speed[j]:>9.4g}"
+                        f"{self.peak_power[j]:>9.4g}{self.energy[j]:>9.4g}"
+                        f"{self.margin[j]:>8.2f}  {result}")
+        return "\n".join(rows)
+
+    def __str__(self) -> str:
+        return self.table()
+
+    def plot(self, *, joints: Sequence[int] | None = None, ax: Any = None) -> Any:
+        """Operating points over each motor's envelope and torque over time.
+
+        See :func:`robotik.plotting.plot_drive_report`.
+        """
+        from robotik.plotting import plot_drive_report
+
+        return plot_drive_report(self, joints=joints, ax=ax)
+
+
+def _as_drives(drives: Any, n: int) -> tuple[Drive, ...]:
+    if isinstance(drives, Drive):
+        return (drives,) * n
+    out = tuple(drives)
+    if len(out) != n or not all(isinstance(d, Drive) for d in out):
+        raise ValueError(f"Expected drives as one Drive or a sequence of {n} Drives, got "
+                         f"{len(out)} items")
+    return out
+
+
+def _motion(trajectory: Any, n: int) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    t = getattr(trajectory, "t", None)
+    q, qd, qdd = (getattr(trajectory, k, None) for k in ("q", "qd", "qdd"))
+    if t is None or q is None or qd is None or qdd is None:
+        raise TypeError("Expected trajectory with t, q, qd, qdd (a JointTrajectory or a "
+                        f"simulation result), got {type(trajectory).__name__}")
+    q = np.asarray(q, dtype=float).reshape(len(t), -1)
+    if q.shape[1] != n:
+        raise ValueError(f"Expected a trajectory with {n} joints, got {q.shape[1]}")
+    return (np.asarray(t, dtype=float), q, np.asarray(qd, dtype=float).reshape(q.shape),
+            np.asarray(qdd, dtype=float).reshape(q.shape))
+
+
+def joint_torques(system: Any, trajectory: Any, payload: Any = None,
+                  ) -> tuple[FloatArray, FloatArray, FloatArray, tuple[str, ...]]:
+    """t, qd, qdd and the inverse-dynamics torques of a motion on a robot or LinearDrive."""
+    if isinstance(system, LinearDrive):
+        if payload is not None:
+            raise ValueError("Expected payload=None for a LinearDrive (add it to mass)")
+        t, _, qd, qdd = _motion(trajectory, 1)
+        return t, qd, qdd, system.force(acceleration=qdd, velocity=qd), ("axis",)
+    n = getattr(system, "n_joints", None)
+    if n is None or not hasattr(system, "inverse_dynamics"):
+        raise TypeError("Expected a SerialRobot or a LinearDrive, got "
+                        f"{type(system).__name__}")
+    robot = system
+    if payload is not None:
+        if isinstance(payload, (int, float)):
+            robot = robot.with_payload(float(payload))
+        else:
+            robot = robot.with_payload(*payload)
+    t, q, qd, qdd = _motion(trajectory, n)
+    return t, qd, qdd, robot.inverse_dynamics(q, qd, qdd), tuple(robot.joint_names)
+
+
+def _evaluate(t: FloatArray, qd: FloatArray, qdd: FloatArray, tau: FloatArray,
+              drives: tuple[Drive, ...], names: tuple[str, ...]) -> DriveReport:
+    n = len(drives)
+    speed = np.empty_like(tau)
+    torque = np.empty_like(tau)
+    for j, d in enumerate(drives):
+        speed[:, j], torque[:, j] = d.motor_side(qd[:, j], qdd[:, j], tau[:, j])
+    power = torque * speed
+    T = float(t[-1] - t[0]) if t.size > 1 else 0.0
+    if T > 0:
+        rms = np.sqrt(np.trapezoid(torque**2, t, axis=0) / T)
+        energy = np.trapezoid(np.maximum(power, 0.0), t, axis=0)
+    else:
+        rms, energy = np.abs(torque[0]), np.zeros(n)
+    peak = np.abs(torque).max(axis=0)
+    w_peak = np.abs(speed).max(axis=0)
+    reserves = np.empty((n, len(CRITERIA)))
+    for j, d in enumerate(drives):
+        m = d.motor
+        avail = m.available_torque(speed[:, j])
+        with np.errstate(divide="ignore", invalid="ignore"):
+            use = np.where(avail > 0, np.abs(torque[:, j]) / avail,
+                           np.where(np.abs(torque[:, j]) > 0, np.inf, 0.0))
+        reserves[j] = [1 - rms[j] / m.rated_torque, 1 - peak[j] / m.peak_torque,
+                       1 - w_peak[j] / m.max_speed, 1 - float(use.max())]
+    margin = reserves.min(axis=1)
+    limiting = tuple(CRITERIA[int(k)] for k in reserves.argmin(axis=1))
+    return DriveReport(peak_torque=peak, rms_torque=rms, peak_speed=w_peak,
+                       peak_power=power.max(axis=0), energy=energy, ok=margin >= 0,
+                       margin=margin, limiting=limiting, t=t, speed=speed, torque=torque,
+                       joint_torque=tau, drives=drives, names=names)
+
+
+def size_drives(robot_or_linear_drive: Any, trajectory: Any, drives: Any, *,
+                payload: Any = None) -> DriveReport:
+    """Check motors and gears against a motion: peak and RMS torque, speed, power, energy.
+
+    Parameters
+    ----------
+    robot_or_linear_drive : SerialRobot or LinearDrive
+        The mechanism with its inertials and friction; the torques come from its inverse
+        dynamics (``robot.inverse_dynamics`` batched over all samples, or the sheet's
+        ``F = m a + f_v v + f_c sign(v) + g``).
+    trajectory : JointTrajectory
+        The motion (its samples ``t, q, qd, qdd``; a simulation result works too).
+    drives : Drive or sequence of Drive
+        One per joint (a single Drive is used for every joint).
+    payload : float or tuple, optional
+        A payload at the TCP: a mass (kg) or the arguments of
+        :meth:`SerialRobot.with_payload <robotik.robots.SerialRobot.with_payload>`
+        ``(mass, com, inertia)``.
+
+    Returns
+    -------
+    DriveReport
+        Per joint ``peak_torque``, ``rms_torque``, ``peak_speed``, ``peak_power``,
+        ``energy``, ``ok``, ``margin``, on the motor side; ``table()`` and ``plot()``.
+
+    Raises
+    ------
+    TypeError
+        If the mechanism or the trajectory is of the wrong type.
+    ValueError
+        If the joint counts differ.
+
+    Notes
+    -----
+    Each sample's joint torque is reflected to the motor (see :class:`Drive`), including
+    the rotor inertia. The thermal check uses the RMS torque over the motion,
+    :math:`M_{rms} = \\sqrt{\\frac1T \\int_0^T M^2 dt} \\le M_N`; the peak check
+    :math:`\\max|M| \\le M_{max}`; the speed :math:`\\max|\\omega_M| \\le \\omega_{max}`; and
+    every operating point :math:`(\\omega_M, M)` must lie under the torque-speed envelope.
+    The margin is the smallest reserve :math:`1 - \\text{value}/\\text{limit}`. For a
+    cycle that repeats, the RMS torque of one cycle (including its pauses) is the thermal
+    load.
+
+    Examples
+    --------
+    The sheet's vertical axis: 12 kg, 0.4 m up, through a ball screw of 10 mm lead.
+
+    >>> from robotik.drives import LinearDrive
+    >>> from robotik.trajectories import trapezoidal
+    >>> axis = LinearDrive(mass=12.0, viscous=40.0, coulomb=15.0, weight=12.0 * 9.81)
+    >>> move = trapezoidal(0.0, 0.4, v_max=0.5, a_max=2.0)
+    >>> screw = Drive(Motor(rated_torque=0.64, peak_torque=1.9, max_speed=377.0,
+    ...                     rotor_inertia=4e-5), gear_ratio=2 * np.pi / 0.01,
+    ...               efficiency=0.9)
+    >>> report = size_drives(axis, move, screw)
+    >>> print(report)
+    joint   motor          peak M   rated   RMS M   peak w   P peak   energy  margin  result
+                            (N m)   (N m)   (N m)  (rad/s)      (W)      (J)
+    axis                    0.363    0.64   0.269    314.2    113.5    66.92    0.17  ok
+    >>> report.limiting        # 0.5 m/s through 10 mm lead is 3000 rpm of 3600
+    ('speed',)
+    """
+    t, qd, qdd, tau, names = joint_torques(robot_or_linear_drive, trajectory, payload)
+    return _evaluate(t, qd, qdd, tau, _as_drives(drives, tau.shape[1]), names)
+
+
+def choose_motors(robot_or_linear_drive: Any, trajectory: Any, catalogue: Sequence[Motor], *,
+                  gear_ratio: ArrayLike, efficiency: ArrayLike = 1.0,
+                  payload: Any = None) -> DriveReport:
+    """The smallest motor of a catalogue that passes, per joint, and its report.
+
+    Parameters
+    ----------
+    robot_or_linear_drive, trajectory, payload
+        As for :func:`size_drives`.
+    catalogue : sequence of Motor
+        The candidates; "smallest" means the lowest rated torque (then peak torque, then
+        rotor inertia).
+    gear_ratio, efficiency : float or array_like, shape (n,)
+        The gear of each joint.
+
+    Returns
+    -------
+    DriveReport
+        With the chosen drives (``report.drives[j].motor``). A joint for which no motor
+        passes gets the catalogue's largest motor and ``ok[j] = False``, with its margin.
+
+    Raises
+    ------
+    ValueError
+        On an empty catalogue or gear data of the wrong shape.
+
+    Examples
+    --------
+    >>> from robotik.drives import LinearDrive
+    >>> from robotik.trajectories import trapezoidal
+    >>> axis = LinearDrive(mass=12.0, viscous=40.0, coulomb=15.0, weight=12.0 * 9.81)
+    >>> move = trapezoidal(0.0, 0.4, v_max=0.5, a_max=2.0)
+    >>> motors = [Motor(0.16, 0.48, 377.0, 1e-5, name="S"),
+    ...           Motor(0.32, 0.95, 377.0, 2e-5, name="M"),
+    ...           Motor(0.64, 1.9, 377.0, 4e-5, name="L")]
+    >>> report = choose_motors(axis, move, motors, gear_ratio=2 * np.pi / 0.01,
+    ...                        efficiency=0.9)
+    >>> report.drives[0].motor.name, round(float(report.rms_torque[0]), 3)
+    ('M', 0.266)
+    """
+    motors = sorted(catalogue, key=lambda m: (m.rated_torque, m.peak_torque, m.rotor_inertia))
+    if not motors or not all(isinstance(m, Motor) for m in motors):
+        raise ValueError("Expected a non-empty catalogue of Motor")
+    t, qd, qdd, tau, names = joint_torques(robot_or_linear_drive, trajectory, payload)
+    n = tau.shape[1]
+    ratios = np.broadcast_to(check_array(gear_ratio, "gear_ratio"), (n,))
+    etas = np.broadcast_to(check_array(efficiency, "efficiency"), (n,))
+    chosen = []
+    for j in range(n):
+        pick = None
+        for m in motors:
+            d = Drive(m, float(ratios[j]), float(etas[j]))
+            if _evaluate(t, qd[:, j:j + 1], qdd[:, j:j + 1], tau[:, j:j + 1], (d,),
+                         names[j:j + 1]).ok[0]:
+                pick = d
+                break
+        chosen.append(pick if pick is not None else Drive(motors[-1], float(ratios[j]),
+                                                          float(etas[j])))
+    return _evaluate(t, qd, qdd, tau, tuple(chosen), names)
