@@ -341,7 +341,7 @@ def computed_torque(robot: Any, trajectory: JointTrajectory, kp: ArrayLike, kd: 
     Notes
     -----
     A joint at rest (``qd = 0``) whose reference moves gets the model's Coulomb torque in
-    the direction of the reference velocity: with :math:`\operatorname{sign}(0) = 0` a
+    the direction of the reference velocity: with :math:`\\operatorname{sign}(0) = 0` a
     stuck joint would need a large error before the feedback alone overcomes stiction
     (for a light wrist axis, :math:`e > f_c / (M_{jj} K_p)`, tenths of a radian).
     With the exact model the closed loop is :math:`\\ddot e + K_d \\dot e + K_p e = 0`
