@@ -280,7 +280,7 @@ def _motion(trajectory: Any, n: int) -> tuple[FloatArray, FloatArray, FloatArray
 
 
 def joint_torques(system: Any, trajectory: Any, payload: Any = None,
-                  ) -> tuple[FloatArray, FloatArray, FloatArray, tuple[str, ...]]:
+                  ) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray, tuple[str, ...]]:
     """t, qd, qdd and the inverse-dynamics torques of a motion on a robot or LinearDrive."""
     if isinstance(system, LinearDrive):
         if payload is not None:
@@ -298,7 +298,8 @@ def joint_torques(system: Any, trajectory: Any, payload: Any = None,
         else:
             robot = robot.with_payload(*payload)
     t, q, qd, qdd = _motion(trajectory, n)
-    return t, qd, qdd, robot.inverse_dynamics(q, qd, qdd), tuple(robot.joint_names)
+    tau: FloatArray = robot.inverse_dynamics(q, qd, qdd)
+    return t, qd, qdd, tau, tuple(robot.joint_names)
 
 
 def _evaluate(t: FloatArray, qd: FloatArray, qdd: FloatArray, tau: FloatArray,

@@ -127,7 +127,8 @@ def mechanical_energy(chain: Any, q: ArrayLike, qd: ArrayLike, *,
     # the first mass moment m c sits in the spatial inertia: block [w; v] = m [c]
     h = np.stack([inertia[..., 5, 1], inertia[..., 3, 2], inertia[..., 4, 0]], -1)
     potential = -np.einsum("...kj,j->...", h, g)
-    return kinetic + potential
+    energy: FloatArray = kinetic + potential
+    return energy
 
 
 class _Dynamics:
