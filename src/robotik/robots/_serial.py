@@ -226,7 +226,9 @@ class SerialRobot:
         """
         qa = self.check_q(q)
         tol = check_scalar(tol, "tol", nonnegative=True)
-        return np.all((qa >= self.lower - tol) & (qa <= self.upper + tol), axis=-1)
+        inside: NDArray[np.bool_] = np.all((qa >= self.lower - tol) & (qa <= self.upper + tol),
+                                           axis=-1)
+        return inside
 
     # ------------------------------------------------------------- constructors (issue 3)
     @classmethod
