@@ -11,34 +11,27 @@ imperfect model removes most of the error.
 
 import numpy as np
 
-from robotik.dynamics import LinearDrive
-
-
-def reference(t: float) -> tuple[float, float, float]:
-    """A smooth back-and-forth reference: x = 0.1 (1 - cos(2 pi t / 2))."""
-    w = np.pi
-    return 0.1 * (1 - np.cos(w * t)), 0.1 * w * np.sin(w * t), 0.1 * w**2 * np.cos(w * t)
+from robotik.control import pd, pid_feedforward
+from robotik.drives import LinearDrive
+from robotik.trajectories import quintic
 
 
 def main() -> None:
     drive = LinearDrive(mass=5.0, viscous=20.0, coulomb=8.0, weight=5.0 * 9.81)
     model = LinearDrive(mass=4.5, viscous=15.0, coulomb=6.0, weight=5.0 * 9.81)  # identified
+    up, down = quintic(0.0, 0.2, 1.0), quintic(0.2, 0.0, 1.0)
+    reference = up.then(down).then(up).then(down)            # 0.2 m up and down, twice
     kp, kd = 4000.0, 150.0
-
-    def controller(with_feedforward: bool):
-        def force(t: float, x: float, v: float) -> float:
-            x_ref, v_ref, a_ref = reference(t)
-            f = kp * (x_ref - x) + kd * (v_ref - v)
-            if with_feedforward:
-                f += float(model.force(a_ref, v_ref))
-            return f
-        return force
-
-    t_eval = np.linspace(0.0, 4.0, 801)
-    print("PD tracking of x_ref = 0.1 (1 - cos(pi t)) m with a 5 kg vertical drive")
-    for label, ff in (("PD only", False), ("PD + feed-forward", True)):
-        res = drive.simulate(controller(ff), (0.0, 4.0), x0=0.0, v0=0.0, t_eval=t_eval)
-        x_ref = np.array([reference(s)[0] for s in res.t])
+    controllers = {
+        "PD only": pd(reference, kp, kd),
+        "PD + feed-forward": pid_feedforward(drive, reference, kp, 0.0, kd, model=model),
+    }
+    t_eval = np.linspace(0.0, reference.duration, 801)
+    x_ref = reference.sample(t_eval)[0][:, 0]
+    print(f"PD tracking of {reference.duration:.0f} s of quintic moves (0.2 m up and down) "
+          "with a 5 kg vertical drive")
+    for label, controller in controllers.items():
+        res = drive.simulate(controller, (0.0, reference.duration), t_eval=t_eval)
         err = np.abs(res.x - x_ref)
         print(f"  {label:<18} max error {1000 * err.max():6.2f} mm, "
               f"RMS error {1000 * np.sqrt(np.mean(err ** 2)):6.2f} mm, "

@@ -3,24 +3,22 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from robotik.dynamics import LinearDrive
+from robotik.drives import LinearDrive
+from robotik.trajectories import trapezoidal
 
 
 def make_figure():
-    mass, v_max, a_max, distance = 12.0, 0.5, 2.0, 0.4
+    mass = 12.0
     drive = LinearDrive(mass=mass, viscous=40.0, coulomb=15.0, weight=mass * 9.81)
-    t_acc = v_max / a_max
-    t_total = 2 * t_acc + (distance - a_max * t_acc**2) / v_max
-    t = np.linspace(0, t_total + 0.2, 1201)
-    a = np.where(t < t_acc, a_max, np.where(t > t_total - t_acc, -a_max, 0.0))
-    a = np.where(t > t_total, 0.0, a)
-    v = np.clip(np.minimum(a_max * t, a_max * (t_total - t)), 0.0, v_max)
-    F = drive.force(a, v)
+    move = trapezoidal(0.0, 0.4, v_max=0.5, a_max=2.0)
+    t = np.linspace(0.0, move.duration + 0.2, 1201)
+    _, v, a = (x[:, 0] for x in move.sample(t))
+    F = drive.force(acceleration=a, velocity=v)
     fig, axes = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True, constrained_layout=True)
     axes[0].plot(t, v, label="v (m/s)")
     axes[0].plot(t, a, label="a (m/s^2)")
     axes[0].legend()
-    axes[0].set_title("trapezoidal velocity profile")
+    axes[0].set_title("trapezoidal velocity profile (robotik.trajectories.trapezoidal)")
     parts = {"m a": mass * a, "f_v v": drive.viscous * v,
              "f_c sign(v)": drive.coulomb * np.sign(v), "g": np.full_like(t, drive.weight)}
     for label, value in parts.items():

@@ -12,7 +12,7 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from robotik.dynamics import LinearDrive
+from robotik.drives import LinearDrive
 from robotik.models import irb1100
 from robotik.testing import assert_joint_angles_close
 
@@ -27,7 +27,7 @@ np.set_printoptions(precision=4, suppress=True)
 # %%
 drive = LinearDrive(mass=2.0, viscous=5.0, coulomb=3.0)
 F = 2.0 * 1.5 + 5.0 * 0.4 + 3.0 * np.sign(0.4)
-print(f"by hand F = {F} N, drive.force = {drive.force(1.5, 0.4)} N")
+print(f"by hand F = {F} N, drive.force = {drive.force(acceleration=1.5, velocity=0.4)} N")
 
 # %% [markdown]
 # **Check yourself:** direct dynamics gives back the acceleration.

@@ -65,7 +65,9 @@ def _check_model(robot: Any, model: Any, n: int) -> Any:
 class Controller:
     """A joint-space controller: ``controller(t, q, qd) -> tau``, shape (n,).
 
-    Made by :func:`pd`, :func:`pd_gravity`, :func:`pid_feedforward` or
+    For one joint it also takes scalars and returns a scalar (0-d array), so it serves as
+    the ``force(t, x, v)`` of :meth:`robotik.drives.LinearDrive.simulate`; the model may
+    then be a :class:`~robotik.drives.LinearDrive`. Made by :func:`pd`, :func:`pd_gravity`, :func:`pid_feedforward` or
     :func:`computed_torque`; :func:`robotik.dynamics.simulate` (and ``robot.simulate``)
     call it at every integrator stage.
 
@@ -97,7 +99,8 @@ class Controller:
         self._integral = np.zeros(n)
         self._t_last: float | None = None
         chain = getattr(model, "chain", None)
-        self._coulomb = np.zeros(n) if chain is None else np.asarray(chain.coulomb, float)
+        coulomb = getattr(model, "coulomb", 0.0) if chain is None else chain.coulomb
+        self._coulomb = np.broadcast_to(np.asarray(coulomb, dtype=np.float64), (n,))
 
     @property
     def n_joints(self) -> int:
@@ -113,6 +116,9 @@ class Controller:
         n = self.n_joints
         qa = np.asarray(q, dtype=np.float64)
         va = np.asarray(qd, dtype=np.float64)
+        scalar = n == 1 and qa.ndim == 0 and va.ndim == 0  # a LinearDrive's force(t, x, v)
+        if scalar:
+            qa, va = qa.reshape(1), va.reshape(1)
         if qa.shape != (n,) or va.shape != (n,):
             raise ValueError(f"Expected q and qd with shape ({n},), got {qa.shape} and "
                              f"{va.shape}")
@@ -138,7 +144,8 @@ class Controller:
             if law == "pid_feedforward" and np.any(clipped != tau):
                 self._integral -= step  # no wind-up while saturated
             tau = clipped
-        return np.asarray(tau, dtype=np.float64)
+        out = np.asarray(tau, dtype=np.float64)
+        return out.reshape(()) if scalar else out
 
     def _integrate(self, t: float, e: FloatArray) -> FloatArray:
         """Add ``e * (t - t_last)`` to the error integral; returns the increment."""

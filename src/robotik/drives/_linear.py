@@ -180,6 +180,29 @@ class LinearDrive:
         v = check_array(velocity, "velocity")
         return (F - self.viscous * v - self.coulomb * np.sign(v) - self.weight) / self.mass
 
+    @property
+    def n_joints(self) -> int:
+        """1: the drive is a one-joint mechanism (so controllers and sizing accept it)."""
+        return 1
+
+    def inverse_dynamics(self, q: ArrayLike, qd: ArrayLike, qdd: ArrayLike) -> FloatArray:
+        """The force in the joint-space form of a robot: positions, velocities and
+        accelerations of shape (..., 1) give forces of shape (..., 1) (``q`` is unused).
+
+        Examples
+        --------
+        >>> LinearDrive(2.0, 0.0, 1.0).inverse_dynamics([0.0], [1.0], [3.0])
+        array([7.])
+        """
+        check_array(q, "q", (1,))
+        return self.force(acceleration=check_array(qdd, "qdd", (1,)),
+                          velocity=check_array(qd, "qd", (1,)))
+
+    def gravity_torques(self, q: ArrayLike) -> FloatArray:
+        """The weight g for positions of shape (..., 1), as forces of shape (..., 1)."""
+        qa = check_array(q, "q", (1,))
+        return np.full(qa.shape, self.weight)
+
     def simulate(
         self,
         force: float | Callable[[float, float, float], float],

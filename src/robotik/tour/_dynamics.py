@@ -6,15 +6,9 @@ from typing import Any
 
 import numpy as np
 
-from robotik.dynamics import LinearDrive
+from robotik.drives import LinearDrive
 from robotik.models import irb1100
-
-
-def _quintic(t: np.ndarray, T: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Rest-to-rest quintic blend s(t) in [0, 1] and its first two derivatives."""
-    s = t / T
-    return (10 * s**3 - 15 * s**4 + 6 * s**5, (30 * s**2 - 60 * s**3 + 30 * s**4) / T,
-            (60 * s - 180 * s**2 + 120 * s**3) / T**2)
+from robotik.trajectories import quintic
 
 
 def _row(label: str, values: np.ndarray, width: int = 8) -> str:
@@ -45,15 +39,10 @@ def run(ctx: Any) -> None:
         ctx.print(_row(label, robot.gravity_torques(np.deg2rad(deg))))
 
     # a 1 s rest-to-rest move of joints 1-3 (batched: every sample in one call)
-    T = 1.0
-    t = np.linspace(0.0, T, 201)
-    s, sd, sdd = _quintic(t, T)
     q_start = np.deg2rad([-60, 0, 0, 0, 30, 0])
     q_goal = np.deg2rad([60, 50, -40, 90, 60, 90])
-    dq = q_goal - q_start
-    q = q_start + s[:, None] * dq
-    qd = sd[:, None] * dq
-    qdd = sdd[:, None] * dq
+    move = quintic(q_start, q_goal, 1.0).resample(0.005)
+    t, q, qd, qdd = move.t, move.q, move.qd, move.qdd
     M = robot.mass_matrix(q)
     terms = {
         "M qdd": np.einsum("...ij,...j->...i", M, qdd),
@@ -79,7 +68,7 @@ def run(ctx: Any) -> None:
     for phase, a, v in (("accelerate", a_max, v_max), ("cruise", 0.0, v_max),
                         ("brake", -a_max, v_max)):
         ctx.print(f"  {phase:<11} a = {a:+.1f} m/s^2, v = {v:.1f} m/s: F = "
-                  f"{float(drive.force(a, v)):7.1f} N")
+                  f"{float(drive.force(acceleration=a, velocity=v)):7.1f} N")
 
     if ctx.plots_dir is not None:
         import matplotlib.pyplot as plt

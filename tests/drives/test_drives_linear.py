@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from robotik.dynamics import LinearDrive
+from robotik.drives import LinearDrive
 
 DRIVE = LinearDrive(mass=2.0, viscous=3.0, coulomb=4.0, weight=1.0)
 
@@ -13,9 +13,9 @@ DRIVE = LinearDrive(mass=2.0, viscous=3.0, coulomb=4.0, weight=1.0)
 def test_force_and_acceleration_are_inverse(rng) -> None:
     a = rng.normal(size=(3, 4))
     v = rng.normal(size=(3, 4))
-    F = DRIVE.force(a, v)
+    F = DRIVE.force(acceleration=a, velocity=v)
     np.testing.assert_allclose(F, 2.0 * a + 3.0 * v + 4.0 * np.sign(v) + 1.0)
-    np.testing.assert_allclose(DRIVE.acceleration(F, v), a)
+    np.testing.assert_allclose(DRIVE.acceleration(force=F, velocity=v), a)
 
 
 def test_constant_force_from_rest_matches_analytic_solution() -> None:
@@ -94,4 +94,45 @@ def test_bad_parameters_raise() -> None:
     with pytest.raises(ValueError, match=r"force\(t, x, v\) to be finite, got inf at t = 0.5"):
         DRIVE.simulate(lambda t, x, v: 10.0 if t < 0.5 else np.inf, (0.0, 1.0))
     with pytest.raises(ValueError, match="NaN"):
-        DRIVE.force([np.nan], [0.0])
+        DRIVE.force(acceleration=[np.nan], velocity=[0.0])
+
+
+def test_positional_force_and_acceleration_still_work_with_a_deprecation_warning() -> None:
+    with pytest.warns(DeprecationWarning, match=r"force\(acceleration=..., velocity=...\)"):
+        F = DRIVE.force(1.0, 0.5)
+    assert float(F) == DRIVE.force(acceleration=1.0, velocity=0.5)
+    with pytest.warns(DeprecationWarning, match=r"acceleration\(force=..., velocity=...\)"):
+        a = DRIVE.acceleration(F, 0.5)
+    np.testing.assert_allclose(a, 1.0)
+
+
+def test_keyword_arguments_are_checked() -> None:
+    with pytest.raises(TypeError, match="missing the keyword argument velocity="):
+        DRIVE.force(acceleration=1.0)
+    with pytest.raises(TypeError, match="both by position and by keyword"), \
+            pytest.warns(DeprecationWarning):
+        DRIVE.force(1.0, acceleration=2.0)
+    with pytest.raises(TypeError, match="takes 2 arguments"):
+        DRIVE.force(1.0, 2.0, 3.0)
+
+
+def test_old_dynamics_names_warn_and_resolve_to_the_new_ones() -> None:
+    import subprocess
+    import sys
+
+    import robotik.drives as drives
+    import robotik.dynamics as dynamics
+
+    with pytest.warns(DeprecationWarning, match="use robotik.drives.LinearDrive"):
+        assert dynamics.LinearDrive is drives.LinearDrive
+    with pytest.warns(DeprecationWarning, match="use robotik.drives.DriveTrajectory"):
+        assert dynamics.DriveTrajectory is drives.DriveTrajectory
+    with pytest.warns(DeprecationWarning, match="SimulationResult"):
+        assert dynamics.Trajectory is dynamics.SimulationResult
+    with pytest.raises(AttributeError, match="no attribute 'Nope'"):
+        dynamics.Nope  # noqa: B018
+    # importing dynamics does not import drives (the layers run one way)
+    code = "import sys, robotik.dynamics; print('robotik.drives' in sys.modules)"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                         check=True)
+    assert out.stdout.strip() == "False"
