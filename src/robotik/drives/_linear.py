@@ -27,7 +27,7 @@ def _time_span(t_span: Any) -> tuple[float, float]:
     t0 = check_scalar(t_span[0], "t_span[0]")
     t1 = check_scalar(t_span[1], "t_span[1]")
     if not t1 > t0:
-        raise ValueError(f"Expected t_span[1] > t_span[0], got {t_span!r}")
+        raise ValueError(f"Expected t_span with t1 > t0, got {t_span}")
     return t0, t1
 
 
