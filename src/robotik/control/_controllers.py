@@ -67,9 +67,10 @@ class Controller:
 
     For one joint it also takes scalars and returns a scalar (0-d array), so it serves as
     the ``force(t, x, v)`` of :meth:`robotik.drives.LinearDrive.simulate`; the model may
-    then be a :class:`~robotik.drives.LinearDrive`. Made by :func:`pd`, :func:`pd_gravity`, :func:`pid_feedforward` or
-    :func:`computed_torque`; :func:`robotik.dynamics.simulate` (and ``robot.simulate``)
-    call it at every integrator stage.
+    then be a :class:`~robotik.drives.LinearDrive`. Made by :func:`pd`,
+    :func:`pd_gravity`, :func:`pid_feedforward` or :func:`computed_torque`;
+    :func:`robotik.dynamics.simulate` (and ``robot.simulate``) call it at every integrator
+    stage.
 
     Attributes
     ----------

@@ -101,17 +101,19 @@ def from_axis_phases(durations: FloatArray, coefficients: FloatArray, q_end: Flo
         breaks = np.array([0.0, T])
     starts = breaks[:-1]
     mids = 0.5 * (breaks[:-1] + breaks[1:])
-    out = np.zeros((starts.size, dp1, n))
-    for j in range(n):
-        # the axis' phase containing each merged segment (or its final rest)
-        idx = np.searchsorted(axis_breaks[j], mids, side="right") - 1
-        moving = idx < P
-        idx_m = np.minimum(idx, P - 1)
-        local = coefficients[j, idx_m]  # (m, d + 1)
-        shifted = taylor_shift(local, starts - axis_breaks[j, idx_m])
-        shifted[~moving] = 0.0
-        shifted[~moving, 0] = q_end[j]
-        out[:, :, j] = shifted
+    m = starts.size
+    idx = np.empty((m, n), dtype=np.intp)
+    for j in range(n):  # the axis' phase containing each merged segment (or its final rest)
+        idx[:, j] = np.searchsorted(axis_breaks[j], mids, side="right") - 1
+    moving = idx < P
+    idx_m = np.minimum(idx, P - 1)
+    axes = np.arange(n)[None, :]
+    local = coefficients[axes, idx_m]  # (m, n, d + 1)
+    delta = starts[:, None] - axis_breaks[axes, idx_m]
+    shifted = taylor_shift(local.reshape(m * n, dp1), delta.ravel()).reshape(m, n, dp1)
+    shifted[~moving] = 0.0
+    shifted[..., 0] = np.where(moving, shifted[..., 0], q_end[None, :])
+    out = np.ascontiguousarray(shifted.transpose(0, 2, 1))
     return JointTrajectory(breaks, out, name=name)
 
 

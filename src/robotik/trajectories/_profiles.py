@@ -51,7 +51,8 @@ def _trapezoid_axes(D: FloatArray, v: FloatArray | None, a: FloatArray | None,
         if a is None:
             if v is None:  # RTB's default cruise speed 1.5 h / T
                 t_a = np.full(D.shape, T / 3.0)
-                return np.where(moving, t_a, 0.0), np.where(moving, D / (t_a * t_a), 0.0), T
+                return (np.where(moving, t_a, 0.0), np.where(moving, 1.5 * D / (T * t_a), 0.0),
+                        T)
             low = moving & (v <= D / T)
             if low.any():
                 j = int(np.argmax(low))

@@ -79,7 +79,7 @@ class JointTrajectory:
     coefficients : array_like, shape (k, d + 1, n)
         ``coefficients[i, p, j]`` multiplies ``(t - breaks[i])**p`` for joint j on segment i.
     dt : float
-        Step (s) of the sample grid ``t`` (default 1 ms; the last step may be shorter).
+        Largest step (s) of the uniform sample grid ``t`` (default 1 ms).
     name : str
         What made the trajectory (e.g. ``"quintic"``), shown by ``repr``.
 
@@ -88,7 +88,7 @@ class JointTrajectory:
     duration : float
         ``breaks[-1] - breaks[0]`` (s).
     t : ndarray, shape (N,)
-        The sample grid from ``breaks[0]`` to ``breaks[-1]``, step ``dt``.
+        The uniform sample grid from ``breaks[0]`` to ``breaks[-1]``, steps <= ``dt``.
     q, qd, qdd : ndarray, shape (N, n)
         Positions, velocities and accelerations at ``t`` (rad or m, per s, per s^2).
     qddd : ndarray, shape (N, n), or None
@@ -325,9 +325,17 @@ class JointTrajectory:
         if m > 1 and np.any(tc[1:] < tc[:-1]):
             order = np.argsort(tc, kind="stable")
             tc = tc[order]
-        out = [np.empty((m, n)) for _ in range(orders + 1)]
         coefs = [self._derivatives[r] for r in range(orders + 1)]
         d = self.degree
+        if m < 8 * self.n_segments:  # few times on many segments: gather, no segment loop
+            out = self._gathered(tc, orders)
+            if order is not None:
+                for r in range(orders + 1):
+                    res = np.empty_like(out[r])
+                    res[order] = out[r]
+                    out[r] = res
+            return self._hold(t, out)
+        out = [np.empty((m, n)) for _ in range(orders + 1)]
         edges = [0, *np.searchsorted(tc, b[1:-1], side="left").tolist(), m]
         for i in range(self.n_segments):
             lo, hi = edges[i], edges[i + 1]
@@ -349,10 +357,31 @@ class JointTrajectory:
                 res = np.empty_like(out[r])
                 res[order] = out[r]
                 out[r] = res
-        held = (t < b[0]) | (t > b[-1])
+        return self._hold(t, out)
+
+    def _hold(self, t: FloatArray, out: list[FloatArray]) -> list[FloatArray]:
+        """Zero derivatives outside the time span (the trajectory rests there)."""
+        held = (t < self.breaks[0]) | (t > self.breaks[-1])
         if held.any():
-            for r in range(1, orders + 1):
+            for r in range(1, len(out)):
                 out[r][held] = 0.0
+        return out
+
+    def _gathered(self, tc: FloatArray, orders: int) -> list[FloatArray]:
+        """Evaluation at clipped times by gathering each time's segment coefficients."""
+        b = self.breaks
+        seg = np.clip(np.searchsorted(b, tc, side="right") - 1, 0, self.n_segments - 1)
+        tau = tc - b[seg]
+        d = self.degree
+        V = tau[:, None] ** np.arange(d + 1)[None, :]
+        out = []
+        for r in range(orders + 1):
+            c = self._derivatives[r]
+            rows = c.shape[1]
+            if rows == 0:
+                out.append(np.zeros((tc.size, self.n_joints)))
+            else:
+                out.append(np.einsum("mp,mpn->mn", V[:, :rows], c[seg]))
         return out
 
     # ------------------------------------------------------------------ derived
