@@ -33,8 +33,8 @@ print(f"by hand F = {F} N, drive.force = {drive.force(acceleration=1.5, velocity
 # **Check yourself:** direct dynamics gives back the acceleration.
 
 # %%
-np.testing.assert_allclose(drive.acceleration(F, 0.4), 1.5)
-print("a =", drive.acceleration(F, 0.4), "m/s^2")
+np.testing.assert_allclose(drive.acceleration(force=F, velocity=0.4), 1.5)
+print("a =", drive.acceleration(force=F, velocity=0.4), "m/s^2")
 
 # %% [markdown]
 # ## Exercise 6.2: simulate from rest

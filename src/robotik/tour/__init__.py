@@ -24,6 +24,7 @@ CHAPTERS: dict[str, tuple[str, str]] = {
     "ik": ("robotik.tour._ik", "inverse kinematics: the 8 configurations of one pose"),
     "jacobians": ("robotik.tour._jacobians", "Jacobian and singularities along a path"),
     "dynamics": ("robotik.tour._dynamics", "gravity and inverse-dynamics torques"),
+    "motion": ("robotik.tour._motion", "trajectories, drive sizing and compensated control"),
     "parallel": ("robotik.tour._parallel", "Delta robot and Stewart platform"),
     "kalman": ("robotik.tour._kalman", "Kalman filter on a noisy track"),
     "mobile": ("robotik.tour._mobile", "path planning on a built-in map"),
