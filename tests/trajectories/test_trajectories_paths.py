@@ -191,3 +191,21 @@ def test_cartesian_line_stays_on_the_line_within_the_speed_limit() -> None:
         turn = T0.copy()
         turn[:3, :3] = turn[:3, :3] @ np.array([[0.0, -1, 0], [1, 0, 0], [0, 0, 1]])
         cartesian_line(robot, T0, turn, v_max=0.2, a_max=1.0)
+
+
+def test_trajectories_feed_the_plotting_functions_directly() -> None:
+    import matplotlib.pyplot as plt
+
+    from robotik.plotting import animate_robot, plot_trajectory
+
+    robot = irb1100()
+    traj = quintic(np.zeros(6), np.deg2rad([30, 20, -20, 0, 30, 0]), 1.0)
+    art = plot_trajectory(traj, robot=robot)
+    assert len(art.axes) == 3
+    np.testing.assert_allclose(art.lines[1][0].get_ydata(), traj.qd[:, 0])
+    anim = animate_robot(robot, traj.resample(0.1))
+    assert anim.n_frames == 11
+    anim.show_frame(0)  # rendered once, so matplotlib does not warn on deletion
+    with pytest.raises(ValueError, match="Expected q \\(joint values\\)"):
+        plot_trajectory(np.linspace(0, 1, 5))
+    plt.close("all")

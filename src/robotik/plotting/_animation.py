@@ -132,7 +132,7 @@ def _time_stamps(t: ArrayLike | None, k: int) -> FloatArray | None:
 
 def animate_robot(
     robot: Any,
-    q_traj: ArrayLike,
+    q_traj: Any,
     *,
     interval: float = 50.0,
     t: ArrayLike | None = None,
@@ -147,8 +147,11 @@ def animate_robot(
     ----------
     robot : SerialRobot or Chain
         The arm.
-    q_traj : array_like, shape (k, n)
-        Joint values per frame (rad or m), k >= 1.
+    q_traj : array_like, shape (k, n), or a trajectory
+        Joint values per frame (rad or m), k >= 1; or a
+        :class:`~robotik.trajectories.JointTrajectory` or simulation result (its ``q``,
+        with its ``t`` as the time stamps unless ``t`` is given; resample it first, e.g.
+        ``traj.resample(0.05)``, for a reasonable number of frames).
     interval : float
         Delay between frames in milliseconds (> 0); :func:`save_animation` turns it into
         the GIF's frame rate.
@@ -190,6 +193,9 @@ def animate_robot(
     """
     chain = _chain_of(robot)
     n = chain.n_joints
+    if hasattr(q_traj, "q") and hasattr(q_traj, "t"):
+        t = q_traj.t if t is None else t
+        q_traj = q_traj.q
     q = check_array(q_traj, "q_traj", (n,), what="joint trajectory")
     if q.ndim != 2 or q.shape[0] < 1:
         raise ValueError(f"Expected q_traj with shape (k, {n}), got shape {q.shape}")

@@ -126,8 +126,8 @@ def _check_time(t: ArrayLike) -> FloatArray:
 
 
 def plot_trajectory(
-    t: ArrayLike,
-    q: ArrayLike,
+    t: Any,
+    q: ArrayLike | None = None,
     *,
     qd: ArrayLike | None = None,
     qdd: ArrayLike | None = None,
@@ -142,8 +142,10 @@ def plot_trajectory(
 
     Parameters
     ----------
-    t : array_like, shape (k,)
-        Time stamps in seconds (non-decreasing).
+    t : array_like, shape (k,), or a trajectory
+        Time stamps in seconds (non-decreasing); or a
+        :class:`~robotik.trajectories.JointTrajectory` or simulation result, whose ``t``,
+        ``q``, ``qd`` and ``qdd`` are plotted (then leave ``q`` out).
     q : array_like, shape (k, n) or (k,)
         Joint values (rad or m); one curve per column.
     qd, qdd : array_like, shape (k, n), optional
@@ -185,8 +187,19 @@ def plot_trajectory(
     (2, 2)
     >>> bool(np.allclose(art.lines[0][1].get_ydata(), np.cos(t)))
     True
+    >>> from robotik.trajectories import quintic
+    >>> len(plot_trajectory(quintic([0.0, 0.0], [1.0, 2.0], 1.0)).axes)   # q, qd, qdd
+    3
     >>> plt.close("all")
     """
+    if q is None:
+        if not all(hasattr(t, name) for name in ("t", "q", "qd", "qdd")):
+            raise ValueError("Expected q (joint values), or t as a trajectory with t, q, qd "
+                             "and qdd")
+        traj: Any = t
+        t, q = traj.t, traj.q
+        qd = traj.qd if qd is None else qd
+        qdd = traj.qdd if qdd is None else qdd
     ta = _check_time(t)
     k = ta.shape[0]
     qa = _time_series(q, "q", k)
