@@ -17,7 +17,8 @@ MODULES = discover([])
 
 
 def test_every_area_has_a_benchmark_module() -> None:
-    for area in ("rotations", "forward", "ik", "jacobian", "dynamics", "estimation", "mobile"):
+    for area in ("rotations", "forward", "ik", "jacobian", "dynamics", "estimation", "mobile",
+                 "motion"):
         assert any(area in name for name in MODULES), (area, MODULES)
 
 
