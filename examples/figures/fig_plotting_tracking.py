@@ -9,12 +9,12 @@ from robotik.trajectories import quintic
 
 def make_figure():
     robot = irb1100()
-    ref = quintic(np.zeros(6), np.deg2rad([40, 30, -30, 0, 30, 0]), 1.0)
+    ref = quintic(np.zeros(6), np.deg2rad([40, 30, -30, 0, 30, 0]), 0.5)
     Md = np.diag(robot.mass_matrix(np.zeros(6)))       # PD gains per joint, w = 20 rad/s
     study = tracking_study(robot, ref, {
         "PD": pd(ref, kp=400.0 * Md, kd=40.0 * Md),
         "computed torque": computed_torque(robot, ref, kp=400.0, kd=40.0),
-    })
+    }, dt=2e-3)
     return study.plot(joints=[0, 1, 2]).figure
 
 
