@@ -38,6 +38,12 @@ from robotik.plotting._ellipses import (
 )
 from robotik.plotting._frames import FrameArtists, plot_frame, plot_rotation
 from robotik.plotting._maps import GridArtists, VehicleArtists, plot_grid, plot_vehicle
+from robotik.plotting._motion import (
+    DriveReportArtists,
+    TrackingArtists,
+    plot_drive_report,
+    plot_tracking,
+)
 from robotik.plotting._parallel import ParallelArtists, plot_parallel
 from robotik.plotting._planners import (
     BugTraceArtists,
@@ -67,6 +73,7 @@ __all__ = [
     "BugTraceArtists",
     "ConfigurationsArtists",
     "CovarianceEllipseArtists",
+    "DriveReportArtists",
     "EllipsoidArtists",
     "FilterArtists",
     "FrameArtists",
@@ -75,6 +82,7 @@ __all__ = [
     "RoadmapArtists",
     "RobotAnimation",
     "RobotArtists",
+    "TrackingArtists",
     "TrajectoryArtists",
     "TreeArtists",
     "VehicleAnimation",
@@ -85,6 +93,7 @@ __all__ = [
     "plot_bug_trace",
     "plot_configurations",
     "plot_covariance_ellipse",
+    "plot_drive_report",
     "plot_ellipsoid",
     "plot_filter",
     "plot_frame",
@@ -93,6 +102,7 @@ __all__ = [
     "plot_roadmap",
     "plot_robot",
     "plot_rotation",
+    "plot_tracking",
     "plot_trajectory",
     "plot_tree",
     "plot_vehicle",
