@@ -203,3 +203,95 @@ class TestEstimateConsistency:
     def test_shapes_are_checked(self) -> None:
         with pytest.raises(AssertionError, match=r"P should have shape \(5, 2, 2\)"):
             rt.assert_estimate_consistent(np.zeros((5, 2)), np.zeros((5, 2)), np.eye(2))
+
+
+class TestLikelyMistakes:
+    """The helpers name the typical mistake behind a wrong answer."""
+
+    def test_transposed_rotation(self) -> None:
+        R = rot.rot_z(0.5) @ rot.rot_x(0.2)
+        with pytest.raises(AssertionError, match="likely mistake: R is the transpose"):
+            rt.assert_rotation_close(R.T, R)
+
+    def test_custom_mistake(self) -> None:
+        with pytest.raises(AssertionError, match="likely mistake: you rotated about x"):
+            rt.assert_rotation_close(rot.rot_x(0.3), rot.rot_z(0.3),
+                                     mistakes={"you rotated about x": rot.rot_x(0.3)})
+
+    def test_translation_in_the_bottom_row(self) -> None:
+        T = tf.transform_from(rot.rot_z(0.3), [0.1, 0.2, 0.3])
+        with pytest.raises(AssertionError, match="last row.*translation belongs in the last"):
+            rt.assert_transform_close(T.T, T)
+
+    def test_degrees_for_radians(self) -> None:
+        with pytest.raises(AssertionError, match="likely mistake: the angles are in degrees"):
+            rt.assert_joint_angles_close([10.0, 20.0], np.deg2rad([10.0, 20.0]))
+        with pytest.raises(AssertionError, match="likely mistake: the angles are in degrees"):
+            rt.assert_euler_equivalent([10.0, 20.0, 30.0], np.deg2rad([10.0, 20.0, 30.0]),
+                                       "ZYZ", extrinsic=False)
+
+    @pytest.mark.parametrize("extrinsic", [False, True])
+    def test_intrinsic_extrinsic_mix_up(self, extrinsic: bool) -> None:
+        angles = np.array([0.3, 0.5, 0.7])
+        R = rot.matrix_from_euler(angles, "ZYX", extrinsic=extrinsic)
+        wrong = rot.euler_from_matrix(R, "ZYX", extrinsic=not extrinsic)
+        with pytest.raises(AssertionError, match="extrinsic = fixed axes"):
+            rt.assert_euler_equivalent(wrong, angles, "ZYX", extrinsic=extrinsic)
+
+    def test_zyx_instead_of_zyz(self) -> None:
+        angles = np.array([0.3, 0.5, 0.7])
+        R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
+        wrong = rot.euler_from_matrix(R, "ZYX", extrinsic=False)
+        with pytest.raises(AssertionError, match="the intrinsic ZYX angles of the rotation, "
+                                                 "not ZYZ"):
+            rt.assert_euler_equivalent(wrong, angles, "ZYZ", extrinsic=False)
+
+    def test_column_vector_and_homogeneous_point(self) -> None:
+        with pytest.raises(AssertionError, match=r"column vector of shape \(3, 1\)"):
+            rt.assert_array_close(np.ones((3, 1)), np.ones(3), name="p")
+        with pytest.raises(AssertionError, match=r"row vector of shape \(1, 3\)"):
+            rt.assert_array_close(np.ones((1, 3)), np.ones(3), name="p")
+        with pytest.raises(AssertionError, match="homogeneous vector with the trailing 1"):
+            rt.assert_array_close(np.ones(4), np.ones(3), name="p")
+
+    def test_array_values_name_entry_and_unit(self) -> None:
+        with pytest.raises(AssertionError, match=r"F\[1\] is 3 N, expected 2 N \(error 1 N\)"):
+            rt.assert_array_close([1.0, 3.0], [1.0, 2.0], name="F", unit="N")
+        J = np.array([[1.0, 2.0], [3.0, 4.0]])
+        with pytest.raises(AssertionError, match="likely mistake: the transpose"):
+            rt.assert_array_close(J.T, J, name="J")
+
+    def test_scalar_last_quaternion(self) -> None:
+        q = rot.quaternion_from_axis_angle([1.0, 2.0, 3.0], 0.8)
+        with pytest.raises(AssertionError, match=r"scalar-last order \(x, y, z, w\)"):
+            rt.assert_quaternion_close(np.roll(q, -1), q)
+
+    def test_ik_labels_name_the_missing_configuration(self) -> None:
+        with pytest.raises(AssertionError, match=r"missing: solution .* \(elbow up\)"):
+            rt.assert_ik_solutions_equal([[0.1, 0.2]], [[0.1, 0.2], [0.5, -0.2]],
+                                         labels=["elbow down", "elbow up"])
+
+
+class TestHalfTurnHint:
+    """Issue 14: at 180 deg the hint explains E0 = 0 and never suggests normalising."""
+
+    def sheet_formula(self, R: np.ndarray) -> np.ndarray:
+        e0 = 0.5 * np.sqrt(max(1.0 + np.trace(R), 0.0))
+        return np.array([e0, (R[2, 1] - R[1, 2]) / (4 * e0), (R[0, 2] - R[2, 0]) / (4 * e0),
+                         (R[1, 0] - R[0, 1]) / (4 * e0)])
+
+    @pytest.mark.parametrize("angle", [np.pi - 1e-7, np.pi])
+    def test_near_and_at_half_turn(self, angle: float) -> None:
+        axis = np.array([1.0, -2.0, 0.5]) / np.linalg.norm([1.0, -2.0, 0.5])
+        R = rot.matrix_from_axis_angle(axis, angle)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q = self.sheet_formula(R)
+        expected = rot.quaternion_from_axis_angle(axis, angle)
+        with pytest.raises(AssertionError, match="E0 = cos.*divides by .almost. zero: "
+                                                 "normalising does not help") as info:
+            rt.assert_quaternion_close(q, expected)
+        assert "normalize it" not in str(info.value)
+
+    def test_plain_non_unit_quaternion_still_suggests_normalising(self) -> None:
+        with pytest.raises(AssertionError, match=r"normalize it, and remember the order"):
+            rt.assert_quaternion_close([2.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])

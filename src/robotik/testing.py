@@ -11,7 +11,10 @@ student can act on it. They accept anything array-like and work in a plain ``pyt
         assert_rotation_close(R, expected, atol=1e-6)
 
 Tolerances are keyword arguments in SI units (radians, metres); the messages print them
-in degrees and millimetres too.
+in degrees and millimetres too. When an answer is wrong, the helpers also look for the
+typical mistakes (a transposed matrix, degrees for radians, a column vector, the other Euler
+convention) and name the likely one; a grader can add its own candidates with
+``mistakes={"what went wrong": wrong_answer}``.
 
 Examples
 --------
@@ -26,13 +29,14 @@ AssertionError: rotations differ by 5.73 deg (angle of R_expected^T R), allowed 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
+    "assert_array_close",
     "assert_estimate_consistent",
     "assert_euler_equivalent",
     "assert_ik_solutions_equal",
@@ -54,10 +58,44 @@ def _as_array(x: ArrayLike, name: str, tail: tuple[int, ...]) -> FloatArray:
         raise AssertionError(f"{name} is not a numeric array: {x!r}") from exc
     if arr.shape[arr.ndim - len(tail):] != tail or arr.ndim < len(tail):
         want = "(..., " + ", ".join(map(str, tail)) + ")"
-        raise AssertionError(f"{name} should have shape {want}, got shape {arr.shape}")
+        raise AssertionError(f"{name} should have shape {want}, got shape {arr.shape}"
+                             f"{_shape_hint(arr.shape, tail)}")
     if not np.all(np.isfinite(arr)):
         raise AssertionError(f"{name} contains NaN or inf")
     return arr
+
+
+def _shape_hint(shape: tuple[int, ...], tail: tuple[int, ...]) -> str:
+    """Name the likely mistake behind a wrong shape (column/row vector, homogeneous point)."""
+    if len(tail) == 1 and shape in ((tail[0], 1), (1, tail[0])):
+        kind = "column" if shape[1] == 1 else "row"
+        return (f"; likely mistake: a {kind} vector of shape {shape}; robotik uses 1-D "
+                f"vectors of shape ({tail[0]},): return np.ravel(...) of it")
+    if len(tail) == 1 and shape[-1:] == (tail[0] + 1,):
+        return ("; likely mistake: a homogeneous vector with the trailing 1; return only "
+                f"the first {tail[0]} entries")
+    if len(tail) == 2 and shape[-2:] == tail[::-1]:
+        return "; likely mistake: the transpose (rows and columns swapped)"
+    return ""
+
+
+def _likely(answer: FloatArray, mistakes: Mapping[str, Any] | None,
+            distance: Callable[[FloatArray, FloatArray], float], tol: float) -> str:
+    """The first hint whose wrong answer matches ``answer`` (as '; likely mistake: ...')."""
+    for hint, wrong in (mistakes or {}).items():
+        try:
+            candidate = np.asarray(wrong, dtype=np.float64)
+            if np.broadcast_shapes(candidate.shape, answer.shape) != answer.shape:
+                continue
+            if distance(answer, candidate) <= tol:
+                return f"; likely mistake: {hint}"
+        except (TypeError, ValueError):
+            continue
+    return ""
+
+
+def _max_abs(a: FloatArray, b: FloatArray) -> float:
+    return float(np.max(np.abs(a - b))) if a.size else 0.0
 
 
 def _where(index: tuple[int, ...]) -> str:
@@ -71,7 +109,7 @@ def _rotation_angle(R: FloatArray, R_expected: FloatArray) -> FloatArray:
     vec = np.stack([D[..., 2, 1] - D[..., 1, 2], D[..., 0, 2] - D[..., 2, 0],
                     D[..., 1, 0] - D[..., 0, 1]], axis=-1)
     sin = np.linalg.norm(vec, axis=-1) / 2.0
-    return np.arctan2(sin, cos)
+    return np.asarray(np.arctan2(sin, cos), dtype=np.float64)
 
 
 def _check_is_rotation(R: FloatArray, name: str, atol: float = 1e-6) -> None:
@@ -87,7 +125,8 @@ def _check_is_rotation(R: FloatArray, name: str, atol: float = 1e-6) -> None:
                              "not a rotation (check the handedness of your axes)")
 
 
-def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 1e-8) -> None:
+def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 1e-8,
+                          mistakes: Mapping[str, ArrayLike] | None = None) -> None:
     """Assert that two rotation matrices describe the same rotation.
 
     Parameters
@@ -96,17 +135,26 @@ def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 
         The answer and the expected rotation (broadcast against each other).
     atol : float
         Allowed angle of the relative rotation ``R_expected^T R`` in rad.
+    mistakes : mapping of str to array_like, shape (..., 3, 3), optional
+        Typical wrong answers of the exercise, keyed by a hint for the student; when ``R``
+        matches one of them (to 100 * atol), the message names it. The transpose of
+        ``R_expected`` is always checked.
 
     Raises
     ------
     AssertionError
-        With the angle error in degrees (and the batch index of the worst element), or
-        when ``R`` is not a rotation matrix at all.
+        With the angle error in degrees (and the batch index of the worst element) and the
+        likely mistake, or when ``R`` is not a rotation matrix at all.
 
     Examples
     --------
     >>> import robotik.rotations as rot
     >>> assert_rotation_close(rot.rot_x(np.pi), rot.rot_x(-np.pi))
+    >>> R = rot.rot_z(0.5) @ rot.rot_x(0.2)
+    >>> assert_rotation_close(R.T, R)
+    Traceback (most recent call last):
+    ...
+    AssertionError: rotations differ by 61.6 deg ...; likely mistake: R is the transpose ...
     """
     Ra = _as_array(R, "R", (3, 3))
     Re = _as_array(R_expected, "R_expected", (3, 3))
@@ -115,13 +163,20 @@ def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 
     worst = float(np.max(angle))
     if worst > atol:
         idx = np.unravel_index(int(np.argmax(angle)), angle.shape) if angle.ndim else ()
+        candidates = dict(mistakes or {})
+        candidates.setdefault(
+            "R is the transpose (the inverse) of the expected rotation: the axes of the "
+            "rotated frame are the columns, not the rows", np.swapaxes(Re, -1, -2))
+        hint = _likely(Ra, candidates,
+                       lambda a, b: float(np.max(_rotation_angle(a, b))), 100.0 * atol)
         raise AssertionError(
             f"rotations differ by {np.rad2deg(worst):.3g} deg (angle of R_expected^T R)"
-            f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg")
+            f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg{hint}")
 
 
 def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position: float = 1e-9,
-                           atol_angle: float = 1e-8) -> None:
+                           atol_angle: float = 1e-8,
+                           mistakes: Mapping[str, ArrayLike] | None = None) -> None:
     """Assert that two homogeneous transforms are the same pose.
 
     Parameters
@@ -132,6 +187,9 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
         Allowed position error in m (the message prints mm).
     atol_angle : float
         Allowed orientation error in rad (the message prints degrees).
+    mistakes : mapping of str to array_like, shape (..., 4, 4), optional
+        Typical wrong answers keyed by a hint (see :func:`assert_rotation_close`); the
+        transpose of ``T_expected`` and a translation in the bottom row are always checked.
 
     Examples
     --------
@@ -144,19 +202,29 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
     """
     Ta = _as_array(T, "T", (4, 4))
     Te = _as_array(T_expected, "T_expected", (4, 4))
+    candidates = dict(mistakes or {})
+    candidates.setdefault("T is the transpose of the expected transform: the translation "
+                          "belongs in the last column, not the last row",
+                          np.swapaxes(Te, -1, -2))
+    hint = _likely(Ta, candidates, _max_abs, 1e-6 + 100.0 * atol_position)
     bottom = np.abs(Ta[..., 3, :] - np.array([0.0, 0.0, 0.0, 1.0])).max()
     if bottom > 1e-12:
-        raise AssertionError(f"T's last row should be [0, 0, 0, 1], got {Ta[..., 3, :]!r}")
+        raise AssertionError(f"T's last row should be [0, 0, 0, 1], got {Ta[..., 3, :]!r}"
+                             f"{hint}")
     dist = np.linalg.norm(Ta[..., :3, 3] - Te[..., :3, 3], axis=-1)
     if np.max(dist) > atol_position:
         idx = np.unravel_index(int(np.argmax(dist)), dist.shape) if dist.ndim else ()
         raise AssertionError(
             f"positions differ by {1e3 * float(np.max(dist)):.3g} mm"
-            f"{_where(tuple(int(i) for i in idx))}, allowed {1e3 * atol_position:.3g} mm")
-    assert_rotation_close(Ta[..., :3, :3], Te[..., :3, :3], atol=atol_angle)
+            f"{_where(tuple(int(i) for i in idx))}, allowed {1e3 * atol_position:.3g} mm{hint}")
+    rotation_mistakes = {k: np.asarray(v, dtype=np.float64)[..., :3, :3]
+                         for k, v in (mistakes or {}).items()}
+    assert_rotation_close(Ta[..., :3, :3], Te[..., :3, :3], atol=atol_angle,
+                          mistakes=rotation_mistakes)
 
 
-def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float = 1e-9) -> None:
+def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float = 1e-9,
+                            mistakes: Mapping[str, ArrayLike] | None = None) -> None:
     """Assert that two unit quaternions (w, x, y, z) are the same rotation (q and -q are).
 
     Parameters
@@ -165,6 +233,16 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
         Scalar-first quaternions; ``q`` must have unit norm (to 1e-6).
     atol : float
         Allowed rotation angle between them, rad.
+    mistakes : mapping of str to array_like, shape (..., 4), optional
+        Typical wrong answers keyed by a hint (see :func:`assert_rotation_close`); the
+        scalar-last order (x, y, z, w) is always checked.
+
+    Notes
+    -----
+    Near 180 deg, :math:`E_0 = \\cos(\\theta / 2) \\approx 0` and the sheet's formula
+    :math:`E_1 = (r_{32} - r_{23}) / (4 E_0)` divides by almost zero: the result is far from
+    unit length (or NaN), and normalising it does not repair it. The message then says so
+    and points to the branch on the largest of :math:`E_0 .. E_3` (Shepperd's method).
 
     Examples
     --------
@@ -173,28 +251,62 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
     Traceback (most recent call last):
     ...
     AssertionError: quaternions differ by a rotation of 180 deg, allowed 5.73e-08 deg
+    >>> assert_quaternion_close([1e-9, 4e8, 0, 0], [0, 1, 0, 0])
+    Traceback (most recent call last):
+    ...
+    AssertionError: q is not a unit quaternion: |q| = 4e+08; the expected rotation is 180 deg,
+    ...normalising does not help; compute the largest of E0, E1, E2, E3 first...
     """
-    qa = _as_array(q, "q", (4,))
+    try:
+        qa = np.asarray(q, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise AssertionError(f"q is not a numeric array: {q!r}") from exc
     qe = _as_array(q_expected, "q_expected", (4,))
+    qe = qe / np.linalg.norm(qe, axis=-1, keepdims=True)
+    # the expected rotation angle, to tell a 180 deg breakdown from a plain non-unit q
+    half_turn = float(np.min(np.abs(qe[..., 0]))) < 1e-3
+    expected_deg = np.rad2deg(2.0 * np.arccos(np.clip(float(np.min(np.abs(qe[..., 0]))),
+                                                     0.0, 1.0)))
+    breakdown = (f"; the expected rotation is {expected_deg:.4g} deg, where E0 = cos(theta/2) "
+                 f"= {float(np.min(np.abs(qe[..., 0]))):.2g} and the formula E1 = (r32 - r23) "
+                 "/ (4 E0) divides by (almost) zero: normalising does not help; compute the "
+                 "largest of E0, E1, E2, E3 first and divide by that one (Shepperd's method)")
+    if qa.shape[-1:] == (4,) and not np.all(np.isfinite(qa)) and half_turn:
+        raise AssertionError("q contains NaN or inf" + breakdown)
+    qa = _as_array(qa, "q", (4,))
     norm = np.linalg.norm(qa, axis=-1)
     if np.any(np.abs(norm - 1.0) > 1e-6):
-        raise AssertionError(f"q is not a unit quaternion: |q| = {float(np.max(norm)):.6g} "
+        worst = float(norm.flat[int(np.argmax(np.abs(norm - 1.0)))])
+        if half_turn:
+            raise AssertionError(f"q is not a unit quaternion: |q| = {worst:.6g}{breakdown}")
+        raise AssertionError(f"q is not a unit quaternion: |q| = {worst:.6g} "
                              "(normalize it, and remember the order is (w, x, y, z))")
-    qe = qe / np.linalg.norm(qe, axis=-1, keepdims=True)
-    dot = np.clip(np.abs(np.sum(qa * qe, axis=-1)), 0.0, 1.0)
-    # angle of the relative rotation; the form with the difference is accurate near 0
-    diff = np.minimum(np.linalg.norm(qa - qe, axis=-1), np.linalg.norm(qa + qe, axis=-1))
-    angle = np.where(dot > 0.9, 4.0 * np.arcsin(np.clip(diff / 2.0, 0.0, 1.0)),
-                     2.0 * np.arccos(dot))
+
+    def angle_between(a: FloatArray, b: FloatArray) -> FloatArray:
+        b = b / np.linalg.norm(b, axis=-1, keepdims=True)
+        dot = np.clip(np.abs(np.sum(a * b, axis=-1)), 0.0, 1.0)
+        # angle of the relative rotation; the form with the difference is accurate near 0
+        diff = np.minimum(np.linalg.norm(a - b, axis=-1), np.linalg.norm(a + b, axis=-1))
+        return np.asarray(np.where(dot > 0.9, 4.0 * np.arcsin(np.clip(diff / 2.0, 0.0, 1.0)),
+                                   2.0 * np.arccos(dot)), dtype=np.float64)
+
+    angle = angle_between(qa, qe)
     if np.max(angle) > atol:
         idx = np.unravel_index(int(np.argmax(angle)), angle.shape) if angle.ndim else ()
+        candidates = dict(mistakes or {})
+        candidates.setdefault("the scalar-last order (x, y, z, w) as scipy uses it; robotik "
+                              "and the sheet write (w, x, y, z) = (E0, E1, E2, E3)",
+                              np.roll(qe, -1, axis=-1))
+        hint = _likely(qa, candidates, lambda a, b: float(np.max(angle_between(a, b))),
+                       100.0 * atol)
         raise AssertionError(
             f"quaternions differ by a rotation of {np.rad2deg(float(np.max(angle))):.3g} deg"
-            f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg")
+            f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg{hint}")
 
 
 def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: str, *,
-                            extrinsic: bool, atol: float = 1e-8) -> None:
+                            extrinsic: bool, atol: float = 1e-8,
+                            mistakes: Mapping[str, ArrayLike] | None = None) -> None:
     """Assert that two Euler-angle triples describe the same rotation.
 
     Different triples can describe one rotation: at gimbal lock only the sum (or
@@ -212,12 +324,24 @@ def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: 
         Extrinsic (fixed axes) or intrinsic (moving axes).
     atol : float
         Allowed angle between the two rotations, rad.
+    mistakes : mapping of str to array_like, shape (..., 3), optional
+        Typical wrong answers (angle triples in ``seq``) keyed by a hint. Always checked:
+        degrees for radians, the other of intrinsic/extrinsic, the angles in reversed order,
+        and the common other sequences (ZYZ, ZYX, XYZ, ZXZ, with the same mode).
 
     Examples
     --------
     >>> a = np.deg2rad([350.0, 30.0, 10.0])      # the sheet's range
     >>> b = np.deg2rad([-10.0, 30.0, 10.0])      # robotik's range
     >>> assert_euler_equivalent(a, b, "ZYZ", extrinsic=False)
+    >>> from robotik.rotations import euler_from_matrix, matrix_from_euler
+    >>> R = matrix_from_euler([0.1, 0.2, 0.3], "ZYZ", extrinsic=False)
+    >>> zyx = euler_from_matrix(R, "ZYX", extrinsic=False)
+    >>> assert_euler_equivalent(zyx, [0.1, 0.2, 0.3], "ZYZ", extrinsic=False)
+    Traceback (most recent call last):
+    ...
+    AssertionError: the intrinsic ZYZ angles ... differ by 4.85 deg, allowed 5.73e-07 deg;
+    likely mistake: these are the intrinsic ZYX angles of the rotation, not ZYZ
     """
     from robotik.rotations import matrix_from_euler
 
@@ -229,11 +353,42 @@ def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: 
     if np.max(angle) > atol:
         idx = np.unravel_index(int(np.argmax(angle)), angle.shape) if angle.ndim else ()
         mode = "extrinsic" if extrinsic else "intrinsic"
+        hint = _euler_hint(a, b, seq, extrinsic, atol, mistakes)
         raise AssertionError(
             f"the {mode} {seq} angles {np.round(np.rad2deg(a), 4).tolist()} deg and "
             f"{np.round(np.rad2deg(b), 4).tolist()} deg are different rotations: they differ "
             f"by {np.rad2deg(float(np.max(angle))):.3g} deg{_where(tuple(int(i) for i in idx))}"
-            f", allowed {np.rad2deg(atol):.3g} deg")
+            f", allowed {np.rad2deg(atol):.3g} deg{hint}")
+
+
+def _euler_hint(a: FloatArray, b: FloatArray, seq: str, extrinsic: bool, atol: float,
+                mistakes: Mapping[str, ArrayLike] | None) -> str:
+    """Name the convention mix-up that turns the expected angles into the given ones."""
+    from robotik.rotations import euler_from_matrix, matrix_from_euler
+
+    R_expected = matrix_from_euler(b, seq, extrinsic=extrinsic)
+    mode = "extrinsic" if extrinsic else "intrinsic"
+    other = "intrinsic" if extrinsic else "extrinsic"
+    letters = seq.replace("-", "")
+
+    def same_rotation(x: FloatArray, y: FloatArray) -> float:
+        return float(np.max(_rotation_angle(matrix_from_euler(x, seq, extrinsic=extrinsic),
+                                            matrix_from_euler(y, seq, extrinsic=extrinsic))))
+
+    candidates: dict[str, ArrayLike] = dict(mistakes or {})
+    candidates.setdefault("the angles are in degrees; robotik uses radians (np.deg2rad)",
+                          np.rad2deg(b))
+    candidates.setdefault(
+        f"{other} angles given for the {mode} sequence {seq} (intrinsic = moving axes, "
+        f"R = R1 R2 R3; extrinsic = fixed axes, R = R3 R2 R1)",
+        euler_from_matrix(R_expected, seq, extrinsic=not extrinsic))
+    candidates.setdefault("the three angles in reversed order", b[..., ::-1])
+    for other_seq in ("ZYZ", "ZYX", "XYZ", "ZXZ"):
+        if other_seq.lower() != letters.lower():
+            candidates.setdefault(
+                f"these are the {mode} {other_seq} angles of the rotation, not {seq}",
+                euler_from_matrix(R_expected, other_seq, extrinsic=extrinsic))
+    return _likely(a, candidates, same_rotation, max(100.0 * atol, 1e-9))
 
 
 def _angle_difference(q: FloatArray, q_expected: FloatArray,
@@ -246,7 +401,8 @@ def _angle_difference(q: FloatArray, q_expected: FloatArray,
 
 
 def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float = 1e-8,
-                              prismatic: Sequence[bool] | None = None) -> None:
+                              prismatic: Sequence[bool] | None = None,
+                              mistakes: Mapping[str, ArrayLike] | None = None) -> None:
     """Assert that joint angles agree modulo 2 pi (prismatic joints compared plainly).
 
     Parameters
@@ -257,6 +413,8 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
         Allowed error per joint, rad (or m).
     prismatic : sequence of bool, optional
         Which joints are prismatic (compared without wrapping).
+    mistakes : mapping of str to array_like, shape (..., n), optional
+        Typical wrong answers keyed by a hint; degrees for radians is always checked.
 
     Examples
     --------
@@ -280,11 +438,18 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
         joint = int(idx[-1])
         where = _where(tuple(int(i) for i in idx[:-1]))
         value = float(err[idx])
+        candidates = dict(mistakes or {})
+        candidates.setdefault("the angles are in degrees; robotik uses radians (np.deg2rad)",
+                              np.rad2deg(qe))
+        hint = _likely(qa, candidates,
+                       lambda a, b: float(np.max(_angle_difference(a, b, mask))),
+                       max(100.0 * atol, 1e-9))
         if mask is not None and mask[joint]:
             raise AssertionError(f"joint {joint + 1} differs by {1e3 * value:.3g} mm{where}, "
-                                 f"allowed {1e3 * atol:.3g} mm")
+                                 f"allowed {1e3 * atol:.3g} mm{hint}")
         raise AssertionError(f"joint {joint + 1} differs by {np.rad2deg(value):.3g} deg "
-                             f"({value:.3g} rad){where}, allowed {np.rad2deg(atol):.3g} deg")
+                             f"({value:.3g} rad){where}, allowed {np.rad2deg(atol):.3g} deg"
+                             f"{hint}")
 
 
 def _solution_rows(solutions: Any, name: str) -> FloatArray:
@@ -300,10 +465,11 @@ def _solution_rows(solutions: Any, name: str) -> FloatArray:
         rows = rows[~np.any(np.isnan(rows), axis=-1)]
     if rows.ndim != 2:
         raise AssertionError(f"{name} should be a (k, n) array of solutions, got {rows.shape}")
-    return rows
+    return np.asarray(rows, dtype=np.float64)
 
 
-def assert_ik_solutions_equal(solutions: Any, expected: Any, *, atol: float = 1e-8) -> None:
+def assert_ik_solutions_equal(solutions: Any, expected: Any, *, atol: float = 1e-8,
+                              labels: Sequence[str] | None = None) -> None:
     """Assert that two sets of IK solutions are the same, in any order (angles mod 2 pi).
 
     Parameters
@@ -313,6 +479,9 @@ def assert_ik_solutions_equal(solutions: Any, expected: Any, *, atol: float = 1e
         ``robot.inverse_kinematics``), or arrays of solutions (rows with NaN are ignored).
     atol : float
         Allowed error per joint, rad.
+    labels : sequence of str, optional
+        A name for each row of ``expected`` (e.g. "elbow up", "front, elbow down, flip"),
+        used in the message for missing solutions.
 
     Examples
     --------
@@ -347,11 +516,84 @@ def assert_ik_solutions_equal(solutions: Any, expected: Any, *, atol: float = 1e
     if extra:
         problems.append("not expected: " + "; ".join(f"solution {fmt(r)}" for r in extra))
     if unmatched_want:
-        problems.append("missing: " + "; ".join(f"solution {fmt(want[j])}"
+        names = list(labels) if labels is not None else []
+
+        def name(j: int) -> str:
+            return f" ({names[j]})" if j < len(names) else ""
+
+        problems.append("missing: " + "; ".join(f"solution {fmt(want[j])}{name(j)}"
                                                for j in unmatched_want))
     if problems:
         raise AssertionError(f"{len(got)} solutions given, {len(want)} expected; "
                              + "; ".join(problems))
+
+
+def assert_array_close(x: ArrayLike, x_expected: ArrayLike, *, name: str = "x",
+                       unit: str = "", atol: float = 1e-9, rtol: float = 1e-9,
+                       mistakes: Mapping[str, ArrayLike] | None = None) -> None:
+    """Assert that an array answer (a vector, a Jacobian, a gain) has the expected values.
+
+    The shape must match exactly: a column vector (n, 1) where robotik uses (n,) fails with
+    that named.
+
+    Parameters
+    ----------
+    x, x_expected : array_like
+        The answer and the expected values (same shape).
+    name : str
+        What ``x`` is, for the message ("tool velocity", "K").
+    unit : str
+        Unit printed after the numbers ("N", "m/s").
+    atol, rtol : float
+        Allowed error per entry: ``|x - x_expected| <= atol + rtol * |x_expected|``.
+    mistakes : mapping of str to array_like, optional
+        Typical wrong answers keyed by a hint; the message names the one ``x`` matches
+        (to 100 times the tolerance). The transpose of a matrix is always checked.
+
+    Raises
+    ------
+    AssertionError
+        With the worst entry, the expected and the actual value and the likely mistake.
+
+    Examples
+    --------
+    >>> assert_array_close([1.0, 2.0], [1.0, 2.0 + 1e-12], name="v")
+    >>> assert_array_close([[1.0], [2.0]], [1.0, 2.0], name="v")
+    Traceback (most recent call last):
+    ...
+    AssertionError: v should have shape (2,), got shape (2, 1); likely mistake: a column vector
+    of shape (2, 1); robotik uses 1-D vectors of shape (2,): return np.ravel(...) of it
+    >>> assert_array_close([-1.0, 2.0], [1.0, 2.0], name="F", unit="N",
+    ...                    mistakes={"the sign of the friction term": [-1.0, 2.0]})
+    Traceback (most recent call last):
+    ...
+    AssertionError: F[0] is -1 N, expected 1 N (error 2 N); likely mistake: the sign of the
+    friction term
+    """
+    want = np.asarray(x_expected, dtype=np.float64)
+    try:
+        got = np.asarray(x, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise AssertionError(f"{name} is not a numeric array: {x!r}") from exc
+    if got.shape != want.shape:
+        hint = _shape_hint(got.shape, want.shape) if want.ndim in (1, 2) else ""
+        raise AssertionError(f"{name} should have shape {want.shape}, got shape {got.shape}"
+                             f"{hint}")
+    if not np.all(np.isfinite(got)):
+        raise AssertionError(f"{name} contains NaN or inf")
+    err = np.abs(got - want)
+    bound = atol + rtol * np.abs(want)
+    if np.any(err > bound):
+        k = np.unravel_index(int(np.argmax(err - bound)), err.shape) if err.ndim else ()
+        where = "[" + ", ".join(str(int(i)) for i in k) + "]" if k else ""
+        candidates = dict(mistakes or {})
+        if want.ndim == 2 and want.shape[0] == want.shape[1]:
+            candidates.setdefault("the transpose (rows and columns swapped)", want.T)
+        scale = 1.0 + float(np.max(np.abs(want))) if want.size else 1.0
+        hint = _likely(got, candidates, _max_abs, 100.0 * (atol + rtol * scale))
+        u = f" {unit}" if unit else ""
+        raise AssertionError(f"{name}{where} is {float(got[k]):.6g}{u}, expected "
+                             f"{float(want[k]):.6g}{u} (error {float(err[k]):.3g}{u}){hint}")
 
 
 def assert_estimate_consistent(x_true: ArrayLike, x_est: ArrayLike, P: ArrayLike, *,
