@@ -1,4 +1,4 @@
-"""Command line: ``python -m robotik tour`` runs the guided tour of the formula sheet."""
+"""Command line: ``python -m robotik tour`` (the guided tour) and ``... exercises`` (coursework)."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import sys
 from pathlib import Path
 
 import robotik
+from robotik.exercises import add_command, run_command
 from robotik.tour import CHAPTERS, run_tour
 
 
@@ -26,6 +27,7 @@ def build_parser() -> argparse.ArgumentParser:
     tour.add_argument("--chapter", action="append", choices=list(CHAPTERS), metavar="NAME",
                       help="run only this chapter (repeatable); see the list below")
     tour.add_argument("--plots", type=Path, metavar="DIR", help="write the figures as PNG to DIR")
+    add_command(sub)
     return parser
 
 
@@ -35,6 +37,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.command is None:
         parser.print_help()
         return 0
+    if args.command == "exercises":
+        return run_command(args, sys.stdout)
     run_tour(sys.stdout, chapters=args.chapter, plots_dir=args.plots)
     return 0
 

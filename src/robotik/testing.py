@@ -29,6 +29,7 @@ AssertionError: rotations differ by 5.73 deg (angle of R_expected^T R), allowed 
 
 from __future__ import annotations
 
+import warnings
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
@@ -378,16 +379,19 @@ def _euler_hint(a: FloatArray, b: FloatArray, seq: str, extrinsic: bool, atol: f
     candidates: dict[str, ArrayLike] = dict(mistakes or {})
     candidates.setdefault("the angles are in degrees; robotik uses radians (np.deg2rad)",
                           np.rad2deg(b))
-    candidates.setdefault(
-        f"{other} angles given for the {mode} sequence {seq} (intrinsic = moving axes, "
-        f"R = R1 R2 R3; extrinsic = fixed axes, R = R3 R2 R1)",
-        euler_from_matrix(R_expected, seq, extrinsic=not extrinsic))
-    candidates.setdefault("the three angles in reversed order", b[..., ::-1])
-    for other_seq in ("ZYZ", "ZYX", "XYZ", "ZXZ"):
-        if other_seq.lower() != letters.lower():
-            candidates.setdefault(
-                f"these are the {mode} {other_seq} angles of the rotation, not {seq}",
-                euler_from_matrix(R_expected, other_seq, extrinsic=extrinsic))
+    with warnings.catch_warnings():
+        # the candidates may sit at gimbal lock; that is no news for the student
+        warnings.simplefilter("ignore")
+        candidates.setdefault(
+            f"{other} angles given for the {mode} sequence {seq} (intrinsic = moving axes, "
+            f"R = R1 R2 R3; extrinsic = fixed axes, R = R3 R2 R1)",
+            euler_from_matrix(R_expected, seq, extrinsic=not extrinsic))
+        candidates.setdefault("the three angles in reversed order", b[..., ::-1])
+        for other_seq in ("ZYZ", "ZYX", "XYZ", "ZXZ"):
+            if other_seq.lower() != letters.lower():
+                candidates.setdefault(
+                    f"these are the {mode} {other_seq} angles of the rotation, not {seq}",
+                    euler_from_matrix(R_expected, other_seq, extrinsic=extrinsic))
     return _likely(a, candidates, same_rotation, max(100.0 * atol, 1e-9))
 
 

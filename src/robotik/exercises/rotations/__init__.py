@@ -1,0 +1,1 @@
+"""Exercises of the chapter Rotations (task, solution, grader and variants)."""

@@ -1,0 +1,74 @@
+"""Grading tests of the rotations exercises (the expected answers come from robotik)."""
+
+from __future__ import annotations
+
+from types import ModuleType
+from typing import Any
+
+import numpy as np
+
+import robotik.rotations as rot
+from robotik.testing import (
+    assert_array_close,
+    assert_euler_equivalent,
+    assert_quaternion_close,
+    assert_rotation_close,
+)
+
+
+def test_ex1_rotation_from_axes(student: ModuleType, variant: dict[str, Any]) -> None:
+    for angles in variant["euler_zyz"]:
+        R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
+        assert_rotation_close(student.rotation_from_axes(R[:, 0], R[:, 1], R[:, 2]), R,
+                              atol=1e-9)
+
+
+def test_ex2_zyz_from_matrix(student: ModuleType, variant: dict[str, Any]) -> None:
+    for angles in variant["euler_zyz"]:
+        R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
+        assert_euler_equivalent(student.zyz_from_matrix(R), angles, "ZYZ", extrinsic=False,
+                                atol=1e-9)
+
+
+def test_ex2_zyz_at_gimbal_lock(student: ModuleType, variant: dict[str, Any]) -> None:
+    alpha, gamma = variant["gimbal_lock_alpha_gamma"]
+    for beta in (0.0, np.pi):
+        angles = np.array([alpha, beta, gamma])
+        R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
+        answer = np.asarray(student.zyz_from_matrix(R), dtype=float)
+        if not np.all(np.isfinite(answer)):
+            raise AssertionError(
+                f"at gimbal lock (beta = {np.rad2deg(beta):.0f} deg) the answer is "
+                f"{answer.tolist()}: sin(beta) = 0 and the sheet's formula divides by it. "
+                "Only alpha + gamma (beta = 0) or alpha - gamma (beta = 180 deg) is "
+                "determined: choose gamma = 0 and take alpha from r21 and r11")
+        assert_euler_equivalent(answer, angles, "ZYZ", extrinsic=False, atol=1e-9)
+
+
+def test_ex3_rotate_about_axis(student: ModuleType, variant: dict[str, Any]) -> None:
+    w, theta, r = (np.asarray(variant["axis"]), float(variant["angle"]),
+                   np.asarray(variant["point"]))
+    unit = w / np.linalg.norm(w)
+    R = rot.matrix_from_axis_angle(unit, theta)
+    S = np.array([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
+    wrong_unnormalised = (np.outer(w, w) + np.cos(theta) * (np.eye(3) - np.outer(w, w))
+                          + np.sin(theta) * S) @ r
+    assert_array_close(
+        student.rotate_about_axis(w, theta, r), R @ r, name="rotated vector", unit="m",
+        atol=1e-9,
+        mistakes={
+            "rotated by -theta: the sign of the sin term (the skew matrix S_w) or R^T":
+                R.T @ r,
+            "theta used as degrees (np.deg2rad applied to an angle in rad)":
+                rot.matrix_from_axis_angle(unit, np.deg2rad(theta)) @ r,
+            "the axis was not normalised to unit length first": wrong_unnormalised,
+        })
+
+
+def test_ex4_quaternion_from_matrix(student: ModuleType, variant: dict[str, Any]) -> None:
+    w = np.asarray(variant["axis"]) / np.linalg.norm(variant["axis"])
+    for angle in (float(variant["angle"]), np.pi / 2, np.pi - 1e-9, np.pi):
+        R = rot.matrix_from_axis_angle(w, angle)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            q = student.quaternion_from_matrix(R)
+        assert_quaternion_close(q, rot.quaternion_from_axis_angle(w, angle), atol=1e-8)
