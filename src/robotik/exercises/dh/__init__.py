@@ -1,0 +1,1 @@
+"""Exercises of the chapter DH parameters and forward kinematics."""

@@ -1,0 +1,1 @@
+"""Exercises of the chapter Velocities, Jacobians and singularities."""

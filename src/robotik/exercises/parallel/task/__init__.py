@@ -1,0 +1,1 @@
+"""The task: the functions a student fills in."""

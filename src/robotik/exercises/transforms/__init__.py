@@ -1,0 +1,1 @@
+"""Exercises of the chapter Homogeneous transforms (task, solution, grader, variants)."""
