@@ -220,7 +220,7 @@ class TestLikelyMistakes:
 
     def test_translation_in_the_bottom_row(self) -> None:
         T = tf.transform_from(rot.rot_z(0.3), [0.1, 0.2, 0.3])
-        with pytest.raises(AssertionError, match="last row.*translation belongs in the last"):
+        with pytest.raises(AssertionError, match=r"last row.*translation belongs in the last"):
             rt.assert_transform_close(T.T, T)
 
     def test_degrees_for_radians(self) -> None:
@@ -287,8 +287,8 @@ class TestHalfTurnHint:
         with np.errstate(divide="ignore", invalid="ignore"):
             q = self.sheet_formula(R)
         expected = rot.quaternion_from_axis_angle(axis, angle)
-        with pytest.raises(AssertionError, match="E0 = cos.*divides by .almost. zero: "
-                                                 "normalising does not help") as info:
+        with pytest.raises(AssertionError, match=r"E0 = cos.*divides by .almost. zero: "
+                                                 r"normalising does not help") as info:
             rt.assert_quaternion_close(q, expected)
         assert "normalize it" not in str(info.value)
 

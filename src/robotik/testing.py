@@ -208,6 +208,10 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
                           "belongs in the last column, not the last row",
                           np.swapaxes(Te, -1, -2))
     hint = _likely(Ta, candidates, _max_abs, 1e-6 + 100.0 * atol_position)
+    if not hint and np.allclose(Ta[..., 3, :3], Te[..., :3, 3], atol=1e-6 + atol_position) \
+            and np.any(np.abs(Te[..., :3, 3]) > 1e-12):
+        hint = ("; likely mistake: the translation was written into the last row; it "
+                "belongs in the last column, T = [[R, p], [0 0 0, 1]]")
     bottom = np.abs(Ta[..., 3, :] - np.array([0.0, 0.0, 0.0, 1.0])).max()
     if bottom > 1e-12:
         raise AssertionError(f"T's last row should be [0, 0, 0, 1], got {Ta[..., 3, :]!r}"

@@ -44,11 +44,11 @@ class Chapter:
 
     def task_path(self) -> Path:
         """The task file (empty "your turn" functions) inside the installed package."""
-        return Path(str(resources.files(self.package).joinpath("task", self.filename)))
+        return Path(str(resources.files(self.package).joinpath("task").joinpath(self.filename)))
 
     def solution_path(self) -> Path:
         """The reference solution inside the installed package."""
-        return Path(str(resources.files(self.package).joinpath("solution", self.filename)))
+        return Path(str(resources.files(self.package).joinpath("solution").joinpath(self.filename)))
 
     def make_variant(self, seed: int | None) -> dict[str, Any]:
         """The chapter's data for ``seed`` (None: the data of the printed task).

@@ -11,7 +11,7 @@ __all__ = ["dh_transform", "forward_kinematics", "tool_pose"]
 def dh_transform(alpha: float, a: float, theta: float, d: float) -> NDArray[np.float64]:
     """Exercise 1: the sheet's matrix of one modified DH row.
 
-    >>> dh_transform(0.0, 0.5, 0.0, 0.1)[:3, 3]
+    >>> dh_transform(0.0, 0.5, 0.0, 0.1)[:3, 3] + 0.0
     array([0.5, 0. , 0.1])
     """
     ca, sa, ct, st = np.cos(alpha), np.sin(alpha), np.cos(theta), np.sin(theta)

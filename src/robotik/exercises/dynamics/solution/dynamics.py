@@ -54,5 +54,5 @@ def gravity_torques_2r(q: ArrayLike, l1: float, l2: float, m1: float,
     """
     q1, q2 = np.asarray(q, dtype=np.float64)
     c1, c12 = np.cos(q1), np.cos(q1 + q2)
-    return GRAVITY * np.array([(m1 / 2 + m2) * l1 * c1 + m2 * l2 * c12 / 2,
-                               m2 * l2 * c12 / 2])
+    return np.array([GRAVITY * ((m1 / 2 + m2) * l1 * c1 + m2 * l2 * c12 / 2),
+                     GRAVITY * m2 * l2 * c12 / 2])

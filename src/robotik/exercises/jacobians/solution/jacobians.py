@@ -15,7 +15,7 @@ def planar_jacobian(q: ArrayLike, l1: float, l2: float) -> NDArray[np.float64]:
 
     Its determinant l1 l2 sin q2 vanishes at the stretched and the folded arm.
 
-    >>> planar_jacobian([0.0, 0.0], 1.0, 1.0)
+    >>> planar_jacobian([0.0, 0.0], 1.0, 1.0) + 0.0
     array([[0., 0.],
            [2., 1.]])
     """

@@ -27,7 +27,7 @@ def delta_elbows(robot: Any, theta: ArrayLike) -> NDArray[np.float64]:
     """Exercise 1: E_i = (R + r_f cos theta_i) u_i - r_f sin theta_i e_z.
 
     >>> from robotik.parallel import DeltaRobot
-    >>> delta_elbows(DeltaRobot(0.2, 0.05, 0.3, 0.8), np.zeros(3))[0]
+    >>> delta_elbows(DeltaRobot(0.2, 0.05, 0.3, 0.8), np.zeros(3))[0] + 0.0
     array([0.5, 0. , 0. ])
     """
     th = np.asarray(theta, dtype=np.float64)
