@@ -54,7 +54,33 @@ html_theme = "alabaster"
 # comments) behind a horizontal scrollbar; a wider body shows them whole on a laptop.
 html_theme_options = {"page_width": "1240px", "body_max_width": "none"}
 html_title = f"robotik {release}"
-html_static_path: list[str] = []
+# The site works offline: MathJax is served from the built site, copied at build time from
+# the django-static-mathjax package (the docs extra) instead of loaded from a CDN.
+_STATIC = Path(__file__).resolve().parent / "_generated" / "_static"
+html_static_path = [str(_STATIC)]
+mathjax_path = "mathjax/tex-chtml.js"
+
+
+def _copy_mathjax() -> None:
+    """Copy MathJax 3 (the tex-chtml component, its fonts and extensions) into _static."""
+    import importlib.util
+    import shutil
+
+    spec = importlib.util.find_spec("mathjax")
+    if spec is None or spec.origin is None:
+        raise RuntimeError("the docs need MathJax offline: pip install -e '.[docs]' "
+                           "(django-static-mathjax)")
+    es5 = Path(spec.origin).parent / "static" / "mathjax" / "es5"
+    target = _STATIC / "mathjax"
+    if target.exists():
+        shutil.rmtree(target)
+    target.mkdir(parents=True)
+    shutil.copy2(es5 / "tex-chtml.js", target / "tex-chtml.js")
+    for part in ("input", "output/chtml", "ui", "a11y"):
+        shutil.copytree(es5 / part, target / part)
+
+
+_copy_mathjax()
 
 
 def _generate_figures() -> None:

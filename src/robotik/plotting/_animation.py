@@ -1,7 +1,8 @@
 """Animations: a serial arm along a joint trajectory, a vehicle on a map; GIF export.
 
 The animations are :class:`matplotlib.animation.FuncAnimation` objects: in Jupyter show one
-with ``HTML(anim.to_jshtml())`` (or ``%matplotlib widget``), save it with
+with ``HTML(anim.to_jshtml())`` (or ``%matplotlib widget``); the player works offline (its
+buttons are plain text symbols, not matplotlib's icon font from a CDN). Save it with
 :func:`save_animation` (Pillow, no external programs). Keep a reference to the returned
 object while it plays. With the inline backend the figure itself is shown as well at the end
 of the cell; ``plt.close(anim.figure)`` after ``to_jshtml()`` avoids that second, still picture.
@@ -9,6 +10,7 @@ of the cell; ``plt.close(anim.figure)`` after ``to_jshtml()`` avoids that second
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any
@@ -34,11 +36,35 @@ from robotik.plotting._robot import (
 from robotik.plotting._style import axes_2d, axes_3d, label_axes, outside_legend, set_axes_equal
 
 __all__ = ["RobotAnimation", "VehicleAnimation", "animate_robot", "animate_vehicle",
-           "save_animation"]
+           "offline_player_html", "save_animation"]
 
 FloatArray = NDArray[np.float64]
 
 _PILLOW_SUFFIXES = (".gif", ".webp", ".png")
+
+#: matplotlib's HTML player loads Font Awesome from a CDN for its button icons; these text
+#: symbols replace them so that the player's controls show without internet.
+_PLAYER_ICONS = {"fa-minus": "\u2212", "fa-fast-backward": "\u23ee", "fa-step-backward": "\u25c0",
+                 "fa-play fa-flip-horizontal": "\u25c2", "fa-pause": "\u23f8",
+                 "fa-play": "\u25b6", "fa-step-forward": "\u25b6|",
+                 "fa-fast-forward": "\u23ed", "fa-plus": "+"}
+_ICON = re.compile(r'<i class="fa (fa-[a-z-]+(?: fa-flip-horizontal)?)"></i>')
+_CDN_LINK = re.compile(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">\s*')
+
+
+def offline_player_html(html: str) -> str:
+    """matplotlib's JS/HTML player without its CDN stylesheet, with text-symbol buttons.
+
+    Examples
+    --------
+    >>> page = ('<link rel="stylesheet"\\nhref="https://maxcdn.bootstrapcdn.com/font-awesome/'
+    ...         '4.4.0/css/font-awesome.min.css">'
+    ...         '<button title="Play"><i class="fa fa-play"></i></button>')
+    >>> offline_player_html(page)
+    '<button title="Play">\u25b6</button>'
+    """
+    html = _CDN_LINK.sub("", html)
+    return _ICON.sub(lambda m: _PLAYER_ICONS.get(m.group(1), m.group(1)), html)
 
 
 class _SteppedAnimation(FuncAnimation):
@@ -52,6 +78,17 @@ class _SteppedAnimation(FuncAnimation):
         self._step = step
         super().__init__(fig, step, frames=self.n_frames, interval=self.interval, blit=False,
                          repeat=repeat, cache_frame_data=False)
+
+    def to_jshtml(self, fps: float | None = None, embed_frames: bool = True,
+                  default_mode: str | None = None) -> str:
+        """The animation as a self-contained HTML player that also works offline.
+
+        matplotlib's player with its Font Awesome stylesheet (a CDN link) removed and the
+        button icons replaced by text symbols; Jupyter's ``_repr_html_`` uses this too.
+        """
+        html = super().to_jshtml(fps=fps, embed_frames=embed_frames,  # type: ignore[arg-type]
+                                 default_mode=default_mode)  # (matplotlib's stub: int fps)
+        return offline_player_html(html)
 
     def show_frame(self, i: int) -> list[Any]:
         """Move the artists to frame ``i`` (0-based; negative counts from the end).
