@@ -6,12 +6,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from robotik.kinematics._chain import Chain
+from robotik.kinematics import Chain
 
 if TYPE_CHECKING:
     from robotik.robots import SerialRobot
 
-__all__ = ["joint_symbols", "symbolic_forward_kinematics"]
+__all__ = ["chain_of", "joint_frames", "joint_symbols", "number", "symbolic_forward_kinematics"]
 
 _TOL = 1e-12
 
@@ -60,6 +60,9 @@ def _number(x: float) -> Any:
     return value
 
 
+number = _number
+
+
 def _matrix(A: np.ndarray) -> Any:
     import sympy as sp
 
@@ -78,6 +81,29 @@ def _motion(axis: np.ndarray, prismatic: bool, x: Any) -> Any:
     K = sp.Matrix([[0, -w[2], w[1]], [w[2], 0, -w[0]], [-w[1], w[0], 0]])
     M[:3, :3] = sp.eye(3) + sp.sin(x) * K + (1 - sp.cos(x)) * K * K
     return M
+
+
+def chain_of(robot: SerialRobot | Chain) -> Chain:
+    """The Chain of a robot (or the Chain itself); TypeError for anything else."""
+    chain = robot if isinstance(robot, Chain) else getattr(robot, "chain", None)
+    if not isinstance(chain, Chain):
+        raise TypeError(f"Expected a SerialRobot or Chain, got {type(robot).__name__}")
+    return chain
+
+
+def joint_frames(chain: Chain, q: tuple[Any, ...]) -> tuple[list[Any], Any]:
+    """The poses ``T_world_Ji`` (after the joint motion) of every joint frame and of the TCP.
+
+    Exact sympy matrices (not simplified) in the symbols ``q``.
+    """
+    frames = []
+    T = _matrix(chain.base)
+    for i in range(chain.n_joints):
+        x = q[i] + _number(float(chain.offsets[i]))
+        T = T * _matrix(chain.placements[i]) * _motion(chain.axes[i], bool(chain.prismatic[i]),
+                                                        x)
+        frames.append(T)
+    return frames, T * _matrix(chain.flange @ chain.tool)
 
 
 def symbolic_forward_kinematics(robot: SerialRobot | Chain, *, simplify: bool = True,
@@ -133,17 +159,8 @@ def symbolic_forward_kinematics(robot: SerialRobot | Chain, *, simplify: bool = 
     """
     import sympy as sp
 
-    chain = robot if isinstance(robot, Chain) else getattr(robot, "chain", None)
-    if not isinstance(chain, Chain):
-        raise TypeError(f"Expected a SerialRobot or Chain, got {type(robot).__name__}")
-    n = chain.n_joints
-    q = joint_symbols(n)
-    T = _matrix(chain.base)
-    for i in range(n):
-        x = q[i] + _number(float(chain.offsets[i]))
-        T = T * _matrix(chain.placements[i]) * _motion(chain.axes[i], bool(chain.prismatic[i]),
-                                                        x)
-    T = T * _matrix(chain.flange @ chain.tool)
+    chain = chain_of(robot)
+    _, T = joint_frames(chain, joint_symbols(chain.n_joints))
     if simplify:
         T = T.applyfunc(sp.trigsimp)
     if not exact:

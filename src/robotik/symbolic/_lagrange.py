@@ -1,0 +1,204 @@
+"""The equations of motion M(q) qdd + C(q, qd) qd + G(q) = tau by Lagrange, in sympy."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import ArrayLike
+
+from robotik.symbolic._forward import chain_of, joint_frames, joint_symbols, number
+from robotik.symbolic._jacobian import _axes_and_origins, _float_form
+
+if TYPE_CHECKING:
+    from robotik.kinematics import Chain
+    from robotik.robots import SerialRobot
+
+__all__ = ["LagrangeDynamics", "joint_velocity_symbols", "lagrange_dynamics"]
+
+
+def joint_velocity_symbols(n: int) -> tuple[Any, ...]:
+    """The real sympy symbols ``qd1, ..., qdn`` of the joint velocities.
+
+    Examples
+    --------
+    >>> joint_velocity_symbols(2)
+    (qd1, qd2)
+    """
+    import sympy as sp
+
+    if n < 1:
+        raise ValueError(f"Expected at least one joint, got n = {n}")
+    return tuple(sp.symbols(f"qd1:{n + 1}", real=True))
+
+
+@dataclass(frozen=True)
+class LagrangeDynamics:
+    """``tau = M(q) qdd + C(q, qd) qd + G(q)`` as sympy matrices.
+
+    Attributes
+    ----------
+    M : sympy.Matrix, shape (n, n)
+        Mass matrix (the sheet's Massenmatrix), symmetric, in ``q``.
+    C : sympy.Matrix, shape (n, n)
+        Coriolis matrix from the Christoffel symbols of M, in ``q`` and ``qd``
+        (``C qd`` is the sheet's V(q, qd) qd).
+    G : sympy.Matrix, shape (n, 1)
+        Gravity torques (the sheet's Gewichtsmomente) in ``q``.
+    q, qd : tuple of sympy.Symbol
+        Joint positions and velocities.
+    """
+
+    M: Any
+    C: Any
+    G: Any
+    q: tuple[Any, ...]
+    qd: tuple[Any, ...]
+
+    def torques(self, qdd: tuple[Any, ...] | None = None) -> Any:
+        """``M qdd + C qd + G`` (n, 1), in the symbols ``qdd1..qddn`` by default."""
+        import sympy as sp
+
+        acc = qdd if qdd is not None else tuple(sp.symbols(f"qdd1:{len(self.q) + 1}",
+                                                           real=True))
+        return self.M * sp.Matrix(acc) + self.C * sp.Matrix(self.qd) + self.G
+
+    def latex(self) -> str:
+        """The three matrices as LaTeX lines ``M = ...``, ``C = ...``, ``G = ...``.
+
+        Examples
+        --------
+        >>> from robotik.models import planar
+        >>> print(lagrange_dynamics(planar([1.0]), gravity=(0, -10, 0)).latex())
+        M = \\left[\\begin{matrix}0.333333333333333\\end{matrix}\\right] \\\\
+        C = \\left[\\begin{matrix}0\\end{matrix}\\right] \\\\
+        G = \\left[\\begin{matrix}5 \\cos{\\left(q_{1} \\right)}\\end{matrix}\\right]
+        """
+        import sympy as sp
+
+        return " \\\\\n".join(f"{name} = {sp.latex(value)}"
+                              for name, value in (("M", self.M), ("C", self.C), ("G", self.G)))
+
+
+def _christoffel(M: Any, q: tuple[Any, ...], qd: tuple[Any, ...]) -> Any:
+    """C_kj = sum_i 1/2 (dM_kj/dq_i + dM_ki/dq_j - dM_ij/dq_k) qd_i."""
+    import sympy as sp
+
+    n = len(q)
+    dM = [M.diff(qi) for qi in q]
+    C = sp.zeros(n, n)
+    for k in range(n):
+        for j in range(n):
+            C[k, j] = sum(sp.Rational(1, 2) * (dM[i][k, j] + dM[j][k, i] - dM[k][i, j]) * qd[i]
+                          for i in range(n))
+    return C
+
+
+def _drive_dynamics(drive: Any) -> LagrangeDynamics:
+    """The 1-DOF linear drive: M = m, C = 0, G = the constant load force g."""
+    import sympy as sp
+
+    q, qd = (sp.Symbol("x", real=True),), (sp.Symbol("v", real=True),)
+    M = sp.Matrix([[number(float(drive.mass))]])
+    G = sp.Matrix([[number(float(drive.weight))]])
+    return LagrangeDynamics(_float_form(M), sp.zeros(1, 1), _float_form(G), q, qd)
+
+
+def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
+                      gravity: ArrayLike = (0.0, 0.0, -9.81),
+                      simplify: bool = True) -> LagrangeDynamics:
+    """The equations of motion of a small serial chain (or the linear drive) by Lagrange.
+
+    Parameters
+    ----------
+    robot : SerialRobot, Chain or robotik.dynamics.LinearDrive
+        A chain with inertials (masses, centres of mass, inertias), e.g.
+        ``robotik.models.planar([l1, l2])``; for a ``LinearDrive`` (position ``x``, velocity
+        ``v``) the result is ``M = m``, ``C = 0``, ``G = g`` (its friction is not a term of
+        Lagrange's equations).
+    gravity : array_like, shape (3,)
+        Gravity in the world frame (m/s^2), as in ``robot.gravity_torques``.
+    simplify : bool
+        ``sympy.trigsimp`` every entry of M, C and G (fast for 2R/3R arms; a 6-DOF arm takes
+        long).
+
+    Returns
+    -------
+    LagrangeDynamics
+        ``M``, ``C``, ``G`` in the symbols ``q = joint_symbols(n)`` and
+        ``qd = joint_velocity_symbols(n)``; the same values as ``robot.mass_matrix(q)``,
+        ``robot.coriolis_matrix(q, qd)`` and ``robot.gravity_torques(q, gravity=...)``.
+
+    Raises
+    ------
+    TypeError
+        For anything that is neither a robot, a Chain nor a linear drive.
+
+    Notes
+    -----
+    With the centre of mass :math:`c_i(q)` and the rotation :math:`R_i(q)` of link i, its
+    Jacobians :math:`J_{v,i} = \\partial c_i / \\partial q` and :math:`J_{\\omega,i}` (the
+    axes :math:`z_k` of the joints k <= i), the kinetic and potential energies give
+
+    .. math::
+
+        M = \\sum_i m_i J_{v,i}^T J_{v,i} + J_{\\omega,i}^T R_i I_i R_i^T J_{\\omega,i},
+        \\qquad G = \\frac{\\partial V}{\\partial q}, \\; V = -\\sum_i m_i\\, g^T c_i,
+
+    and the Coriolis matrix from the Christoffel symbols of M,
+
+    .. math::
+
+        C_{kj} = \\sum_i \\tfrac12 \\left(\\frac{\\partial M_{kj}}{\\partial q_i}
+        + \\frac{\\partial M_{ki}}{\\partial q_j} - \\frac{\\partial M_{ij}}{\\partial q_k}\\right)
+        \\dot q_i ,
+
+    so that :math:`\\dot M - 2C` is skew-symmetric. The sheet's
+    :math:`\\tau = M\\ddot\\theta + V\\dot\\theta + F + G` without friction F.
+
+    Examples
+    --------
+    >>> from robotik.models import planar
+    >>> dyn = lagrange_dynamics(planar([1.0, 1.0]), gravity=(0.0, -9.81, 0.0))
+    >>> dyn.M[1, 1]
+    0.333333333333333
+    >>> dyn.M[0, 1]
+    0.5*cos(q2) + 0.333333333333333
+    >>> dyn.G[1]
+    4.905*cos(q1 + q2)
+    """
+    import sympy as sp
+
+    if all(hasattr(robot, a) for a in ("mass", "viscous", "coulomb", "weight")):
+        return _drive_dynamics(robot)
+    chain = chain_of(robot)
+    n = chain.n_joints
+    q, qd = joint_symbols(n), joint_velocity_symbols(n)
+    frames, _ = joint_frames(chain, q)
+    axes, _ = _axes_and_origins(chain, frames)
+    g = sp.Matrix([number(float(v)) for v in np.asarray(gravity, dtype=float)])
+    M = sp.zeros(n, n)
+    V = sp.Integer(0)
+    for i, T in enumerate(frames):
+        m = number(float(chain.masses[i]))
+        if m == 0:
+            continue
+        R = T[:3, :3]
+        c = T[:3, :3] * sp.Matrix([number(float(v)) for v in chain.coms[i]]) + T[:3, 3]
+        Jv = c.jacobian(q)
+        Jw = sp.zeros(3, n)
+        for k in range(i + 1):
+            if not chain.prismatic[k]:
+                Jw[:, k] = axes[k]
+        inertia = sp.Matrix(3, 3, [number(float(v)) for v in chain.inertias[i].ravel()])
+        M += m * Jv.T * Jv + Jw.T * (R * inertia * R.T) * Jw
+        V -= m * (g.T * c)[0]
+    if simplify:
+        M = M.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+    G = sp.Matrix([V.diff(qi) for qi in q])
+    C = _christoffel(M, q, qd)
+    if simplify:
+        G = G.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+        C = C.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+    return LagrangeDynamics(_float_form(M), _float_form(C), _float_form(G), q, qd)
