@@ -227,3 +227,29 @@ angles = rng.uniform(-np.pi, np.pi, size=(1000, 3))
 Rs = rot.matrix_from_euler(angles, "xyz", extrinsic=True)
 q = rot.quaternion_from_matrix(Rs)
 print(Rs.shape, q.shape, bool(np.allclose(rot.matrix_from_quaternion(q), Rs)))
+
+# %% [markdown]
+# ## Your turn
+#
+# 1. A frame is turned by the **extrinsic** X-Y-Z angles (fixed axes) 10°, 20°, 30°. Give
+#    the **intrinsic** Z-Y-Z angles of the same rotation (in rad). Hint: build R first, then
+#    invert the sheet's Z-Y-Z formula; `assert_euler_equivalent` compares rotations, so any
+#    valid triple passes, and if you mix up the conventions its message says which.
+# 2. Give the quaternion $(E_0, E_1, E_2, E_3)$ of a half turn (180°) about the axis
+#    $(1, 1, 0)/\sqrt 2$. Why can't the sheet's formula $E_1 = (r_{32} - r_{23})/(4E_0)$ give
+#    it?
+
+# %%
+R_task = rot.matrix_from_euler(np.deg2rad([10.0, 20.0, 30.0]), "XYZ", extrinsic=True)
+zyz_answer = None          # your turn: (alpha, beta, gamma) in rad
+quaternion_answer = None   # your turn: (E0, E1, E2, E3)
+
+# %%
+if zyz_answer is None or quaternion_answer is None:
+    print("your turn: fill in zyz_answer and quaternion_answer above, then run this cell")
+else:
+    assert_euler_equivalent(zyz_answer, rot.euler_from_matrix(R_task, "ZYZ", extrinsic=False),
+                            "ZYZ", extrinsic=False, atol=1e-9)
+    assert_quaternion_close(quaternion_answer,
+                            rot.quaternion_from_axis_angle([1.0, 1.0, 0.0], np.pi))
+    print("correct")

@@ -162,3 +162,40 @@ fig.tight_layout();
 # %%
 assert speeds[-1] > 10 * speeds[0] and max(speeds_dls) < 5.0
 print(f"inverse: {speeds[0]:.2f} -> {speeds[-1]:.1f} rad/s; dls max {max(speeds_dls):.2f} rad/s")
+
+# %% [markdown]
+# ## Exercise 5.6: the determinant in closed form
+#
+# `robotik.symbolic.jacobian_determinant` writes $\det J$ of the IRB 1100 as a product of
+# three factors, one per singularity of the sheet: the wrist centre on axis 1 (shoulder),
+# the stretched elbow (Strecklage) and axes 4 and 6 aligned (Handwurzelsingularität,
+# "2 Drehachsen fluchten").
+
+# %%
+from IPython.display import Math, display
+
+from robotik.kinematics import singular_values
+from robotik.symbolic import jacobian_determinant
+
+det_factors = jacobian_determinant(irb1100("0.58"))
+display(Math(det_factors.latex()))
+
+# %% [markdown]
+# ### Your turn
+#
+# 1. At which value of $q_3$ is the IRB 1100's elbow stretched? Solve the elbow factor
+#    above for $q_3$ (it has the form $A \sin q_3 + B \cos q_3$).
+# 2. Check your answer: at that $q_3$ the smallest singular value of the Jacobian
+#    (`singular_values(robot.jacobian(q))`) drops to zero, whatever the other joints are.
+
+# %%
+q3_stretched = None   # your turn: in rad
+
+# %%
+if q3_stretched is None:
+    print("your turn: fill in q3_stretched above, then run this cell")
+else:
+    q_test = np.array([0.3, 0.2, q3_stretched, 0.4, 0.9, 0.1])
+    smallest = singular_values(irb1100("0.58").jacobian(q_test))[-1]
+    assert smallest < 1e-9, f"smallest singular value {smallest:.3g}: not stretched"
+    print("correct: the Jacobian loses rank at q3 =", np.rad2deg(q3_stretched).round(3), "deg")

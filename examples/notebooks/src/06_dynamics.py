@@ -136,3 +136,57 @@ a2.set_xlabel("t [s]")
 a2.set_ylabel("kinetic + potential energy [J]")
 a2.set_title("friction removes energy")
 fig.tight_layout();
+
+# %% [markdown]
+# ## Exercise 6.5: the equations of motion of a 2R arm by Lagrange
+#
+# `robotik.symbolic.lagrange_dynamics` derives $M(q)$, $C(q, \dot q)$ (from the Christoffel
+# symbols of $M$) and $G(q)$ of the sheet's multibody equation
+# $\tau = M\ddot\theta + V\dot\theta + G$ for a planar arm in a vertical plane, links as
+# uniform rods; the numbers are the same as `robot.mass_matrix`, `coriolis_matrix` and
+# `gravity_torques`.
+
+# %%
+from IPython.display import Math, display
+
+from robotik.models import planar
+from robotik.symbolic import lagrange_dynamics
+
+arm2 = planar([0.5, 0.4], masses=[3.0, 2.0])
+dyn = lagrange_dynamics(arm2, gravity=(0.0, -9.81, 0.0))
+display(Math(dyn.latex()))
+
+# %% [markdown]
+# **Check yourself:** $M$ is the same as robotik's numeric mass matrix, and $M_{11}$ is
+# largest with the arm stretched ($q_2 = 0$): the whole arm turns about joint 1.
+
+# %%
+import sympy as sym
+
+f_M = sym.lambdify([dyn.q], dyn.M)
+q_check = np.array([0.4, -0.8])
+np.testing.assert_allclose(np.array(f_M(q_check), dtype=float), arm2.mass_matrix(q_check),
+                           atol=1e-12)
+print("M(q) symbolic = numeric at q =", q_check)
+
+# %% [markdown]
+# ### Your turn
+#
+# A linear drive (mass 8 kg, viscous friction 3 N s/m, Coulomb friction 6 N) stands still
+# ($v = 0$) on a horizontal guide. Which constant force does it need to *start* moving,
+# and what is its acceleration right after break-away if you push with 10 N? (The sheet's
+# $f_c \operatorname{sign}(v)$ is 0 at $v = 0$; static friction is not.)
+
+# %%
+break_away_force = None   # your turn: N
+acceleration_10N = None   # your turn: m/s^2, just after break-away
+
+# %%
+if break_away_force is None or acceleration_10N is None:
+    print("your turn: fill in break_away_force and acceleration_10N above, then run this cell")
+else:
+    drive8 = LinearDrive(mass=8.0, viscous=3.0, coulomb=6.0)
+    np.testing.assert_allclose(break_away_force, drive8.coulomb)
+    np.testing.assert_allclose(acceleration_10N, drive8.acceleration(force=10.0,
+                                                                     velocity=1e-300))
+    print("correct")

@@ -148,3 +148,30 @@ try:
     assert_estimate_consistent(*monte_carlo(0.01, 0.01))
 except AssertionError as err:
     print("mistuned filter:", err)
+
+# %% [markdown]
+# ## Your turn: tune Q yourself
+#
+# The true target's acceleration changes randomly with a standard deviation of
+# 0.5 m/s² per step (dt = 1 s). Pick a **scale** of the process noise `Q` used above (1.0 is
+# the true value) so small that the NEES test says "overconfident", and one so large that it
+# says "too pessimistic". Then explain which way the Kalman gain moves in each case: does
+# the filter trust the model or the measurements more?
+
+# %%
+q_scale_overconfident = None   # your turn, e.g. a factor like 0.01
+q_scale_pessimistic = None     # your turn
+
+# %%
+if q_scale_overconfident is None or q_scale_pessimistic is None:
+    print("your turn: fill in the two scales above, then run this cell")
+else:
+    for scale, verdict in ((q_scale_overconfident, "overconfident"),
+                           (q_scale_pessimistic, "too pessimistic")):
+        try:
+            assert_estimate_consistent(*monte_carlo(scale, 1.0))
+        except AssertionError as err:
+            assert verdict in str(err), f"scale {scale}: {err}"
+            print(f"scale {scale}: {verdict}, as intended")
+        else:
+            raise AssertionError(f"scale {scale} still gives a consistent filter")

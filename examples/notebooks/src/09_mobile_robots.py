@@ -22,6 +22,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 import robotik.plotting as rplt
+from robotik.errors import NoPathFoundError
 from robotik.mobile import (
     PRM,
     RRT,
@@ -152,3 +153,25 @@ print(f"RRT: {len(rrt.tree.poses)} nodes, path length {rrt_path.length:.2f} m, "
       f"minimum turning radius {car.min_turning_radius:.2f} m")
 rplt.plot_tree(rrt, path=rrt_path, goal=(x1, y1))
 plt.gca().set_title("RRT for a car: arcs no tighter than the turning radius");
+
+# %% [markdown]
+# ## Your turn: an unreachable goal
+#
+# Close the three roads to D (from B, C and E) in `roads`, in both directions. Which towns can you still reach from A, and what does `shortest_path` do
+# for a town you cannot reach? A planner must say "no path", never return a made-up one.
+
+# %%
+reachable_from_A = None   # your turn: the set of towns with a finite distance from A
+
+# %%
+closed = {u: {v: w for v, w in nbrs.items() if "D" not in (u, v)} for u, nbrs in roads.items()}
+if reachable_from_A is None:
+    print("your turn: fill in reachable_from_A above, then run this cell")
+else:
+    dist_closed, _ = dijkstra(closed, "A")
+    assert set(reachable_from_A) == {v for v, d in dist_closed.items() if np.isfinite(d)}
+    print("correct")
+try:
+    shortest_path(closed, "A", "D")
+except NoPathFoundError as err:
+    print("shortest_path says:", err)
