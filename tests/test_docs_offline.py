@@ -60,6 +60,6 @@ def test_animation_player_has_no_cdn_and_visible_buttons() -> None:
     assert load_checker().external_resources(html) == []
     assert "font-awesome" not in html and 'class="fa ' not in html
     buttons = re.findall(r'<button title="([^"]+)"[^>]*>\s*([^<\s]+)\s*</button>', html)
-    assert dict(buttons)["Play"] == "\u25b6" and dict(buttons)["Pause"] == "\u23f8"
+    assert dict(buttons)["Play"] == "\u25b6" and dict(buttons)["Pause"] == "||"
     assert len(buttons) == 9
     assert anim._repr_html_ is not None

@@ -43,11 +43,12 @@ FloatArray = NDArray[np.float64]
 _PILLOW_SUFFIXES = (".gif", ".webp", ".png")
 
 #: matplotlib's HTML player loads Font Awesome from a CDN for its button icons; these text
-#: symbols replace them so that the player's controls show without internet.
-_PLAYER_ICONS = {"fa-minus": "\u2212", "fa-fast-backward": "\u23ee", "fa-step-backward": "\u25c0",
-                 "fa-play fa-flip-horizontal": "\u25c2", "fa-pause": "\u23f8",
-                 "fa-play": "\u25b6", "fa-step-forward": "\u25b6|",
-                 "fa-fast-forward": "\u23ed", "fa-plus": "+"}
+#: symbols (geometric shapes every text font has) replace them, so the controls show
+#: without internet.
+_PLAYER_ICONS = {"fa-minus": "\u2212", "fa-fast-backward": "|\u25c0\u25c0",
+                 "fa-step-backward": "|\u25c0", "fa-play fa-flip-horizontal": "\u25c0",
+                 "fa-pause": "||", "fa-play": "\u25b6", "fa-step-forward": "\u25b6|",
+                 "fa-fast-forward": "\u25b6\u25b6|", "fa-plus": "+"}
 _ICON = re.compile(r'<i class="fa (fa-[a-z-]+(?: fa-flip-horizontal)?)"></i>')
 _CDN_LINK = re.compile(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">\s*')
 
