@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import sympy as sp
 
-from robotik.dynamics import LinearDrive
+from robotik.drives import LinearDrive
 from robotik.kinematics import opw_singularity_factors
 from robotik.models import irb1100, planar, puma560
 from robotik.robots import SerialRobot

@@ -112,7 +112,7 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
 
     Parameters
     ----------
-    robot : SerialRobot, Chain or robotik.dynamics.LinearDrive
+    robot : SerialRobot, Chain or robotik.drives.LinearDrive
         A chain with inertials (masses, centres of mass, inertias), e.g.
         ``robotik.models.planar([l1, l2])``; for a ``LinearDrive`` (position ``x``, velocity
         ``v``) the result is ``M = m``, ``C = 0``, ``G = g`` (its friction is not a term of

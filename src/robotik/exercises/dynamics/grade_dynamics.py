@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-from robotik.dynamics import LinearDrive
+from robotik.drives import LinearDrive
 from robotik.models import planar
 from robotik.testing import assert_array_close
 
