@@ -72,7 +72,7 @@ def test_sdist_holds_tests_docs_examples_and_no_build_debris(dist: Path) -> None
     for needed in ("pyproject.toml", "README.md", "LICENSE", "CHANGELOG.md", "MANIFEST.in",
                    "conftest.py", "tests/conftest.py", "tests/test_packaging.py",
                    "docs/conf.py", "docs/index.md", "examples/figures/fig_rotations_zyz.py",
-                   "examples/exercises/pytest.ini", "benchmarks/run.py",
+                   "examples/exercises/README.md", "benchmarks/run.py",
                    "src/robotik/py.typed"):
         assert needed in names, needed
     tracked = {p.relative_to(ROOT).as_posix() for p in (ROOT / "tests").rglob("*.py")
