@@ -16,8 +16,6 @@ callable ``torque(t, q, qd)`` that :func:`robotik.dynamics.simulate` (and
 errors.
 """
 
-from __future__ import annotations
-
 from ._controllers import Controller, computed_torque, pd, pd_gravity, pid_feedforward
 from ._study import TrackingResult, TrackingStudy, tracking_study
 

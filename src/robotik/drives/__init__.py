@@ -11,8 +11,6 @@
 The sheet's application "Auslegung von Antrieben" of the inverse dynamics.
 """
 
-from __future__ import annotations
-
 from ._linear import DriveTrajectory, LinearDrive
 from ._sizing import Drive, DriveReport, Motor, choose_motors, size_drives
 

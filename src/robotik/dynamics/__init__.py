@@ -16,10 +16,8 @@ Every function takes a :class:`~robotik.kinematics.Chain` or a
 serves one state, shape (n,), or a batch, shape (..., n).
 """
 
-from __future__ import annotations
-
-import warnings
-from typing import Any
+import warnings as _warnings
+from typing import Any as _Any
 
 from robotik.dynamics._cartesian import (
     CartesianDynamics,
@@ -73,13 +71,13 @@ _DEPRECATED = {
 }
 
 
-def __getattr__(name: str) -> Any:
+def __getattr__(name: str) -> _Any:
     """Deprecated names, resolved on use (dynamics does not import drives when loaded)."""
     if name in _DEPRECATED:
         import importlib
 
         module, new, hint = _DEPRECATED[name]
-        warnings.warn(f"robotik.dynamics.{name} is deprecated and will be removed in the next "
+        _warnings.warn(f"robotik.dynamics.{name} is deprecated and will be removed in the next "
                       f"release: use {hint}", DeprecationWarning, stacklevel=2)
         return getattr(importlib.import_module(module), new)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -22,6 +22,7 @@ from robotik.kinematics._forward import link_frames as _link_frames
 from robotik.kinematics._opw_parameters import OPWParameters
 from robotik.robots import _describe, _dh, _urdf
 from robotik.robots._dh import DHTable
+from robotik.robots._urdf import LinkVisual
 
 __all__ = ["SerialRobot"]
 
@@ -60,6 +61,9 @@ class SerialRobot:
         The DH table the robot was built from (shown by ``repr``).
     opw_parameters : OPWParameters, optional
         Parameters of the analytic OPW inverse kinematics, when the arm has one.
+    visuals : sequence of LinkVisual, optional
+        Visual geometry (meshes, boxes, ...) of the bodies, as read from a URDF; plain data
+        for viewers, not used by any computation.
 
     Attributes
     ----------
@@ -93,12 +97,14 @@ class SerialRobot:
     joint_names: tuple[str, ...]
     dh: DHTable | None
     opw_parameters: OPWParameters | None
+    visuals: tuple[LinkVisual, ...]
 
     def __init__(self, chain: Chain, name: str = "robot", joint_names: Sequence[str] = (),
                  lower: ArrayLike | None = None, upper: ArrayLike | None = None,
                  velocity_limits: ArrayLike | None = None,
                  effort_limits: ArrayLike | None = None, dh: DHTable | None = None,
-                 opw_parameters: OPWParameters | None = None) -> None:
+                 opw_parameters: OPWParameters | None = None,
+                 visuals: Sequence[LinkVisual] = ()) -> None:
         if not isinstance(chain, Chain):
             raise TypeError(f"Expected chain to be a Chain, got {type(chain).__name__}")
         n = chain.n_joints
@@ -118,15 +124,18 @@ class SerialRobot:
             ("lower", lower), ("upper", upper), ("velocity_limits", velocity_limits),
             ("effort_limits", effort_limits)) if value is not None}
         chain = chain.replace(names=names, **limits)
+        visuals = tuple(visuals)
+        if any(not isinstance(v, LinkVisual) or not 0 <= v.body <= n for v in visuals):
+            raise ValueError(f"Expected visuals as LinkVisual entries with body in 0..{n}")
         attributes = {"chain": chain, "name": name, "joint_names": names, "dh": dh,
-                      "opw_parameters": opw_parameters}
+                      "opw_parameters": opw_parameters, "visuals": visuals}
         for key, item in attributes.items():
             object.__setattr__(self, key, item)
 
     def __reduce__(self) -> tuple[type[SerialRobot], tuple[Any, ...]]:
         # pickle and deepcopy through __init__, so copies are checked and read-only too
         return (type(self), (self.chain, self.name, self.joint_names, None, None, None, None,
-                             self.dh, self.opw_parameters))
+                             self.dh, self.opw_parameters, self.visuals))
 
     @property
     def lower(self) -> FloatArray:
@@ -173,10 +182,11 @@ class SerialRobot:
         """A copy with some fields replaced (``chain``, ``name``, ``joint_names``, limits,
         ``dh``, ``opw_parameters``); everything is checked again.
 
-        A new ``chain`` brings its own limits unless limits are given too.
+        A new ``chain`` brings its own limits unless limits are given too; ``visuals`` stay
+        with their bodies while the number of joints stays (else they are dropped).
         """
         fields = ("chain", "name", "joint_names", "lower", "upper", "velocity_limits",
-                  "effort_limits", "dh", "opw_parameters")
+                  "effort_limits", "dh", "opw_parameters", "visuals")
         unknown = [k for k in changes if k not in fields]
         if unknown:
             raise TypeError(f"SerialRobot has no field {unknown[0]!r}; its fields are "
@@ -184,6 +194,8 @@ class SerialRobot:
         values: dict[str, Any] = {"chain": self.chain, "name": self.name,
                                   "joint_names": self.joint_names, "dh": self.dh,
                                   "opw_parameters": self.opw_parameters}
+        if changes.get("chain", self.chain).n_joints == self.n_joints:
+            values["visuals"] = self.visuals
         values.update(changes)
         return type(self)(**values)
 

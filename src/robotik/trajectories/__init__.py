@@ -17,8 +17,6 @@ at any times, ``t, q, qd, qdd`` on a grid):
 - :func:`concatenate` (or ``traj.then(other)``): one motion after another.
 """
 
-from __future__ import annotations
-
 from ._cartesian import cartesian_line
 from ._polynomial import cubic, quintic
 from ._profiles import scurve, trapezoidal
