@@ -64,6 +64,8 @@ from robotik.plotting._signals import (
     plot_trajectory,
 )
 from robotik.plotting._style import set_axes_equal
+from robotik.plotting._teach import Teach, format_readout, teach
+from robotik.plotting._teach_model import TeachModel, teach_model
 
 __all__ = [
     "BugTraceArtists",
@@ -77,6 +79,8 @@ __all__ = [
     "RoadmapArtists",
     "RobotAnimation",
     "RobotArtists",
+    "Teach",
+    "TeachModel",
     "TrajectoryArtists",
     "TreeArtists",
     "VehicleAnimation",
@@ -84,6 +88,7 @@ __all__ = [
     "WorkspaceArtists",
     "animate_robot",
     "animate_vehicle",
+    "format_readout",
     "plot_bug_trace",
     "plot_configurations",
     "plot_covariance_ellipse",
@@ -101,4 +106,6 @@ __all__ = [
     "plot_workspace",
     "save_animation",
     "set_axes_equal",
+    "teach",
+    "teach_model",
 ]

@@ -1,0 +1,430 @@
+"""A teach pendant in a matplotlib figure: the 3-D robot with one slider per coordinate.
+
+:func:`teach` draws a serial arm (or a Delta robot / Stewart platform) with
+:func:`plot_robot` (:func:`plot_parallel`), adds sliders, buttons and a live read-out and
+moves the drawn artists whenever a slider moves. What is shown comes from
+:func:`teach_model`; the returned :class:`Teach` can be driven from code (graders, tests).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.axes import Axes
+from matplotlib.figure import Figure
+from matplotlib.text import Text
+from matplotlib.widgets import Button, Slider
+from numpy.typing import ArrayLike, NDArray
+
+from robotik.plotting._parallel import ParallelArtists, _closed, plot_parallel
+from robotik.plotting._robot import (
+    RobotArtists,
+    _chain_of,
+    _style_for,
+    link_frames_of,
+    plot_robot,
+    update_robot,
+)
+from robotik.plotting._robot import _move_triads as move_triads
+from robotik.plotting._style import axes_3d, set_axes_equal
+from robotik.plotting._teach_model import TeachModel, stewart_pose, teach_model
+
+__all__ = ["Teach", "format_readout", "teach"]
+
+FloatArray = NDArray[np.float64]
+
+ARM_COLOR = "0.35"
+WARNING_COLOR = "tab:red"
+SLIDER_COLOR = "tab:blue"
+LIMIT_COLOR = "tab:red"
+
+
+def format_readout(readout: dict[str, Any]) -> str:
+    """The read-out as the few lines of text a teach pendant shows.
+
+    Examples
+    --------
+    >>> from robotik.models import irb1100
+    >>> from robotik.plotting import teach_model
+    >>> r = teach_model(irb1100()).readout(np.deg2rad([0, 0, 0, 0, 30, 0]))
+    >>> print(format_readout(r))                       # doctest: +NORMALIZE_WHITESPACE
+    TCP  x 355.4  y 0.0  z 585.0 mm
+    ZYZ  alpha 0.0  beta 120.0  gamma 0.0 deg
+    confdata [cf1, cf4, cf6, cfx] = [0, 0, 0, 0]
+    manipulability w = 0.0126
+    nearest singularity: wrist (measure 0.5)
+    """
+    p, e = np.round(readout["position_mm"], 1) + 0.0, np.round(readout["euler_deg"], 1) + 0.0
+    lines = [f"TCP  x {p[0]:.1f}  y {p[1]:.1f}  z {p[2]:.1f} mm",
+             f"ZYZ  alpha {e[0]:.1f}  beta {e[1]:.1f}  gamma {e[2]:.1f} deg"
+             + ("  (gimbal lock)" if readout.get("gimbal_lock") else "")]
+    cd = readout.get("confdata")
+    if cd is not None:
+        lines.append("confdata [cf1, cf4, cf6, cfx] = [" + ", ".join(str(c) for c in cd) + "]")
+    if "actuators_deg" in readout:
+        lines.append("actuators " + "  ".join(f"{a:.1f}" for a in readout["actuators_deg"])
+                     + " deg")
+    if "actuators_mm" in readout:
+        lines.append("legs " + " ".join(f"{a:.0f}" for a in readout["actuators_mm"]) + " mm")
+    if "reachable" in readout and not readout["reachable"]:
+        lines.append("UNREACHABLE")
+    w = readout.get("manipulability")
+    if w is not None:
+        lines.append(f"manipulability w = {w:.4g}")
+    s = readout["singularity"]
+    lines.append(f"nearest singularity: {s['kind']} (measure {s['measure']:.3g})"
+                 + ("  NEAR" if s["near"] else ""))
+    return "\n".join(lines)
+
+
+class Teach:
+    """The teach pendant returned by :func:`teach`.
+
+    Attributes
+    ----------
+    model : TeachModel
+        Coordinates, limits and read-out definitions.
+    figure : matplotlib.figure.Figure
+    ax : mpl_toolkits.mplot3d.Axes3D
+        The 3-D axes with the robot.
+    sliders : list of matplotlib.widgets.Slider
+        One per coordinate, in display units (degrees, millimetres).
+    buttons : dict of str to matplotlib.widgets.Button
+        ``"home"``, ``"zero"`` and, for arms with analytic IK, ``"next IK solution"``.
+    artists : RobotArtists or ParallelArtists
+        What is drawn (moved on every change).
+    text : matplotlib.text.Text
+        The read-out text.
+    """
+
+    def __init__(self, model: TeachModel, ax: Axes | None) -> None:
+        self.model = model
+        self._x = np.array(model.home, dtype=float)
+        a3: Any = axes_3d(ax, figsize=(11.0, 6.0))
+        self.ax = a3
+        fig = a3.get_figure()
+        if not isinstance(fig, Figure):
+            raise ValueError("Expected ax in a matplotlib Figure (not a SubFigure)")
+        self.figure: Figure = fig
+        if ax is None:
+            a3.set_position((0.0, 0.02, 0.55, 0.96))
+        self.artists: RobotArtists | ParallelArtists
+        if model.kind == "serial":
+            self._chain = _chain_of(model.robot)
+            self._style = _style_for(model.robot, ARM_COLOR, 3.0, 1.0, None)
+            self.artists = plot_robot(model.robot, self._x, ax=a3, color=ARM_COLOR)
+            self._fit_serial()
+        else:
+            self.artists = plot_parallel(model.robot, self._pose_argument(self._x), ax=a3)
+            self._markers = self._joint_markers(self.artists)
+            self._fit_parallel()
+        self.sliders: list[Slider] = []
+        self._build_sliders()
+        tax = fig.add_axes((0.58, 0.1, 0.4, self._text_top - 0.1), frameon=False)
+        tax.set_axis_off()
+        self.text: Text = tax.text(0.0, 1.0, "", family="monospace", fontsize=8.5, va="top",
+                                   transform=tax.transAxes)
+        self.buttons: dict[str, Button] = {}
+        self._build_buttons()
+        self._background: Any = None
+        self._blit = bool(getattr(fig.canvas, "supports_blit", False))
+        if self._blit:
+            for artist in self._dynamic_artists():
+                artist.set_animated(True)
+            fig.canvas.mpl_connect("draw_event", self._on_draw)
+        self._refresh()
+
+    # ------------------------------------------------------------------ public state
+    @property
+    def q(self) -> FloatArray:
+        """The coordinates shown (rad, m): joint values, or the platform pose coordinates.
+
+        Setting it moves the sliders and redraws once.
+        """
+        return self._x.copy()
+
+    @q.setter
+    def q(self, value: ArrayLike) -> None:
+        self._x = self.model.check(value).copy()
+        self._sync_sliders()
+        self._refresh()
+
+    @property
+    def readout(self) -> dict[str, Any]:
+        """What is shown: ``position_mm``, ``euler_deg``, ``confdata``, ``manipulability``,
+        ``singularity`` (and more, see :func:`teach_model`)."""
+        return self._readout
+
+    @property
+    def tcp(self) -> FloatArray:
+        """The drawn TCP (platform) position in m, shape (3,), read from the artists."""
+        if isinstance(self.artists, RobotArtists):
+            x, y, z = self.artists.links[0].get_data_3d()
+            return np.array([x[-1], y[-1], z[-1]], dtype=float)
+        segs = self.artists.frame.x._segments3d  # type: ignore[attr-defined]  # mpl internal
+        return np.asarray(segs[0][0], dtype=float)
+
+    def home(self) -> None:
+        """Back to the home coordinates (the ``q`` given to :func:`teach`)."""
+        self.q = self.model.home
+
+    def zero(self) -> None:
+        """All joints zero (parallel robots: the centred pose at the home height)."""
+        self.q = self.model.zero
+
+    def next_solution(self) -> None:
+        """Switch to the next of the eight IK solutions of the current TCP pose."""
+        self.q = self.model.next_solution(self._x)
+
+    # ------------------------------------------------------------------ building
+    def _pose_argument(self, x: FloatArray) -> FloatArray:
+        return x if self.model.kind == "delta" else stewart_pose(x)
+
+    def _fit_serial(self) -> None:
+        chain = self._chain
+        reach = float(np.linalg.norm(chain.placements[:, :3, 3], axis=1).sum()
+                      + np.linalg.norm(chain.flange[:3, 3]) + np.linalg.norm(chain.tool[:3, 3]))
+        centre = chain.base[:3, 3] + [0.0, 0.0, 0.4 * reach]
+        set_axes_equal(self.ax, np.array([centre - 0.6 * reach, centre + 0.6 * reach]))
+
+    @staticmethod
+    def _joint_markers(art: ParallelArtists) -> dict[str, Any]:
+        """The dots plot_parallel put on the platform joints (and Delta elbows)."""
+        found = {}
+        for line in art.ax.lines:
+            if line.get_marker() != "o":
+                continue
+            data = np.column_stack(line.get_data_3d())  # type: ignore[attr-defined]
+            for key in ("platform", "elbows"):
+                ref = art.points.get(key)
+                if ref is not None and data.shape == ref.shape and np.allclose(data, ref):
+                    found.setdefault(key, line)
+        return found
+
+    def _fit_parallel(self) -> None:
+        pts = [self.artists.points["base"], self.artists.points["platform"]]
+        m = self.model
+        corners = np.array([m.lower[:3], m.upper[:3]])
+        set_axes_equal(self.ax, np.concatenate([*pts, corners]))
+
+    def _build_sliders(self) -> None:
+        m = self.model
+        top, step = 0.93, min(0.055, 0.5 / max(m.n, 1))
+        for i in range(m.n):
+            sax = self.figure.add_axes((0.66, top - i * step, 0.25, 0.6 * step))
+            s = m.scale[i]
+            lo, hi = float(m.lower[i] * s), float(m.upper[i] * s)
+            slider = Slider(sax, f"{m.names[i]} ({m.units[i]})", lo, hi,
+                            valinit=float(np.clip(self._x[i] * s, lo, hi)), valfmt="%.1f",
+                            color=SLIDER_COLOR)
+            slider.label.set_fontsize(8)
+            slider.valtext.set_fontsize(8)
+            slider.drawon = False  # the pendant redraws (blits) once per change
+            slider.on_changed(lambda value, i=i: self._on_slider(i, value))
+            self.sliders.append(slider)
+        self._text_top = top - m.n * step - 0.01
+
+    def _build_buttons(self) -> None:
+        names = ["home", "zero"] + (["next IK solution"] if self.model.has_ik_cycle else [])
+        actions = {"home": self.home, "zero": self.zero, "next IK solution": self.next_solution}
+        x = 0.58
+        for name in names:
+            width = 0.16 if name.startswith("next") else 0.08
+            bax = self.figure.add_axes((x, 0.03, width, 0.055))
+            button = Button(bax, name)
+            button.label.set_fontsize(8)
+            button.on_clicked(lambda _event, f=actions[name]: f())
+            self.buttons[name] = button
+            x += width + 0.015
+
+    # ------------------------------------------------------------------ updates
+    def _on_slider(self, i: int, value: float) -> None:
+        self._x[i] = float(value) / self.model.scale[i]
+        self._refresh()
+
+    def _sync_sliders(self) -> None:
+        for i, slider in enumerate(self.sliders):
+            slider.eventson = False
+            slider.set_val(float(self._x[i] * self.model.scale[i]))
+            slider.eventson = True
+
+    def _refresh(self) -> None:
+        r = self.model.readout(self._x)
+        self._readout = r
+        if self.model.kind == "serial":
+            self._move_serial(r)
+        else:
+            self._move_parallel(r)
+        relabel = False
+        for slider, ok in zip(self.sliders, r["within_limits"], strict=True):
+            colour = SLIDER_COLOR if ok else LIMIT_COLOR
+            slider.poly.set_facecolor(colour)
+            label = "black" if ok else LIMIT_COLOR
+            if slider.label.get_color() != label:  # labels are in the cached background
+                slider.label.set_color(label)
+                relabel = True
+        if relabel:
+            self._background = None
+        self.text.set_text(format_readout(r))
+        self._show()
+
+    # ------------------------------------------------------------------ blitting
+    def _dynamic_artists(self) -> list[Any]:
+        """Everything that moves: drawn on top of a cached background (blitting)."""
+        art = self.artists
+        if isinstance(art, RobotArtists):
+            moving = [*art.links, *art.joints, *art.joint_markers, *art.tcp.lines]
+        else:
+            moving = [art.platform, art.legs, *([art.arms] if art.arms is not None else []),
+                      *art.frame.lines, *self._markers.values()]
+        for slider in self.sliders:
+            moving += [slider.poly, slider._handle, slider.valtext]
+        return [*moving, self.text]
+
+    def _on_draw(self, event: Any) -> None:
+        """After a full draw (first show, resize, rotated view): new background."""
+        canvas = self.figure.canvas
+        if event is not None and event.canvas is not canvas:
+            return
+        if canvas.is_saving():  # savefig draws animated artists itself, maybe at another dpi
+            self._background = None
+            return
+        self._background = canvas.copy_from_bbox(self.figure.bbox)  # type: ignore[attr-defined]
+        self._draw_dynamic()
+
+    def _draw_dynamic(self) -> None:
+        for artist in self._dynamic_artists():
+            do_3d = getattr(artist, "do_3d_projection", None)
+            if callable(do_3d):
+                do_3d()
+            axes = artist.axes
+            axes.draw_artist(artist)
+
+    def _show(self) -> None:
+        canvas = self.figure.canvas
+        if not self._blit:
+            canvas.draw_idle()
+            return
+        if self._background is None:
+            canvas.draw()  # the draw_event handler caches the background
+            return
+        canvas.restore_region(self._background)  # type: ignore[attr-defined]
+        self._draw_dynamic()
+        canvas.blit(self.figure.bbox)
+
+    def _move_serial(self, r: dict[str, Any]) -> None:
+        assert isinstance(self.artists, RobotArtists)  # noqa: S101 - narrowed for mypy
+        F = link_frames_of(self.model.robot, self._x)
+        st = self._style
+        update_robot(self.artists, self._chain, F, st.joint_half, st.tcp_length,
+                     st.frame_length)
+        self.artists.links[0].set_color(WARNING_COLOR if r["singularity"]["near"]
+                                        else ARM_COLOR)
+
+    def _move_parallel(self, r: dict[str, Any]) -> None:
+        art = self.artists
+        assert isinstance(art, ParallelArtists)  # noqa: S101 - narrowed for mypy
+        robot, x = self.model.robot, self._x
+        T = np.eye(4) if self.model.kind == "delta" else stewart_pose(x)
+        base = art.points["base"]
+        if self.model.kind == "delta":
+            T[:3, 3] = x
+            platform = np.asarray(robot.effector_joints(x), dtype=float)
+            if r["reachable"]:
+                elbows = np.asarray(robot.elbows(np.deg2rad(r["actuators_deg"])), dtype=float)
+            else:
+                elbows = base.copy()
+            assert art.arms is not None  # noqa: S101 - a Delta has upper arms
+            art.arms.set_segments(np.stack([base, elbows], axis=1))
+            if "elbows" in self._markers:
+                self._markers["elbows"].set_data_3d(*elbows.T)
+            ok = np.full(3, r["reachable"])
+            art.legs.set_segments(np.stack([elbows, platform], axis=1))
+        else:
+            platform = np.asarray(robot.attachment_points(T), dtype=float)
+            ok = np.asarray(r["legs_ok"], dtype=bool)
+            art.legs.set_segments(np.stack([base, platform], axis=1))
+        art.legs.set_color([ARM_COLOR if good else WARNING_COLOR for good in ok])
+        art.platform.set_data_3d(*_closed(platform).T)
+        if "platform" in self._markers:
+            self._markers["platform"].set_data_3d(*platform.T)
+        move_triads(art.frame, T[None, :3, :3], T[None, :3, 3], self._frame_length(art))
+        art.points["platform"] = platform
+
+    @staticmethod
+    def _frame_length(art: ParallelArtists) -> float:
+        segs = art.frame.x._segments3d  # type: ignore[attr-defined]  # mpl internal
+        return float(np.linalg.norm(np.asarray(segs[0][1]) - np.asarray(segs[0][0])))
+
+
+def teach(robot: Any, q: ArrayLike | None = None, *, ax: Axes | None = None) -> Teach:
+    """An interactive teach pendant: the 3-D robot, one slider per joint and a read-out.
+
+    Moving a slider moves the arm at once; the read-out shows the TCP pose (position in mm,
+    orientation as the course's intrinsic Z-Y-Z Euler angles in degrees), ABB's confdata
+    ``[cf1, cf4, cf6, cfx]``, Yoshikawa's manipulability and the nearest singularity with
+    its kind. The arm turns red near a singularity (measure below ``NEAR_SINGULARITY``),
+    a slider turns red outside its joint limit. Buttons: *home* (back to ``q``), *zero*
+    and, for arms with analytic inverse kinematics (OPW parameters, e.g. the IRB 1100),
+    *next IK solution*, which cycles through all solutions of the current TCP pose
+    (:func:`~robotik.kinematics.analytic_inverse_kinematics` without joint limits, so
+    every one of the eight branches is visited; out-of-range ones show red sliders).
+
+    For a Delta robot the sliders set the effector position (x, y, z), for a Stewart
+    platform the platform pose (x, y, z, roll, pitch, yaw); the legs follow from the
+    inverse kinematics and turn red when the pose is out of reach.
+
+    Parameters
+    ----------
+    robot : SerialRobot, Chain, DeltaRobot or StewartPlatform
+        The robot (see :func:`teach_model`).
+    q : array_like, optional
+        Start (and home) coordinates in rad / m: joint values (n,), the Delta effector
+        position (3,) or the Stewart pose coordinates (6,). Default: see
+        :func:`teach_model`.
+    ax : mpl_toolkits.mplot3d.Axes3D, optional
+        3-D axes to draw the robot into; the sliders, buttons and read-out are added to
+        its figure (on the right, from x = 0.56 of the figure width: leave room there).
+        A new 11 x 6 inch figure when None.
+
+    Returns
+    -------
+    Teach
+        ``q`` (read and write, rad / m), ``sliders``, ``figure``, ``readout`` (the dict
+        shown: ``position_mm``, ``euler_deg``, ``confdata``, ``manipulability``,
+        ``singularity``), ``buttons``, ``ax`` and ``artists``. Keep a reference to it
+        while you use the window (matplotlib widgets stop reacting when their owner is
+        garbage-collected).
+
+    Raises
+    ------
+    ValueError
+        For an unknown robot or ``q`` of the wrong shape.
+
+    Notes
+    -----
+    In a script, ``teach(robot)`` then ``plt.show()`` opens an interactive window. In
+    Jupyter use the ipympl backend: ``pip install ipympl``, then ``%matplotlib widget``
+    in the notebook before calling ``teach`` (with the default inline backend the figure
+    is a still picture and the sliders do not react). Headless (Agg), set slider values
+    from code: ``t.sliders[4].set_val(10.0)`` (degrees) or ``t.q = q``.
+
+    Examples
+    --------
+    >>> import matplotlib.pyplot as plt
+    >>> from robotik.models import irb1100
+    >>> robot = irb1100()
+    >>> t = teach(robot, np.deg2rad([10, 20, -30, 40, 50, 60]))
+    >>> t.sliders[4].set_val(0.0)              # joint 5 to 0 deg: the wrist singularity
+    >>> t.readout["singularity"]["kind"], t.readout["singularity"]["near"]
+    ('wrist', True)
+    >>> bool(np.allclose(t.tcp, robot.forward_kinematics(t.q)[:3, 3]))
+    True
+    >>> t.next_solution()                      # another of the eight IK solutions
+    >>> bool(np.allclose(robot.forward_kinematics(t.q)[:3, 3], t.tcp))
+    True
+    >>> plt.close("all")
+    """
+    return Teach(teach_model(robot, q), ax)

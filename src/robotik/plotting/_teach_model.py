@@ -1,0 +1,371 @@
+"""What a teach pendant shows, without any drawing: coordinates, limits and read-outs.
+
+:func:`teach_model` turns a serial arm, a Delta robot or a Stewart platform into a
+:class:`TeachModel`: the slider coordinates (names, display units, ranges, home), the limit
+check that colours a slider red, the read-out of the TCP / platform pose and the IK cycling
+of the "next IK solution" button. :func:`robotik.plotting.teach` (matplotlib) and
+:mod:`robotik.viewer` (browser) both show exactly this, so the two cannot disagree. Nothing
+here imports matplotlib.
+"""
+
+from __future__ import annotations
+
+import math
+import warnings
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from robotik._validation import check_array
+from robotik.errors import GimbalLockWarning
+from robotik.kinematics import (
+    Chain,
+    analytic_inverse_kinematics,
+    confdata_from_joints,
+    forward_kinematics,
+    jacobian,
+    manipulability,
+    singularities,
+)
+from robotik.rotations import euler_from_matrix, matrix_from_euler
+
+__all__ = ["EULER_EXTRINSIC", "EULER_SEQ", "NEAR_SINGULARITY", "TeachModel", "teach_model"]
+
+FloatArray = NDArray[np.float64]
+
+#: the course's Euler convention for orientations in the read-out: intrinsic Z-Y-Z
+EULER_SEQ = "ZYZ"
+EULER_EXTRINSIC = False
+#: a singularity measure (dimensionless, 0 on the singular set) below this counts as "near"
+NEAR_SINGULARITY = 0.05
+#: the platform sliders' rotation convention (no gimbal lock at the home pose)
+_RPY_SEQ = "xyz"
+
+Readout = dict[str, Any]
+
+
+@dataclass(frozen=True, eq=False)
+class TeachModel:
+    """The slider coordinates of a robot and what a teach pendant reads out for them.
+
+    Build one with :func:`teach_model`. Coordinates ``x`` are in SI units (rad, m); the
+    sliders show them in display units (``x * scale``: degrees, millimetres).
+
+    Attributes
+    ----------
+    kind : {"serial", "delta", "stewart"}
+        Serial arm: ``x`` are the joint values q. Delta robot: ``x = (x, y, z)``, the
+        effector position in the base frame (m). Stewart platform: ``x = (x, y, z, roll,
+        pitch, yaw)``, the platform pose with ``R = Rz(yaw) Ry(pitch) Rx(roll)`` (extrinsic
+        x-y-z, free of gimbal lock at the home pose).
+    robot : object
+        The robot.
+    names : tuple of str
+        One slider label per coordinate.
+    units : tuple of str
+        Display unit per coordinate ("deg" or "mm").
+    scale : ndarray, shape (k,)
+        Display value per SI value (``180 / pi`` or ``1000``).
+    lower, upper : ndarray, shape (k,)
+        Slider ranges (SI): the joint limits (unlimited revolute joints: +-180 deg), or a
+        box around the parallel robot's workspace.
+    limits : tuple of ndarray
+        ``(lower, upper)`` limits a value must respect (inf where unlimited); outside them
+        its slider turns red.
+    home : ndarray, shape (k,)
+        The home coordinates (the teach pendant's "home" button).
+    zero : ndarray, shape (k,)
+        All joints zero; for a parallel robot the centred pose at the home height.
+    """
+
+    kind: str
+    robot: Any
+    names: tuple[str, ...]
+    units: tuple[str, ...]
+    scale: FloatArray
+    lower: FloatArray
+    upper: FloatArray
+    limits: tuple[FloatArray, FloatArray]
+    home: FloatArray
+    zero: FloatArray
+    _readout: Callable[[FloatArray], Readout] = field(repr=False)
+
+    @property
+    def n(self) -> int:
+        """Number of coordinates (sliders)."""
+        return len(self.names)
+
+    @property
+    def has_ik_cycle(self) -> bool:
+        """Whether "next IK solution" works: a serial arm with analytic (OPW) IK."""
+        return self.kind == "serial" and getattr(self.robot, "opw_parameters", None) is not None
+
+    def check(self, x: ArrayLike) -> FloatArray:
+        """``x`` as a float array of shape (k,); ``ValueError`` naming the length otherwise."""
+        return check_array(x, "q", (self.n,), batch=False, what="teach coordinates")
+
+    def within_limits(self, x: ArrayLike) -> NDArray[np.bool_]:
+        """Per coordinate: inside ``limits`` (tolerance 1e-9), shape (k,)."""
+        xa = self.check(x)
+        lo, hi = self.limits
+        return np.asarray((xa >= lo - 1e-9) & (xa <= hi + 1e-9), dtype=bool)
+
+    def readout(self, x: ArrayLike) -> Readout:
+        """What the pendant shows for coordinates ``x`` (see :func:`teach_model`)."""
+        return self._readout(self.check(x))
+
+    def ik_solutions(self, q: ArrayLike) -> Any:
+        """All eight analytic IK branches of the pose ``FK(q)`` (joint limits not applied).
+
+        ``analytic_inverse_kinematics(robot, FK(q), q_near=q, within_limits=False)``: slots
+        outside the joint ranges are kept (their sliders turn red).
+
+        Raises
+        ------
+        ValueError
+            If the robot has no analytic inverse kinematics (no OPW parameters).
+        """
+        if not self.has_ik_cycle:
+            raise ValueError("Expected a serial robot with opw_parameters for the IK cycling, "
+                             f"got {type(self.robot).__name__} without analytic inverse "
+                             "kinematics")
+        qa = self.check(q)
+        T = self.robot.forward_kinematics(qa)
+        return analytic_inverse_kinematics(self.robot, T, q_near=qa, within_limits=False)
+
+    def next_solution(self, q: ArrayLike) -> FloatArray:
+        """The next IK configuration of the same TCP pose (cyclic in ABB's cfx 0..7).
+
+        Takes the IK solutions of ``FK(q)`` (:meth:`ik_solutions`) and returns the valid
+        slot after the one matching ``q``; pressing it repeatedly visits every solution and
+        comes back to ``q``.
+
+        Raises
+        ------
+        ValueError
+            If the robot has no analytic inverse kinematics.
+        """
+        qa = self.check(q)
+        sols = self.ik_solutions(qa)
+        valid = np.flatnonzero(np.asarray(sols.valid, dtype=bool))
+        if valid.size == 0:
+            return qa
+        dist = np.linalg.norm(np.where(np.isfinite(sols.q), sols.q - qa, np.inf), axis=-1)
+        current = int(np.argmin(dist))
+        later = valid[valid > current]
+        k = int(later[0]) if later.size else int(valid[0])
+        return np.asarray(sols.q[k], dtype=float)
+
+
+# ----------------------------------------------------------------------------- helpers
+def _chain(robot: Any) -> Chain:
+    if isinstance(robot, Chain):
+        return robot
+    chain = getattr(robot, "chain", None)
+    if isinstance(chain, Chain):
+        return chain
+    raise ValueError("Expected a SerialRobot, a Chain, a DeltaRobot or a StewartPlatform, got "
+                     f"{type(robot).__name__}")
+
+
+def _euler_deg(R: FloatArray) -> tuple[FloatArray, bool]:
+    """Course Euler angles (deg) and whether R is at gimbal lock (then alpha carries all)."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", GimbalLockWarning)
+        angles = euler_from_matrix(R, EULER_SEQ, extrinsic=EULER_EXTRINSIC)
+    locked = any(issubclass(w.category, GimbalLockWarning) for w in caught)
+    return np.rad2deg(angles), locked
+
+
+def _nearest(kinds: dict[str, float]) -> dict[str, Any]:
+    kind = min(kinds, key=lambda k: kinds[k])
+    measure = float(kinds[kind])
+    return {"kind": kind, "measure": measure, "near": bool(measure < NEAR_SINGULARITY)}
+
+
+def _pose_readout(T: FloatArray) -> Readout:
+    euler, locked = _euler_deg(T[:3, :3])
+    return {"position_mm": 1000.0 * T[:3, 3], "euler_deg": euler, "gimbal_lock": locked}
+
+
+# ------------------------------------------------------------------------- serial arms
+def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
+    chain = _chain(robot)
+    n = chain.n_joints
+    prismatic = np.asarray(chain.prismatic, dtype=bool)
+    lo = np.asarray(getattr(robot, "lower", np.full(n, -np.inf)), dtype=float)
+    hi = np.asarray(getattr(robot, "upper", np.full(n, np.inf)), dtype=float)
+    reach = float(np.linalg.norm(chain.placements[:, :3, 3], axis=1).sum()
+                  + np.linalg.norm(chain.flange[:3, 3]) + np.linalg.norm(chain.tool[:3, 3]))
+    span = np.where(prismatic, max(reach, 0.1), math.pi)
+    lower = np.where(np.isfinite(lo), lo, -span)
+    upper = np.where(np.isfinite(hi), hi, span)
+    names = tuple(getattr(robot, "joint_names", ()) or (f"q{i + 1}" for i in range(n)))
+    zero = np.clip(np.zeros(n), lower, upper)
+    home = zero if q is None else check_array(q, "q", (n,), batch=False, what="joint values")
+    opw = getattr(robot, "opw_parameters", None)
+
+    def readout(x: FloatArray) -> Readout:
+        out = _pose_readout(np.asarray(forward_kinematics(chain, x), dtype=float))
+        out["confdata"] = (tuple(int(c) for c in confdata_from_joints(opw, x))
+                           if opw is not None else None)
+        out["manipulability"] = float(manipulability(jacobian(chain, x)))
+        found = singularities(robot, x, tol=1.0)  # tol 1: every kind with its measure
+        out["singularity"] = _nearest({s.kind: s.measure for s in found})
+        out["within_limits"] = (x >= lo - 1e-9) & (x <= hi + 1e-9)
+        return out
+
+    return TeachModel("serial", robot, names,
+                      tuple("mm" if p else "deg" for p in prismatic),
+                      np.where(prismatic, 1000.0, 180.0 / math.pi), lower, upper, (lo, hi),
+                      np.array(home, dtype=float), zero, readout)
+
+
+# ---------------------------------------------------------------------- parallel robots
+def _delta_model(robot: Any, x: ArrayLike | None) -> TeachModel:
+    reach = float(robot.base_radius + robot.upper_arm - robot.effector_radius)
+    p_home = np.asarray(robot.forward_kinematics(np.zeros(3)), dtype=float)
+    home = p_home if x is None else check_array(x, "q", (3,), batch=False,
+                                                what="effector position")
+    lower = np.array([-reach, -reach, -(robot.upper_arm + robot.forearm)])
+    upper = np.array([reach, reach, 0.0])
+
+    def readout(p: FloatArray) -> Readout:
+        T = np.eye(4)
+        T[:3, 3] = p
+        out = _pose_readout(T)
+        theta = np.asarray(robot.inverse_kinematics(p, strict=False), dtype=float)
+        ok = bool(np.all(np.isfinite(theta)))
+        out["confdata"] = None
+        out["actuators_deg"] = np.rad2deg(theta)
+        out["reachable"] = ok
+        if ok:
+            direct, inverse = (float(m) for m in robot.singularity_measures(theta))
+            out["singularity"] = _nearest({"direct (type II)": direct,
+                                           "inverse (type I)": inverse})
+            out["manipulability"] = (float(manipulability(robot.jacobian(theta)))
+                                     if direct >= 1e-12 else 0.0)
+        else:
+            out["singularity"] = {"kind": "unreachable", "measure": math.nan, "near": True}
+            out["manipulability"] = math.nan
+        out["within_limits"] = np.full(3, ok)
+        return out
+
+    inf = np.full(3, np.inf)
+    return TeachModel("delta", robot, ("x", "y", "z"), ("mm",) * 3, np.full(3, 1000.0),
+                      lower, upper, (-inf, inf), np.array(home, dtype=float),
+                      np.array([0.0, 0.0, p_home[2]]), readout)
+
+
+def stewart_pose(x: ArrayLike) -> FloatArray:
+    """The platform pose ``T_base_platform`` of Stewart coordinates (x, y, z, roll, pitch,
+    yaw): ``R = Rz(yaw) Ry(pitch) Rx(roll)`` (extrinsic x-y-z), shape (4, 4)."""
+    xa = check_array(x, "q", (6,), batch=False, what="platform pose coordinates")
+    T = np.eye(4)
+    T[:3, :3] = matrix_from_euler(xa[3:], _RPY_SEQ, extrinsic=True)
+    T[:3, 3] = xa[:3]
+    return T
+
+
+def _stewart_model(robot: Any, x: ArrayLike | None) -> TeachModel:
+    h = float(robot.home_pose()[2, 3])
+    size = float(robot.characteristic_length)
+    home = (np.array([0.0, 0.0, h, 0.0, 0.0, 0.0]) if x is None
+            else check_array(x, "q", (6,), batch=False, what="platform pose coordinates"))
+    angle = math.radians(30.0)
+    lower = np.array([-size, -size, max(h - size, 0.0), -angle, -angle, -angle])
+    upper = np.array([size, size, h + size, angle, angle, angle])
+
+    def readout(xv: FloatArray) -> Readout:
+        T = stewart_pose(xv)
+        out = _pose_readout(T)
+        lengths = np.asarray(robot.inverse_kinematics(T, strict=False), dtype=float)
+        lo, hi = robot.leg_range
+        legs_ok = (lengths >= lo) & (lengths <= hi)
+        out["confdata"] = None
+        out["actuators_mm"] = 1000.0 * lengths
+        out["legs_ok"] = legs_ok
+        out["reachable"] = bool(np.all(legs_ok))
+        kappa = float(robot.condition_number(T))
+        out["manipulability"] = None
+        out["singularity"] = _nearest({"platform (type II)": 1.0 / kappa})
+        out["within_limits"] = np.full(6, bool(np.all(legs_ok)))
+        return out
+
+    inf = np.full(6, np.inf)
+    return TeachModel("stewart", robot, ("x", "y", "z", "roll", "pitch", "yaw"),
+                      ("mm",) * 3 + ("deg",) * 3,
+                      np.array([1000.0] * 3 + [180.0 / math.pi] * 3), lower, upper,
+                      (-inf, inf), home, np.array([0.0, 0.0, h, 0.0, 0.0, 0.0]), readout)
+
+
+def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
+    """The teach-pendant model of a robot: slider coordinates, limits and read-outs.
+
+    Parameters
+    ----------
+    robot : SerialRobot, Chain, DeltaRobot or StewartPlatform
+        A serial arm (recognised by its chain), a Delta robot (by its ``elbows`` method) or
+        a Stewart platform (by ``base_points`` and ``platform_points``).
+    q : array_like, optional
+        The home coordinates: joint values (n,) of a serial arm (default: zeros, clipped
+        into the limits), the effector position (3,) of a Delta robot (default: all
+        actuators at 0), ``(x, y, z, roll, pitch, yaw)`` of a Stewart platform (default:
+        its ``home_pose()``).
+
+    Returns
+    -------
+    TeachModel
+        Its :meth:`~TeachModel.readout` returns a dict with
+
+        - ``position_mm`` (3,): TCP (effector, platform origin) position in mm, base frame;
+        - ``euler_deg`` (3,): its orientation as the course's intrinsic Z-Y-Z Euler angles
+          in degrees (``euler_from_matrix(R, "ZYZ", extrinsic=False)``), with
+          ``gimbal_lock`` True where only alpha + gamma is determined;
+        - ``confdata``: ``(cf1, cf4, cf6, cfx)`` (ABB, :func:`~robotik.kinematics.
+          confdata_from_joints`) for an arm with OPW parameters, else None;
+        - ``manipulability``: Yoshikawa's ``sqrt(det(J J^T))`` of the world Jacobian (Delta:
+          of ``p_dot = J theta_dot``; Stewart: None, see the singularity);
+        - ``singularity``: the nearest singularity, a dict with ``kind``, ``measure`` (0 on
+          the singular set) and ``near`` (``measure < NEAR_SINGULARITY``);
+        - ``within_limits`` (k,): per slider, whether it is inside its limits;
+        - parallel robots also ``reachable`` and the actuators (``actuators_deg`` of a
+          Delta, ``actuators_mm`` and ``legs_ok`` of a Stewart platform).
+
+    Raises
+    ------
+    ValueError
+        For an unknown robot type or ``q`` of the wrong shape.
+
+    Notes
+    -----
+    The nearest singularity of a serial arm is the smallest ``measure`` of
+    ``singularities(robot, q, tol=1.0)``: for an OPW arm the closed-form factors of
+
+    .. math:: \\det J = -c_2 \\, \\kappa \\, r \\, \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
+
+    (wrist ``|sin theta5|``, elbow ``|sin(theta3 + psi3)|``, shoulder ``|r| / reach``),
+    otherwise ``sigma_min / sigma_max`` of the Jacobian (kind ``"rank"``). Delta robot:
+    the normalised determinants of its two Jacobian factors (type I and II). Stewart
+    platform: ``1 / kappa``, the inverse condition number of its dimensionless Jacobian.
+
+    Examples
+    --------
+    >>> from robotik.models import irb1100
+    >>> model = teach_model(irb1100())
+    >>> model.names[:2], model.units[0]
+    (('axis1', 'axis2'), 'deg')
+    >>> r = model.readout(np.deg2rad([0, 0, 0, 0, 30, 0]))
+    >>> r["confdata"], r["singularity"]["kind"]
+    ((0, 0, 0, 0), 'wrist')
+    >>> round(r["singularity"]["measure"], 6)          # |sin 30 deg|
+    0.5
+    """
+    if callable(getattr(robot, "elbows", None)):
+        return _delta_model(robot, q)
+    if hasattr(robot, "base_points") and hasattr(robot, "platform_points"):
+        return _stewart_model(robot, q)
+    return _serial_model(robot, q)
