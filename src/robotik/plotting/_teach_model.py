@@ -92,6 +92,7 @@ class TeachModel:
     home: FloatArray
     zero: FloatArray
     _readout: Callable[[FloatArray], Readout] = field(repr=False)
+    _pose: Callable[[FloatArray], FloatArray] = field(repr=False)
 
     @property
     def n(self) -> int:
@@ -116,6 +117,10 @@ class TeachModel:
     def readout(self, x: ArrayLike) -> Readout:
         """What the pendant shows for coordinates ``x`` (see :func:`teach_model`)."""
         return self._readout(self.check(x))
+
+    def pose(self, x: ArrayLike) -> FloatArray:
+        """The TCP (effector, platform) pose ``T_base_TCP`` of coordinates ``x``, (4, 4)."""
+        return self._pose(self.check(x))
 
     def ik_solutions(self, q: ArrayLike) -> Any:
         """All eight analytic IK branches of the pose ``FK(q)`` (joint limits not applied).
@@ -221,7 +226,8 @@ def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
     return TeachModel("serial", robot, names,
                       tuple("mm" if p else "deg" for p in prismatic),
                       np.where(prismatic, 1000.0, 180.0 / math.pi), lower, upper, (lo, hi),
-                      np.array(home, dtype=float), zero, readout)
+                      np.array(home, dtype=float), zero, readout,
+                      lambda x: np.asarray(forward_kinematics(chain, x), dtype=float))
 
 
 # ---------------------------------------------------------------------- parallel robots
@@ -257,7 +263,13 @@ def _delta_model(robot: Any, x: ArrayLike | None) -> TeachModel:
     inf = np.full(3, np.inf)
     return TeachModel("delta", robot, ("x", "y", "z"), ("mm",) * 3, np.full(3, 1000.0),
                       lower, upper, (-inf, inf), np.array(home, dtype=float),
-                      np.array([0.0, 0.0, p_home[2]]), readout)
+                      np.array([0.0, 0.0, p_home[2]]), readout, _translation)
+
+
+def _translation(p: FloatArray) -> FloatArray:
+    T = np.eye(4)
+    T[:3, 3] = p
+    return T
 
 
 def stewart_pose(x: ArrayLike) -> FloatArray:
@@ -299,7 +311,8 @@ def _stewart_model(robot: Any, x: ArrayLike | None) -> TeachModel:
     return TeachModel("stewart", robot, ("x", "y", "z", "roll", "pitch", "yaw"),
                       ("mm",) * 3 + ("deg",) * 3,
                       np.array([1000.0] * 3 + [180.0 / math.pi] * 3), lower, upper,
-                      (-inf, inf), home, np.array([0.0, 0.0, h, 0.0, 0.0, 0.0]), readout)
+                      (-inf, inf), home, np.array([0.0, 0.0, h, 0.0, 0.0, 0.0]), readout,
+                      stewart_pose)
 
 
 def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:

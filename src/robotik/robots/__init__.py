@@ -10,5 +10,6 @@ from __future__ import annotations
 
 from robotik.robots._dh import DHTable, dh_modified, dh_standard
 from robotik.robots._serial import SerialRobot
+from robotik.robots._visuals import LinkVisual
 
-__all__ = ["DHTable", "SerialRobot", "dh_modified", "dh_standard"]
+__all__ = ["DHTable", "LinkVisual", "SerialRobot", "dh_modified", "dh_standard"]

@@ -23,6 +23,7 @@ from robotik.kinematics._forward import link_frames as _link_frames
 from robotik.kinematics._opw_parameters import OPWParameters
 from robotik.robots import _describe, _dh, _urdf
 from robotik.robots._dh import DHTable
+from robotik.robots._visuals import LinkVisual
 
 __all__ = ["SerialRobot"]
 
@@ -61,6 +62,9 @@ class SerialRobot:
         The DH table the robot was built from (shown by ``repr``).
     opw_parameters : OPWParameters, optional
         Parameters of the analytic OPW inverse kinematics, when the arm has one.
+    visuals : sequence of LinkVisual, optional
+        The URDF ``<visual>`` geometry of the links (set by :meth:`from_urdf`; used by
+        :mod:`robotik.viewer`, ignored by kinematics and dynamics).
 
     Attributes
     ----------
@@ -98,12 +102,14 @@ class SerialRobot:
     effort_limits: FloatArray
     dh: DHTable | None
     opw_parameters: OPWParameters | None
+    visuals: tuple[LinkVisual, ...]
 
     def __init__(self, chain: Chain, name: str = "robot", joint_names: Sequence[str] = (),
                  lower: ArrayLike | None = None, upper: ArrayLike | None = None,
                  velocity_limits: ArrayLike | None = None,
                  effort_limits: ArrayLike | None = None, dh: DHTable | None = None,
-                 opw_parameters: OPWParameters | None = None) -> None:
+                 opw_parameters: OPWParameters | None = None,
+                 visuals: Sequence[LinkVisual] = ()) -> None:
         from robotik.dynamics._model import check_inertials  # on use: dynamics loads scipy
 
         if not isinstance(chain, Chain):
@@ -139,8 +145,11 @@ class SerialRobot:
                 raise ValueError(f"Expected {key} >= 0, got joint {i + 1} ({names[i]}): "
                                  f"{limits[key][i]}")
         check_inertials(chain, names)
+        visuals = tuple(visuals)
+        if any(not isinstance(v, LinkVisual) or not 0 <= v.body <= n for v in visuals):
+            raise ValueError(f"Expected visuals as LinkVisual records with body in 0..{n}")
         attributes = {"chain": chain, "name": name, "joint_names": names, **limits, "dh": dh,
-                      "opw_parameters": opw_parameters}
+                      "opw_parameters": opw_parameters, "visuals": visuals}
         for key, item in attributes.items():
             object.__setattr__(self, key, item)
 

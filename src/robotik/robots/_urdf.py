@@ -3,8 +3,9 @@
 Only the standard library's XML parser is used. Supported joint types: ``revolute``,
 ``continuous`` (revolute without position limits), ``prismatic`` and ``fixed``. ``floating``
 and ``planar`` joints may appear elsewhere in the file (a mobile base, a loose object) but
-not on the chain between ``base_link`` and ``tip_link``. Geometry (``visual``,
-``collision``, meshes), transmissions and Gazebo tags are ignored.
+not on the chain between ``base_link`` and ``tip_link``. ``<visual>`` geometry is kept
+for viewers (``SerialRobot.visuals``, see ``robotik.robots._visuals``); collision
+geometry, transmissions and Gazebo tags are ignored.
 
 Conventions (URDF specification):
 
@@ -35,6 +36,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robotik.kinematics._chain import Chain
+from robotik.robots._visuals import visuals_from_urdf
 from robotik.rotations import matrix_from_euler
 
 __all__ = ["matrix_from_rpy", "robot_fields_from_urdf"]
@@ -326,8 +328,11 @@ def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | N
                   coulomb=np.array([j.friction for j in movable]))
     # name the URDF links in messages (the robot checks again with the joint names)
     check_inertials(chain, tuple(j.child for j in movable))
+    bodies = [_body_links(tree, name, np.eye(4)) for name in (base_link,
+                                                                *(j.child for j in movable))]
+    visuals = visuals_from_urdf(source, _read_root(source), bodies, _origin)
     return {"chain": chain, "name": tree.name, "joint_names": tuple(j.name for j in movable),
             "lower": np.array([j.lower for j in movable]),
             "upper": np.array([j.upper for j in movable]),
             "velocity_limits": np.array([j.velocity for j in movable]),
-            "effort_limits": np.array([j.effort for j in movable])}
+            "effort_limits": np.array([j.effort for j in movable]), "visuals": visuals}

@@ -1,0 +1,34 @@
+"""A 3-D viewer in the browser: robots with sliders, read-outs, an IK gizmo and playback.
+
+Optional extra: ``pip install "robotik[viewer]"`` (viser, trimesh, pycollada). Nothing else in
+robotik imports this package. :func:`view` / :class:`Viewer` serve a scene on 127.0.0.1 (a
+free port, the URL is printed) that opens in any browser and inline in Jupyter; the page
+needs no internet (all client assets come with viser). Serial arms from a URDF are drawn
+with their visual meshes, other arms with sticks along their joint frames; Delta robots,
+Stewart platforms and mobile-robot maps (:class:`MapScene`) have scenes of their own.
+:mod:`robotik.viewer.browser` drives a headless Chromium for screenshots and tests.
+
+Examples
+--------
+>>> from robotik.models import irb1100
+>>> from robotik.viewer import Viewer
+>>> v = Viewer(irb1100(), verbose=False)
+>>> v.url.startswith("http://127.0.0.1:")
+True
+>>> v.close()
+"""
+
+from __future__ import annotations
+
+try:
+    import trimesh  # noqa: F401 - checked here for a clear message
+    import viser  # noqa: F401
+except ImportError as exc:  # pragma: no cover - depends on the installation
+    raise ImportError('robotik.viewer needs the viewer extra: pip install "robotik[viewer]" '
+                      f"({exc})") from exc
+
+from robotik.viewer._geometry import resolve_mesh_path
+from robotik.viewer._scenes import MapScene
+from robotik.viewer._viewer import Viewer, view
+
+__all__ = ["MapScene", "Viewer", "resolve_mesh_path", "view"]

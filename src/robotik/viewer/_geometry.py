@@ -1,0 +1,220 @@
+"""Link geometry for the viewer: URDF visual meshes (trimesh) or sticks from the DH frames.
+
+Every body's geometry is expressed in its own joint frame, so moving the robot only moves
+``n + 2`` scene nodes (base, links 1..n, TCP) to ``robot.link_frames(q)``.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import trimesh
+from numpy.typing import NDArray
+
+from robotik.kinematics import Chain
+
+__all__ = ["BodyMesh", "dh_bodies", "resolve_mesh_path", "visual_bodies"]
+
+FloatArray = NDArray[np.float64]
+
+#: colour of links drawn from the DH geometry (orange) and of their joints (dark grey)
+LINK_COLOR = (235, 120, 20)
+JOINT_COLOR = (70, 70, 80)
+
+
+@dataclass(frozen=True)
+class BodyMesh:
+    """A triangle mesh rigidly attached to body ``body`` (in its joint frame).
+
+    ``glb`` holds the binary glTF of a URDF mesh (materials kept); otherwise ``vertices``
+    (k, 3), ``faces`` (m, 3) and ``color`` describe a plain mesh.
+    """
+
+    body: int
+    name: str
+    vertices: FloatArray
+    faces: NDArray[np.int64]
+    color: tuple[int, int, int]
+    glb: bytes | None = None
+
+
+def _merge(meshes: list[Any]) -> Any:
+    return trimesh.util.concatenate(meshes) if len(meshes) > 1 else meshes[0]
+
+
+def robot_size(chain: Chain) -> float:
+    """Sum of the chain's fixed offsets (m): sets the thickness of the drawn links."""
+    size = float(np.linalg.norm(chain.placements[:, :3, 3], axis=1).sum()
+                 + np.linalg.norm(chain.flange[:3, 3]) + np.linalg.norm(chain.tool[:3, 3]))
+    return size if size > 0 else 1.0
+
+
+def _stick(p0: FloatArray, p1: FloatArray, radius: float) -> list[Any]:
+    if np.linalg.norm(p1 - p0) < 1e-9:
+        return []
+    return [trimesh.creation.cylinder(radius=radius, segment=np.stack([p0, p1]), sections=16)]
+
+
+def dh_bodies(chain: Chain, *, scale: float = 1.0) -> list[BodyMesh]:
+    """Sticks and joint cylinders, one mesh per body 0..n (and none for the TCP frame).
+
+    Body ``i`` carries a cylinder along its joint axis (body 0: a base disc) and the link
+    to the next joint origin, drawn as two straight pieces: perpendicular to the next joint
+    axis, then along it (for a DH row that is ``a`` along x, then ``d`` along z).
+    """
+    n = chain.n_joints
+    r = 0.025 * robot_size(chain) * scale
+    to_tcp = chain.flange @ chain.tool
+    out = []
+    for i in range(n + 1):
+        joint = []
+        if i == 0:
+            joint.append(trimesh.creation.cylinder(radius=3 * r, height=r, sections=24))
+        else:
+            axis = chain.axes[i - 1]
+            length = 3.2 * r
+            joint.append(trimesh.creation.cylinder(
+                radius=1.4 * r, segment=np.stack([-0.5 * length * axis, 0.5 * length * axis]),
+                sections=24))
+        out.append(BodyMesh(i, f"joint{i}", *_arrays(_merge(joint)), JOINT_COLOR))
+        T_next = chain.placements[i] if i < n else to_tcp
+        p = T_next[:3, 3]
+        z_next = T_next[:3, :3] @ chain.axes[i] if i < n else T_next[:3, 2]
+        corner = p - float(p @ z_next) * z_next
+        sticks = _stick(np.zeros(3), corner, r) + _stick(corner, p, r)
+        if sticks:
+            sticks.append(trimesh.creation.icosphere(subdivisions=1, radius=r).apply_translation(
+                corner))
+            out.append(BodyMesh(i, f"link{i}", *_arrays(_merge(sticks)), LINK_COLOR))
+    return out
+
+
+def _arrays(mesh: Any) -> tuple[FloatArray, NDArray[np.int64]]:
+    return (np.asarray(mesh.vertices, dtype=np.float64),
+            np.asarray(mesh.faces, dtype=np.int64))
+
+
+def _package_roots(start: Path, package: str,
+                   package_dirs: Mapping[str, str | os.PathLike[str]] | Sequence[str] | None,
+                   ) -> list[Path]:
+    roots: list[Path] = []
+    if isinstance(package_dirs, Mapping):
+        if package in package_dirs:
+            roots.append(Path(package_dirs[package]))
+    elif package_dirs is not None:
+        roots += [Path(d) / package for d in package_dirs] + [Path(d) for d in package_dirs]
+    for parent in [start, *start.parents]:  # the package folder above the URDF
+        if parent.name == package:
+            roots.append(parent)
+        roots.append(parent / package)
+    for entry in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep):
+        if entry:
+            roots += [Path(entry) / package, Path(entry)]
+    return roots
+
+
+def resolve_mesh_path(filename: str, urdf_dir: str = "", *,
+                      package_dirs: Mapping[str, str | os.PathLike[str]] | Sequence[str]
+                      | None = None) -> Path:
+    """The file a URDF mesh name refers to.
+
+    Parameters
+    ----------
+    filename : str
+        As written in ``<mesh filename>``: ``package://pkg/path``, ``file://path``, an
+        absolute path or one relative to the URDF's directory.
+    urdf_dir : str
+        Directory of the URDF file.
+    package_dirs : mapping or sequence, optional
+        Where ROS packages live: ``{"pkg": "/path/to/pkg"}``, or folders that contain
+        package folders. Also searched: the URDF's folder and its parents (a folder named
+        ``pkg``, or one containing ``pkg``; this finds example-robot-data's meshes), then
+        ``ROS_PACKAGE_PATH``.
+
+    Returns
+    -------
+    pathlib.Path
+        An existing file.
+
+    Raises
+    ------
+    FileNotFoundError
+        Naming the mesh and the places searched.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> d = pathlib.Path(tempfile.mkdtemp()) / "my_robot"
+    >>> (d / "meshes").mkdir(parents=True); (d / "urdf").mkdir()
+    >>> _ = (d / "meshes" / "link.stl").write_text("solid x\\nendsolid x\\n")
+    >>> resolve_mesh_path("package://my_robot/meshes/link.stl", str(d / "urdf")).name
+    'link.stl'
+    >>> resolve_mesh_path("../meshes/link.stl", str(d / "urdf")).name
+    'link.stl'
+    """
+    start = Path(urdf_dir) if urdf_dir else Path.cwd()
+    if filename.startswith("package://"):
+        package, _, rest = filename[len("package://"):].partition("/")
+        candidates = [root / rest for root in _package_roots(start, package, package_dirs)]
+    elif filename.startswith("file://"):
+        candidates = [Path(filename[len("file://"):])]
+    else:
+        path = Path(filename)
+        candidates = [path if path.is_absolute() else start / path]
+    for candidate in candidates:
+        if candidate.is_file():
+            return candidate.resolve()
+    raise FileNotFoundError(f"Mesh {filename!r} not found (URDF folder {str(start)!r}); "
+                            "pass package_dirs={'<package>': '<folder>'} or set "
+                            "ROS_PACKAGE_PATH")
+
+
+def _primitive(visual: Any) -> Any:
+    size = np.asarray(visual.size, dtype=float)
+    if visual.geometry == "box":
+        return trimesh.creation.box(extents=size)
+    if visual.geometry == "cylinder":
+        return trimesh.creation.cylinder(radius=size[0], height=size[1], sections=24)
+    return trimesh.creation.icosphere(subdivisions=2, radius=size[0])
+
+
+def visual_bodies(visuals: Sequence[Any], *, package_dirs: Any = None) -> list[BodyMesh]:
+    """URDF visuals as meshes in their bodies' joint frames (meshes loaded with trimesh).
+
+    A mesh file becomes binary glTF with its materials (a URDF ``<color>`` overrides
+    them); boxes, cylinders and spheres are built with trimesh.
+
+    Raises
+    ------
+    FileNotFoundError
+        If a mesh file cannot be found (see :func:`resolve_mesh_path`).
+    """
+    out = []
+    for k, visual in enumerate(visuals):
+        name = f"visual{k}_{visual.link}"
+        if visual.geometry == "mesh":
+            path = resolve_mesh_path(visual.filename, visual.urdf_dir,
+                                     package_dirs=package_dirs)
+            loaded = trimesh.load(str(path))
+            scene = loaded if isinstance(loaded, trimesh.Scene) else trimesh.Scene(loaded)
+            scene = scene.scaled(np.asarray(visual.size, dtype=float))
+            if visual.rgba is not None:
+                colour = (255 * np.asarray(visual.rgba)).astype(np.uint8)
+                for geom in scene.geometry.values():
+                    geom.visual = trimesh.visual.ColorVisuals(geom, face_colors=colour)
+            scene.apply_transform(np.asarray(visual.origin, dtype=float))
+            glb = scene.export(file_type="glb")
+            out.append(BodyMesh(visual.body, name, np.zeros((0, 3)), np.zeros((0, 3), np.int64),
+                                JOINT_COLOR, glb=bytes(glb)))
+        else:
+            mesh = _primitive(visual).apply_transform(np.asarray(visual.origin, dtype=float))
+            rgba = visual.rgba if visual.rgba is not None else (0.7, 0.7, 0.7, 1.0)
+            colour = tuple(int(255 * c) for c in rgba[:3])
+            out.append(BodyMesh(visual.body, name, *_arrays(mesh),
+                                (colour[0], colour[1], colour[2])))
+    return out
