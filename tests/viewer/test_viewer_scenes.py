@@ -9,8 +9,8 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
-from conftest import ur5_urdf_path
 
+from conftest import ur5_urdf_path
 from robotik.kinematics import analytic_inverse_kinematics
 from robotik.mobile import PRM, load_map
 from robotik.models import irb1100
@@ -111,7 +111,7 @@ def test_resolve_mesh_path(tmp_path) -> None:
                              package_dirs={"my_robot": pkg}) == mesh
     assert resolve_mesh_path("package://my_robot/meshes/a.stl", str(other),
                              package_dirs=[str(tmp_path / "share")]) == mesh
-    with pytest.raises(FileNotFoundError, match="Mesh 'package://nope/b.stl' not found"):
+    with pytest.raises(FileNotFoundError, match=r"Mesh 'package://nope/b\.stl' not found"):
         resolve_mesh_path("package://nope/b.stl", urdf_dir)
 
 

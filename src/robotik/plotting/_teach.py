@@ -8,9 +8,9 @@ moves the drawn artists whenever a slider moves. What is shown comes from
 
 from __future__ import annotations
 
+from functools import partial
 from typing import Any
 
-import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
@@ -101,7 +101,7 @@ class Teach:
 
     def __init__(self, model: TeachModel, ax: Axes | None) -> None:
         self.model = model
-        self._x = np.array(model.home, dtype=float)
+        self._x: FloatArray = np.array(model.home, dtype=float)
         a3: Any = axes_3d(ax, figsize=(11.0, 6.0))
         self.ax = a3
         fig = a3.get_figure()
@@ -143,7 +143,7 @@ class Teach:
 
         Setting it moves the sliders and redraws once.
         """
-        return self._x.copy()
+        return np.array(self._x, dtype=np.float64)
 
     @q.setter
     def q(self, value: ArrayLike) -> None:
@@ -163,7 +163,7 @@ class Teach:
         if isinstance(self.artists, RobotArtists):
             x, y, z = self.artists.links[0].get_data_3d()
             return np.array([x[-1], y[-1], z[-1]], dtype=float)
-        segs = self.artists.frame.x._segments3d  # type: ignore[attr-defined]  # mpl internal
+        segs = self.artists.frame.x._segments3d  # mpl keeps the 3-D segments here
         return np.asarray(segs[0][0], dtype=float)
 
     def home(self) -> None:
@@ -192,7 +192,7 @@ class Teach:
     @staticmethod
     def _joint_markers(art: ParallelArtists) -> dict[str, Any]:
         """The dots plot_parallel put on the platform joints (and Delta elbows)."""
-        found = {}
+        found: dict[str, Any] = {}
         for line in art.ax.lines:
             if line.get_marker() != "o":
                 continue
@@ -204,7 +204,9 @@ class Teach:
         return found
 
     def _fit_parallel(self) -> None:
-        pts = [self.artists.points["base"], self.artists.points["platform"]]
+        art = self.artists
+        assert isinstance(art, ParallelArtists)
+        pts = [art.points["base"], art.points["platform"]]
         m = self.model
         corners = np.array([m.lower[:3], m.upper[:3]])
         set_axes_equal(self.ax, np.concatenate([*pts, corners]))
@@ -222,7 +224,7 @@ class Teach:
             slider.label.set_fontsize(8)
             slider.valtext.set_fontsize(8)
             slider.drawon = False  # the pendant redraws (blits) once per change
-            slider.on_changed(lambda value, i=i: self._on_slider(i, value))
+            slider.on_changed(partial(self._on_slider, i))
             self.sliders.append(slider)
         self._text_top = top - m.n * step - 0.01
 
@@ -235,11 +237,15 @@ class Teach:
             bax = self.figure.add_axes((x, 0.03, width, 0.055))
             button = Button(bax, name)
             button.label.set_fontsize(8)
-            button.on_clicked(lambda _event, f=actions[name]: f())
+            button.on_clicked(partial(self._press, actions[name]))
             self.buttons[name] = button
             x += width + 0.015
 
     # ------------------------------------------------------------------ updates
+    @staticmethod
+    def _press(action: Any, _event: Any) -> None:
+        action()
+
     def _on_slider(self, i: int, value: float) -> None:
         self._x[i] = float(value) / self.model.scale[i]
         self._refresh()
@@ -280,7 +286,8 @@ class Teach:
             moving = [art.platform, art.legs, *([art.arms] if art.arms is not None else []),
                       *art.frame.lines, *self._markers.values()]
         for slider in self.sliders:
-            moving += [slider.poly, slider._handle, slider.valtext]
+            knob = slider._handle  # type: ignore[attr-defined]  # the slider's knob (private)
+            moving += [slider.poly, knob, slider.valtext]
         return [*moving, self.text]
 
     def _on_draw(self, event: Any) -> None:
@@ -315,7 +322,7 @@ class Teach:
         canvas.blit(self.figure.bbox)
 
     def _move_serial(self, r: dict[str, Any]) -> None:
-        assert isinstance(self.artists, RobotArtists)  # noqa: S101 - narrowed for mypy
+        assert isinstance(self.artists, RobotArtists)
         F = link_frames_of(self.model.robot, self._x)
         st = self._style
         update_robot(self.artists, self._chain, F, st.joint_half, st.tcp_length,
@@ -325,7 +332,7 @@ class Teach:
 
     def _move_parallel(self, r: dict[str, Any]) -> None:
         art = self.artists
-        assert isinstance(art, ParallelArtists)  # noqa: S101 - narrowed for mypy
+        assert isinstance(art, ParallelArtists)
         robot, x = self.model.robot, self._x
         T = np.eye(4) if self.model.kind == "delta" else stewart_pose(x)
         base = art.points["base"]
@@ -336,7 +343,7 @@ class Teach:
                 elbows = np.asarray(robot.elbows(np.deg2rad(r["actuators_deg"])), dtype=float)
             else:
                 elbows = base.copy()
-            assert art.arms is not None  # noqa: S101 - a Delta has upper arms
+            assert art.arms is not None
             art.arms.set_segments(np.stack([base, elbows], axis=1))
             if "elbows" in self._markers:
                 self._markers["elbows"].set_data_3d(*elbows.T)
@@ -355,7 +362,7 @@ class Teach:
 
     @staticmethod
     def _frame_length(art: ParallelArtists) -> float:
-        segs = art.frame.x._segments3d  # type: ignore[attr-defined]  # mpl internal
+        segs = art.frame.x._segments3d  # mpl keeps the 3-D segments here
         return float(np.linalg.norm(np.asarray(segs[0][1]) - np.asarray(segs[0][0])))
 
 

@@ -200,8 +200,8 @@ def visual_bodies(visuals: Sequence[Any], *, package_dirs: Any = None) -> list[B
         if visual.geometry == "mesh":
             path = resolve_mesh_path(visual.filename, visual.urdf_dir,
                                      package_dirs=package_dirs)
-            loaded = trimesh.load(str(path))
-            scene = loaded if isinstance(loaded, trimesh.Scene) else trimesh.Scene(loaded)
+            loaded: Any = trimesh.load(str(path))
+            scene: Any = loaded if isinstance(loaded, trimesh.Scene) else trimesh.Scene(loaded)
             scene = scene.scaled(np.asarray(visual.size, dtype=float))
             if visual.rgba is not None:
                 colour = (255 * np.asarray(visual.rgba)).astype(np.uint8)
@@ -212,7 +212,7 @@ def visual_bodies(visuals: Sequence[Any], *, package_dirs: Any = None) -> list[B
             out.append(BodyMesh(visual.body, name, np.zeros((0, 3)), np.zeros((0, 3), np.int64),
                                 JOINT_COLOR, glb=bytes(glb)))
         else:
-            mesh = _primitive(visual).apply_transform(np.asarray(visual.origin, dtype=float))
+            mesh: Any = _primitive(visual).apply_transform(np.asarray(visual.origin, dtype=float))
             rgba = visual.rgba if visual.rgba is not None else (0.7, 0.7, 0.7, 1.0)
             colour = tuple(int(255 * c) for c in rgba[:3])
             out.append(BodyMesh(visual.body, name, *_arrays(mesh),

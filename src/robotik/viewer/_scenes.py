@@ -256,7 +256,8 @@ class StewartScene:
                                                    axes_length=0.3 * self.size,
                                                    axes_radius=0.015 * self.size)
         self.nodes["legs"] = server.scene.add_line_segments(
-            "/stewart/legs", np.zeros((6, 2, 3)), colors=LEG_COLOR, thickness=6.0, thickness_units="screen")
+            "/stewart/legs", np.zeros((6, 2, 3)), colors=LEG_COLOR, thickness=6.0,
+            thickness_units="screen")
 
     def update(self, x: FloatArray) -> None:
         r = self.robot
@@ -361,7 +362,8 @@ class MapSceneView:
             pts = np.asarray(getattr(spec.path, "points", spec.path), dtype=float)
             seg = np.stack([pts[:-1], pts[1:]], axis=1)
             server.scene.add_line_segments("/map/path", _lifted(seg, 2 * lift),
-                                           colors=(220, 30, 30), thickness=4.0, thickness_units="screen")
+                                           colors=(220, 30, 30), thickness=4.0,
+                                           thickness_units="screen")
         length = spec.vehicle_length or 1.5 * self.res
         verts = np.array([[0.6, 0.0, 0.0], [-0.4, 0.35, 0.0], [-0.4, -0.35, 0.0],
                           [0.6, 0.0, 0.3], [-0.4, 0.35, 0.3], [-0.4, -0.35, 0.3]]) * length
@@ -440,10 +442,8 @@ def _plate(points: FloatArray, thickness: float) -> tuple[FloatArray, NDArray[np
     angle = np.arctan2(points[:, 1] - centre[1], points[:, 0] - centre[0])
     ring = points[np.argsort(angle)]
     k = len(ring)
-    top = ring + [0.0, 0.0, 0.5 * thickness]
-    bottom = ring - [0.0, 0.0, 0.5 * thickness]
-    verts = np.vstack([top, bottom, [centre + [0, 0, 0.5 * thickness],
-                                     centre - [0, 0, 0.5 * thickness]]])
+    half = np.array([0.0, 0.0, 0.5 * thickness])
+    verts = np.vstack([ring + half, ring - half, centre + half, centre - half])
     faces = []
     for i in range(k):
         j = (i + 1) % k

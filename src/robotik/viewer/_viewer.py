@@ -7,6 +7,7 @@ import html
 import math
 import threading
 import time
+from functools import partial
 from typing import Any
 
 import numpy as np
@@ -14,6 +15,7 @@ import viser
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
+from robotik.plotting import TeachModel
 from robotik.viewer._scenes import TRAIL_COLOR, make_scene, readout_text
 
 __all__ = ["Viewer", "view"]
@@ -96,8 +98,9 @@ class Viewer:
         if port is not None and not (isinstance(port, int) and 0 <= port < 65536):
             raise ValueError(f"Expected port as an int in 0..65535 or None, got {port!r}")
         self._scene = make_scene(robot, q, package_dirs)
-        self._model = self._scene.model
-        self._x = np.array(self._model.home, dtype=float)
+        self._model: TeachModel = self._scene.model
+        self._x: FloatArray = np.array(self._model.home, dtype=float)
+        self._time_folder: Any = None
         self._lock = threading.RLock()
         self._closed = False
         self._play_thread: threading.Thread | None = None
@@ -138,7 +141,7 @@ class Viewer:
                 value = round(float(np.clip(self._x[i] * m.scale[i], lo, hi)), 1)
                 slider = s.gui.add_slider(f"{m.names[i]} ({m.units[i]})", min=lo, max=hi,
                                           step=0.1, initial_value=value)
-                slider.on_update(lambda event, i=i: self._on_slider(event, i))
+                slider.on_update(partial(self._on_slider, i))
                 self.sliders.append(slider)
         with s.gui.add_folder("Buttons"):
             s.gui.add_button("home").on_click(lambda _e: self._set(self._model.home))
@@ -173,7 +176,7 @@ class Viewer:
         """The shown coordinates (rad, m): joint values, the Delta effector position, the
         Stewart pose coordinates or the vehicle pose. Setting it updates scene and GUI."""
         with self._lock:
-            return self._x.copy()
+            return np.array(self._x, dtype=np.float64)
 
     @q.setter
     def q(self, value: ArrayLike) -> None:
@@ -228,12 +231,12 @@ class Viewer:
         from robotik.viewer._scenes import wxyz_position
 
         wxyz, position = wxyz_position(T)
-        assert self._gizmo is not None  # noqa: S101 - only called with a gizmo
+        assert self._gizmo is not None
         self._gizmo.wxyz = wxyz
         self._gizmo.position = position
 
     # ------------------------------------------------------------------ callbacks
-    def _on_slider(self, event: Any, i: int) -> None:
+    def _on_slider(self, i: int, event: Any) -> None:
         if event.client is None:  # set from Python (q setter): already applied
             return
         with self._lock:
@@ -313,7 +316,7 @@ class Viewer:
     def _ensure_time_controls(self, ta: FloatArray) -> None:
         s = self.server
         duration = float(ta[-1] - ta[0])
-        if self._time_slider is not None:
+        if self._time_folder is not None:
             self._time_folder.remove()
         self._time_folder = s.gui.add_folder("Trajectory")
         with self._time_folder:
@@ -346,7 +349,7 @@ class Viewer:
         self._show_time(float(self._time_slider.value))
 
     def _sample(self, time_from_start: float) -> FloatArray:
-        assert self._traj is not None  # noqa: S101 - only called while a trajectory is loaded
+        assert self._traj is not None
         ta, q = self._traj
         s = ta[0] + time_from_start
         if s >= ta[-1]:
@@ -354,7 +357,7 @@ class Viewer:
         return np.array([np.interp(s, ta, q[:, j]) for j in range(q.shape[1])])
 
     def _show_time(self, time_from_start: float) -> None:
-        assert self._traj is not None  # noqa: S101 - only called while a trajectory is loaded
+        assert self._traj is not None
         ta, _ = self._traj
         x = self._sample(time_from_start)
         k = int(np.searchsorted(ta - ta[0], time_from_start, side="right"))
@@ -365,10 +368,11 @@ class Viewer:
             if len(points) >= 2:
                 segments = np.stack([points[:-1], points[1:]], axis=1)
                 self._trail_handle = self.server.scene.add_line_segments(
-                    "/trail", segments, colors=TRAIL_COLOR, thickness=3.0, thickness_units="screen")
+                    "/trail", segments, colors=TRAIL_COLOR, thickness=3.0,
+                    thickness_units="screen")
 
     def _run(self, speed: float, start: float = 0.0) -> None:
-        assert self._traj is not None  # noqa: S101 - only started with a trajectory
+        assert self._traj is not None
         ta, _ = self._traj
         duration = float(ta[-1] - ta[0])
         elapsed = float(start)

@@ -37,8 +37,8 @@ __all__ = [
     "launch_chromium",
     "open_page",
     "project",
-    "set_camera",
     "screenshot",
+    "set_camera",
     "set_slider",
     "slider_latency",
     "wait_for_frames",
@@ -223,9 +223,10 @@ def project(viewer: Any, points: ArrayLike) -> FloatArray:
     return np.stack([0.5 * w + f * x / z, 0.5 * h - f * y / z], axis=-1)
 
 
-_SLIDER_INPUT = """(label) => {
+_SLIDER_INPUT = r"""(label) => {
+  const same = (e) => e.textContent.replace(/\s+/g, " ").trim() === label;
   const all = [...document.querySelectorAll("*")].filter(
-    (e) => e.childElementCount === 0 && e.textContent.trim() === label);
+    (e) => same(e) && ![...e.children].some(same));
   if (!all.length) { throw new Error("no GUI element labelled " + label); }
   let row = all[0];
   const visible = (r) => r.querySelector("input:not([type=hidden])");
@@ -249,8 +250,8 @@ def set_slider(page: Any, label: str, value: float) -> None:
 
 
 _LATENCY = """async ([label, value, region, timeoutMs]) => {
-  const field = (%s)(label);
-  const canvas = (%s)();
+  const field = (SLIDER_INPUT)(label);
+  const canvas = (MAIN_CANVAS)();
   const gl = canvas.getContext("webgl2") || canvas.getContext("webgl");
   const [x0, y0, w, h] = region;
   const read = () => {
@@ -278,7 +279,7 @@ _LATENCY = """async ([label, value, region, timeoutMs]) => {
     if (changed > 3) { return performance.now() - t0; }
   }
   return -1;
-}""" % (_SLIDER_INPUT, _MAIN_CANVAS)
+}""".replace("SLIDER_INPUT", _SLIDER_INPUT).replace("MAIN_CANVAS", _MAIN_CANVAS)
 
 
 def slider_latency(page: Any, label: str, values: Sequence[float],

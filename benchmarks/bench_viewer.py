@@ -1,0 +1,128 @@
+"""Interactive exploration: teach's slider-to-redraw and the browser viewer's slider-to-scene.
+
+No other library offers these to compare with, so the targets are the issue's absolute ones:
+
+- ``teach`` (matplotlib): a slider change redraws the arm, its read-out and the sliders by
+  blitting onto the cached background, goal <= 30 ms for the 6R arm (Agg canvas here; an
+  interactive backend adds copying the pixels to the screen);
+- the viewer (viser in a headless Chromium with software WebGL): from typing a joint value
+  into the page's slider field to the first rendered frame whose pixels show the moved arm
+  (Python callback, scene update over the websocket and rendering included), goal <= 50 ms
+  for the 6R arm with meshes (the UR5's URDF meshes). Each call is one such round trip,
+  measured from Python around a page-side wait for the changed frame.
+
+The browser and the viewer are started once (case setup) and closed at exit.
+"""
+
+from __future__ import annotations
+
+import atexit
+from contextlib import ExitStack
+from typing import Any
+
+import matplotlib
+
+matplotlib.use("Agg")
+
+import numpy as np
+
+from benchmarks._harness import Case
+from robotik.models import irb1100
+from robotik.parallel import DeltaRobot
+from robotik.plotting import teach
+
+Q = np.deg2rad([20.0, 25.0, -15.0, 30.0, 50.0, 0.0])
+UR5_Q = np.deg2rad([0.0, -70.0, 90.0, -110.0, -90.0, 0.0])
+
+
+class _Slider:
+    """Alternate one slider between two values, so every call is a real change."""
+
+    def __init__(self, move: Any, values: tuple[float, float]) -> None:
+        self.move, self.values, self.k = move, values, 0
+
+    def __call__(self) -> Any:
+        self.k ^= 1
+        return self.move(self.values[self.k])
+
+
+def ur5_robot() -> Any:
+    """``SerialRobot.from_urdf`` of example-robot-data's UR5 (tip ``tool0``, with meshes)."""
+    from pathlib import Path
+
+    from example_robot_data.robots_loader import ROBOTS, getModelPath
+
+    from robotik.robots import SerialRobot
+
+    loader = ROBOTS["ur5"]
+    path = Path(getModelPath(loader.path)) / loader.path / loader.urdf_subpath
+    return SerialRobot.from_urdf(str(path / loader.urdf_filename), tip_link="tool0")
+
+
+class _BrowserSession:
+    """A headless Chromium with a UR5 viewer page, opened on first use, closed at exit."""
+
+    def __init__(self) -> None:
+        self.stack: ExitStack | None = None
+        self.page: Any = None
+        self.region: list[int] = []
+
+    def start(self) -> None:
+        if self.stack is not None:
+            return
+        from robotik.viewer import Viewer
+        from robotik.viewer.browser import (
+            launch_chromium,
+            open_page,
+            project,
+            set_camera,
+            wait_for_frames,
+        )
+
+        stack = ExitStack()
+        self.stack = stack
+        atexit.register(self.close)
+        browser = stack.enter_context(launch_chromium())
+        robot = ur5_robot()
+        viewer = stack.enter_context(Viewer(robot, q=UR5_Q, verbose=False))
+        self.page = open_page(browser, viewer, width=800, height=600)
+        set_camera(viewer, (1.2, 1.0, 0.9), (0.0, 0.1, 0.3))
+        wait_for_frames(self.page)
+        # pixels around the forearm: they change when the shoulder pan joint turns
+        F = robot.link_frames(UR5_Q)
+        u, v = project(viewer, 0.5 * (F[3, :3, 3] + F[4, :3, 3]))[0]
+        self.region = [int(u) - 60, int(v) - 60, 120, 120]
+
+    def latency(self, value: float) -> float:
+        from robotik.viewer.browser import slider_latency
+
+        ms = float(slider_latency(self.page, "shoulder_pan_joint (deg)", [value],
+                                  self.region)[0])
+        if ms < 0:
+            raise RuntimeError("the viewer page did not show the slider change")
+        return ms
+
+    def close(self) -> None:
+        if self.stack is not None:
+            self.stack.close()
+            self.stack = None
+
+
+BROWSER = _BrowserSession()
+
+
+def make_cases(quick: bool) -> list[Case]:
+    arm = teach(irb1100(), Q)
+    delta = teach(DeltaRobot(0.2, 0.05, 0.3, 0.8))
+    arm_move = _Slider(arm.sliders[1].set_val, (25.0, 35.0))
+    delta_move = _Slider(delta.sliders[0].set_val, (20.0, -20.0))
+    ur5_move = _Slider(BROWSER.latency, (5.0, -5.0))
+    return [
+        Case("teach: slider to redraw, IRB 1100 (6R)", robotik=arm_move, max_seconds=0.030,
+             setup=arm.figure.canvas.draw, note="blitted, Agg canvas"),
+        Case("teach: slider to redraw, Delta robot", robotik=delta_move, max_seconds=0.030,
+             setup=delta.figure.canvas.draw, note="legs by IK"),
+        Case("viewer: slider to scene in the browser, UR5 with meshes", robotik=ur5_move,
+             max_seconds=0.050, setup=BROWSER.start,
+             note="headless Chromium, software WebGL"),
+    ]
