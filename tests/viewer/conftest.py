@@ -28,4 +28,6 @@ def browser():
     except FileNotFoundError as exc:
         pytest.fail(f"The browser tests need Chromium: {exc}", pytrace=False)
     with launch_chromium(executable=executable) as context:
+        context.requested = []  # every URL any page of this browser asked for
+        context.on("request", lambda request: context.requested.append(request.url))
         yield context

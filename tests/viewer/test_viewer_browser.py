@@ -75,11 +75,9 @@ def arm(browser):
     with Viewer(robot, q=Q, verbose=False) as v:
         v._gizmo.visible = False  # drawn on top of everything: not part of these checks
         page = open_page(browser, v, width=640, height=480)
-        requests = []
-        page.on("request", lambda r: requests.append(r.url))
         set_camera(v, EYE, TARGET)
         wait_for_frames(page)
-        yield robot, v, page, requests
+        yield robot, v, page, browser.requested
         page.close()
 
 
@@ -156,12 +154,10 @@ def test_a_trajectory_plays_to_its_final_pose(arm) -> None:
 
 
 def test_the_page_loads_nothing_from_outside(arm) -> None:
-    _, v, page, requests = arm
-    page.reload()
-    page.wait_for_selector("[role=slider]", state="attached")
-    wait_for_frames(page)
+    _, v, page, requests = arm  # every request since the browser started (the page load)
     hosts = {url.split("/")[2] for url in requests if url.startswith(("http", "ws"))}
-    assert hosts == {v.url.split("/")[2]}, hosts
+    assert v.url.split("/")[2] in hosts
+    assert all(host.startswith("127.0.0.1:") for host in hosts), hosts
     assert not [u for u in requests if not u.startswith(("http://127.0.0.1", "ws://127.0.0.1",
                                                           "data:", "blob:"))]
 

@@ -125,8 +125,11 @@ class TeachModel:
     def ik_solutions(self, q: ArrayLike) -> Any:
         """All eight analytic IK branches of the pose ``FK(q)`` (joint limits not applied).
 
-        ``analytic_inverse_kinematics(robot, FK(q), q_near=q, within_limits=False)``: slots
-        outside the joint ranges are kept (their sliders turn red).
+        ``analytic_inverse_kinematics(robot, FK(q), q_near=centre, within_limits=False)``
+        with ``centre`` the middle of the slider ranges, so every joint angle is the
+        ``2 pi`` copy nearest the middle of its range (inside it when one copy is), and
+        cycling does not drift by full turns. Slots outside the joint ranges are kept
+        (their sliders turn red).
 
         Raises
         ------
@@ -139,14 +142,15 @@ class TeachModel:
                              "kinematics")
         qa = self.check(q)
         T = self.robot.forward_kinematics(qa)
-        return analytic_inverse_kinematics(self.robot, T, q_near=qa, within_limits=False)
+        centre = 0.5 * (self.lower + self.upper)
+        return analytic_inverse_kinematics(self.robot, T, q_near=centre, within_limits=False)
 
     def next_solution(self, q: ArrayLike) -> FloatArray:
         """The next IK configuration of the same TCP pose (cyclic in ABB's cfx 0..7).
 
         Takes the IK solutions of ``FK(q)`` (:meth:`ik_solutions`) and returns the valid
-        slot after the one matching ``q``; pressing it repeatedly visits every solution and
-        comes back to ``q``.
+        slot after the one matching ``q`` (modulo full turns); pressing it repeatedly visits
+        every solution and comes back to ``q`` (up to multiples of ``2 pi``).
 
         Raises
         ------
@@ -158,7 +162,8 @@ class TeachModel:
         valid = np.flatnonzero(np.asarray(sols.valid, dtype=bool))
         if valid.size == 0:
             return qa
-        dist = np.linalg.norm(np.where(np.isfinite(sols.q), sols.q - qa, np.inf), axis=-1)
+        turns = np.angle(np.exp(1j * (sols.q - qa)))  # differences modulo 2 pi
+        dist = np.linalg.norm(np.where(np.isfinite(sols.q), turns, np.inf), axis=-1)
         current = int(np.argmin(dist))
         later = valid[valid > current]
         k = int(later[0]) if later.size else int(valid[0])
