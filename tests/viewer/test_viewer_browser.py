@@ -154,7 +154,7 @@ def test_a_trajectory_plays_to_its_final_pose(arm) -> None:
 
 
 def test_the_page_loads_nothing_from_outside(arm) -> None:
-    _, v, page, requests = arm  # every request since the browser started (the page load)
+    _, v, _page, requests = arm  # every request since the browser started (the page load)
     hosts = {url.split("/")[2] for url in requests if url.startswith(("http", "ws"))}
     assert v.url.split("/")[2] in hosts
     assert all(host.startswith("127.0.0.1:") for host in hosts), hosts
