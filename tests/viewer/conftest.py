@@ -7,16 +7,7 @@ skipped): `.ci/run` installs it.
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import pytest
-from example_robot_data.robots_loader import ROBOTS, getModelPath
-
-
-def ur5_urdf_path() -> str:
-    loader = ROBOTS["ur5"]
-    path = Path(getModelPath(loader.path)) / loader.path / loader.urdf_subpath
-    return str(path / loader.urdf_filename)
 
 
 @pytest.fixture(scope="module")

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from _viewer_helpers import ur5_urdf_path
 
-from conftest import ur5_urdf_path
 from robotik.mobile import load_map
 from robotik.models import irb1100
 from robotik.parallel import DeltaRobot, StewartPlatform

@@ -9,8 +9,8 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from _viewer_helpers import ur5_urdf_path
 
-from conftest import ur5_urdf_path
 from robotik.kinematics import analytic_inverse_kinematics
 from robotik.mobile import PRM, load_map
 from robotik.models import irb1100
@@ -69,6 +69,14 @@ def test_play_reaches_the_last_sample(arm_viewer) -> None:
     arm_viewer.play(SimpleNamespace(t=t, q=q[::-1]), speed=10.0)
     np.testing.assert_allclose(arm_viewer.q, q[0])
     assert arm_viewer._time_slider.value == pytest.approx(0.5)
+    # and the real one: a quintic JointTrajectory (1 ms samples)
+    from robotik.trajectories import quintic
+
+    traj = quintic(Q, Q + 0.3, 0.5)
+    arm_viewer.play(traj, speed=5.0)
+    np.testing.assert_allclose(arm_viewer.q, Q + 0.3, atol=1e-12)
+    np.testing.assert_allclose(arm_viewer.link_poses, irb1100().link_frames(Q + 0.3),
+                               atol=1e-12)
     with pytest.raises(ValueError, match=r"Expected trajectory with shape \(N, 6\)"):
         arm_viewer.play(np.zeros(6))
     with pytest.raises(ValueError, match="Expected t with 11 entries"):

@@ -40,6 +40,12 @@ from robotik.plotting._ellipses import (
 )
 from robotik.plotting._frames import FrameArtists, plot_frame, plot_rotation
 from robotik.plotting._maps import GridArtists, VehicleArtists, plot_grid, plot_vehicle
+from robotik.plotting._motion import (
+    DriveReportArtists,
+    TrackingArtists,
+    plot_drive_report,
+    plot_tracking,
+)
 from robotik.plotting._parallel import ParallelArtists, plot_parallel
 from robotik.plotting._planners import (
     BugTraceArtists,
@@ -71,6 +77,7 @@ __all__ = [
     "BugTraceArtists",
     "ConfigurationsArtists",
     "CovarianceEllipseArtists",
+    "DriveReportArtists",
     "EllipsoidArtists",
     "FilterArtists",
     "FrameArtists",
@@ -81,6 +88,7 @@ __all__ = [
     "RobotArtists",
     "Teach",
     "TeachModel",
+    "TrackingArtists",
     "TrajectoryArtists",
     "TreeArtists",
     "VehicleAnimation",
@@ -92,6 +100,7 @@ __all__ = [
     "plot_bug_trace",
     "plot_configurations",
     "plot_covariance_ellipse",
+    "plot_drive_report",
     "plot_ellipsoid",
     "plot_filter",
     "plot_frame",
@@ -100,6 +109,7 @@ __all__ = [
     "plot_roadmap",
     "plot_robot",
     "plot_rotation",
+    "plot_tracking",
     "plot_trajectory",
     "plot_tree",
     "plot_vehicle",

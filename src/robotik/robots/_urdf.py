@@ -284,8 +284,6 @@ def _merge(parts: list[tuple[_Inertial, FloatArray]]) -> tuple[float, FloatArray
 def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | None = None,
                            tip_link: str | None = None) -> dict[str, Any]:
     """The :class:`~robotik.robots.SerialRobot` fields of a URDF chain (constructor helper)."""
-    from robotik.dynamics._model import check_inertials  # imported on use (scipy)
-
     tree = _parse(source)
     roots = [name for name in tree.links if name not in tree.joints]
     if base_link is None:
@@ -325,9 +323,8 @@ def robot_fields_from_urdf(source: str | os.PathLike[str], *, base_link: str | N
                   prismatic=np.array([j.kind == "prismatic" for j in movable]), flange=flange,
                   masses=np.array(masses), coms=np.array(coms), inertias=np.array(inertias),
                   viscous=np.array([j.damping for j in movable]),
-                  coulomb=np.array([j.friction for j in movable]))
-    # name the URDF links in messages (the robot checks again with the joint names)
-    check_inertials(chain, tuple(j.child for j in movable))
+                  coulomb=np.array([j.friction for j in movable]),
+                  names=[j.child for j in movable])  # messages name the URDF links
     bodies = [_body_links(tree, name, np.eye(4)) for name in (base_link,
                                                                 *(j.child for j in movable))]
     visuals = visuals_from_urdf(source, _read_root(source), bodies, _origin)

@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import atexit
+import contextlib
 import html
+import io
 import math
 import threading
 import time
@@ -107,8 +109,9 @@ class Viewer:
         self._stop_play = threading.Event()
         self._paused = threading.Event()
         self._traj: tuple[FloatArray, FloatArray] | None = None
-        self.server = viser.ViserServer(host="127.0.0.1", port=0 if port is None else port,
-                                        verbose=False)
+        with contextlib.redirect_stdout(io.StringIO()):  # viser prints its own banner
+            self.server = viser.ViserServer(host="127.0.0.1",
+                                            port=0 if port is None else port, verbose=False)
         self.url = f"http://127.0.0.1:{self.server.get_port()}"
         atexit.register(self.close)
         try:
@@ -295,8 +298,9 @@ class Viewer:
         ta, q = _trajectory(trajectory, t, self._model.n)
         self._stop()
         self._traj = (ta, q)
-        tcp = np.array([self._scene.tcp_pose(row)[:3, 3] for row in q])
-        self._trail = tcp
+        step = max(1, q.shape[0] // 400)  # a trail of at most ~400 points
+        self._trail_index = np.arange(0, q.shape[0], step)
+        self._trail = np.array([self._scene.tcp_pose(q[k])[:3, 3] for k in self._trail_index])
         self._trail_handle: Any = None
         self._ensure_time_controls(ta)
         self._stop_play.clear()
@@ -364,7 +368,9 @@ class Viewer:
         with self._lock:
             self._x = x
             self._apply()
-            points = np.vstack([self._trail[:max(k, 1)], self._scene.tcp_pose(x)[None, :3, 3]])
+            done = int(np.searchsorted(self._trail_index, k))
+            points = np.vstack([self._trail[:max(done, 1)],
+                                self._scene.tcp_pose(x)[None, :3, 3]])
             if len(points) >= 2:
                 segments = np.stack([points[:-1], points[1:]], axis=1)
                 self._trail_handle = self.server.scene.add_line_segments(
@@ -405,7 +411,8 @@ class Viewer:
         self._stop()
         self._closed = True
         atexit.unregister(self.close)
-        self.server.stop()
+        with contextlib.redirect_stdout(io.StringIO()):  # and "Server stopped"
+            self.server.stop()
 
     @property
     def closed(self) -> bool:
