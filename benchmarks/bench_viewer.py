@@ -97,7 +97,7 @@ class _BrowserSession:
         from robotik.viewer.browser import slider_latency
 
         ms = float(slider_latency(self.page, "shoulder_pan_joint (deg)", [value],
-                                  self.region)[0])
+                                  self.region, timeout=30.0)[0])
         if ms < 0:
             raise RuntimeError("the viewer page did not show the slider change")
         return ms
