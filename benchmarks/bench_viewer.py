@@ -17,7 +17,8 @@ The browser and the viewer are started once (case setup) and closed at exit.
 from __future__ import annotations
 
 import atexit
-from contextlib import ExitStack
+import queue
+import threading
 from typing import Any
 
 import matplotlib
@@ -60,52 +61,71 @@ def ur5_robot() -> Any:
 
 
 class _BrowserSession:
-    """A headless Chromium with a UR5 viewer page, opened on first use, closed at exit."""
+    """A headless Chromium with a UR5 viewer page, opened on first use, closed at exit.
+
+    Playwright's sync API runs in a thread of its own here, so that a benchmark run inside
+    pytest (tests/test_benchmarks.py) does not collide with the browser tests' playwright
+    in the main thread.
+    """
 
     def __init__(self) -> None:
-        self.stack: ExitStack | None = None
-        self.page: Any = None
-        self.region: list[int] = []
+        self.thread: threading.Thread | None = None
+        self.jobs: queue.Queue[Any] = queue.Queue()
 
-    def start(self) -> None:
-        if self.stack is not None:
-            return
+    def _serve(self, ready: queue.Queue[Any]) -> None:
         from robotik.viewer import Viewer
         from robotik.viewer.browser import (
             launch_chromium,
             open_page,
             project,
             set_camera,
+            slider_latency,
             wait_for_frames,
         )
 
-        stack = ExitStack()
-        self.stack = stack
+        try:
+            with launch_chromium() as browser, Viewer(ur5_robot(), q=UR5_Q,
+                                                     verbose=False) as viewer:
+                page = open_page(browser, viewer, width=800, height=600)
+                set_camera(viewer, (1.2, 1.0, 0.9), (0.0, 0.1, 0.3))
+                wait_for_frames(page)
+                # pixels around the forearm: they change when the shoulder pan joint turns
+                F = viewer.link_poses
+                u, v = project(viewer, 0.5 * (F[3, :3, 3] + F[4, :3, 3]))[0]
+                region = [int(u) - 60, int(v) - 60, 120, 120]
+                ready.put(None)
+                while (job := self.jobs.get()) is not None:
+                    value, answer = job
+                    answer.put(float(slider_latency(page, "shoulder_pan_joint (deg)", [value],
+                                                    region, timeout=30.0)[0]))
+        except BaseException as exc:  # reported to the caller waiting for the page
+            ready.put(exc)
+
+    def start(self) -> None:
+        if self.thread is not None:
+            return
+        ready: queue.Queue[Any] = queue.Queue()
+        self.thread = threading.Thread(target=self._serve, args=(ready,), daemon=True)
+        self.thread.start()
         atexit.register(self.close)
-        browser = stack.enter_context(launch_chromium())
-        robot = ur5_robot()
-        viewer = stack.enter_context(Viewer(robot, q=UR5_Q, verbose=False))
-        self.page = open_page(browser, viewer, width=800, height=600)
-        set_camera(viewer, (1.2, 1.0, 0.9), (0.0, 0.1, 0.3))
-        wait_for_frames(self.page)
-        # pixels around the forearm: they change when the shoulder pan joint turns
-        F = robot.link_frames(UR5_Q)
-        u, v = project(viewer, 0.5 * (F[3, :3, 3] + F[4, :3, 3]))[0]
-        self.region = [int(u) - 60, int(v) - 60, 120, 120]
+        error = ready.get()
+        if error is not None:
+            self.close()
+            raise RuntimeError(f"the browser session did not start: {error}") from error
 
     def latency(self, value: float) -> float:
-        from robotik.viewer.browser import slider_latency
-
-        ms = float(slider_latency(self.page, "shoulder_pan_joint (deg)", [value],
-                                  self.region, timeout=30.0)[0])
+        answer: queue.Queue[float] = queue.Queue()
+        self.jobs.put((value, answer))
+        ms = answer.get()
         if ms < 0:
             raise RuntimeError("the viewer page did not show the slider change")
         return ms
 
     def close(self) -> None:
-        if self.stack is not None:
-            self.stack.close()
-            self.stack = None
+        if self.thread is not None:
+            self.jobs.put(None)
+            self.thread.join(60.0)
+            self.thread = None
 
 
 BROWSER = _BrowserSession()

@@ -48,8 +48,8 @@ def test_core_imports_without_matplotlib() -> None:
         for info in pkgutil.iter_modules(robotik.__path__):
             if info.name in ("plotting", "tour", "__main__") or info.name.startswith("_"):
                 continue
-            if info.name in ("interop", "symbolic"):
-                continue  # optional extras (Pinocchio, sympy)
+            if info.name in ("interop", "symbolic", "viewer"):
+                continue  # optional extras (Pinocchio, sympy; the viewer builds on plotting)
             importlib.import_module("robotik." + info.name)
         bad = sorted(m for m in sys.modules if m.split(".")[0] == "matplotlib")
         print("matplotlib" if bad else "clean")
