@@ -7,9 +7,10 @@ drawn; along the links, the links' orange. Slider values are typed into the page
 
 from __future__ import annotations
 
+# ruff: noqa: F811 - the "browser" fixture is imported from _viewer_helpers, used by name
 import numpy as np
 import pytest
-from _viewer_helpers import ur5_urdf_path
+from _viewer_helpers import browser, ur5_urdf_path  # noqa: F401 - the fixture
 
 from robotik.mobile import load_map
 from robotik.models import irb1100
