@@ -75,7 +75,7 @@ def arm(browser):
     robot = irb1100()
     with Viewer(robot, q=Q, verbose=False) as v:
         v._gizmo.visible = False  # drawn on top of everything: not part of these checks
-        page = open_page(browser, v, width=640, height=480)
+        page = open_page(browser, v)
         set_camera(v, EYE, TARGET)
         wait_for_frames(page)
         yield robot, v, page, browser.requested
@@ -167,7 +167,7 @@ def test_ur5_meshes_are_drawn_where_fk_puts_the_links(browser) -> None:
     robot = SerialRobot.from_urdf(ur5_urdf_path(), tip_link="tool0")
     q = np.deg2rad([0, -70, 90, -110, -90, 0])
     with Viewer(robot, q=q, verbose=False) as v:
-        page = open_page(browser, v, width=640, height=480)
+        page = open_page(browser, v)
         set_camera(v, (1.2, 1.0, 0.9), (0.0, 0.1, 0.3))
         wait_for_frames(page)
         img = canvas_pixels(page)
@@ -194,7 +194,7 @@ def test_parallel_and_map_scenes_draw_their_platform(browser, name) -> None:
         robot, q = MapScene(load_map("maze")), np.array([10.0, 7.0, 0.3])
         eye, target = (10.0, 0.0, 14.0), (10.0, 7.0, 0.0)
     with Viewer(robot, q=q, verbose=False) as v:
-        page = open_page(browser, v, width=640, height=480)
+        page = open_page(browser, v)
         set_camera(v, eye, target)
         wait_for_frames(page)
         img = canvas_pixels(page)
