@@ -90,15 +90,16 @@ def test_the_arm_is_drawn_where_fk_puts_it(arm) -> None:
     # base, shoulder and elbow origins: the robot's colours (dark grey joints, orange
     # links); at the wrist and the TCP the TCP gizmo is drawn on top: not background there
     for k in range(robot.n_joints + 2):
-        px = near(img, project(v, F[k, :3, 3])[0], 2)
+        px = near(img, project(v, F[k, :3, 3], img.shape[1::-1])[0], 2)
         if k <= 3:
             assert (is_dark(px) | is_orange(px)).mean() > 0.8, (k, px[:3])
         else:
             assert ((px[:, 3] > 200) & (px[:, :3].min(axis=1) < 200)).mean() > 0.8, k
-    assert is_dark(near(img, project(v, F[3, :3, 3])[0], 1)).mean() > 0.5  # a joint
+    elbow = project(v, F[3, :3, 3], img.shape[1::-1])[0]
+    assert is_dark(near(img, elbow, 1)).mean() > 0.5  # a joint
     points = link_points(robot, Q)
     assert len(points) >= 2
-    for uv in project(v, points):
+    for uv in project(v, points, img.shape[1::-1]):
         assert is_orange(near(img, uv, 2)).mean() > 0.5, uv
     # far from the robot: only background (transparent canvas or the light grid)
     corner = near(img, (15, 15))
@@ -114,7 +115,7 @@ def test_moving_a_joint_changes_the_picture(arm) -> None:
     after = canvas_pixels(page)
     changed = np.any(np.abs(after.astype(int) - before.astype(int)) > 40, axis=-1)
     assert changed.mean() > 0.002
-    for uv in project(v, link_points(robot, q)):
+    for uv in project(v, link_points(robot, q), after.shape[1::-1]):
         assert is_orange(near(after, uv, 2)).mean() > 0.5, uv
     v.q = Q
     wait_for_frames(page)
@@ -131,7 +132,7 @@ def test_a_slider_typed_in_the_page_moves_the_python_side(arm) -> None:
     assert "TCP" in v._readout.content
     wait_for_frames(page)
     img = canvas_pixels(page)
-    for uv in project(v, link_points(robot, expected)):
+    for uv in project(v, link_points(robot, expected), img.shape[1::-1]):
         assert is_orange(near(img, uv, 2)).mean() > 0.5, uv
     v.q = Q
 
@@ -145,7 +146,7 @@ def test_a_trajectory_plays_to_its_final_pose(arm) -> None:
     np.testing.assert_allclose(v.link_poses, robot.link_frames(q[-1]), atol=1e-12)
     wait_for_frames(page)
     img = canvas_pixels(page)
-    for uv in project(v, link_points(robot, q[-1])):
+    for uv in project(v, link_points(robot, q[-1]), img.shape[1::-1]):
         assert is_orange(near(img, uv, 2)).mean() > 0.5, uv
     # the TCP trail was drawn through the samples
     trail = np.asarray(v._trail_handle.points)
@@ -174,7 +175,7 @@ def test_ur5_meshes_are_drawn_where_fk_puts_the_links(browser) -> None:
         F = robot.link_frames(q)
         # UR5 link frames sit inside the mesh shells: opaque, not background
         for k in (1, 2, 3, 4):
-            px = near(img, project(v, F[k, :3, 3])[0], 2)
+            px = near(img, project(v, F[k, :3, 3], img.shape[1::-1])[0], 2)
             opaque = (px[:, 3] > 200) & (px[:, :3].min(axis=1) < 235)
             assert opaque.mean() > 0.5, (k, px[:3])
         page.close()
@@ -206,5 +207,5 @@ def test_parallel_and_map_scenes_draw_their_platform(browser, name) -> None:
         else:
             local = np.zeros(3)
         point = T[:3, :3] @ local + T[:3, 3]
-        assert is_orange(near(img, project(v, point)[0], 2)).mean() > 0.5
+        assert is_orange(near(img, project(v, point, img.shape[1::-1])[0], 2)).mean() > 0.5
         page.close()

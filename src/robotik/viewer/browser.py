@@ -200,12 +200,14 @@ def set_camera(viewer: Any, position: ArrayLike, look_at: ArrayLike, *,
     _wait(arrived, timeout)
 
 
-def project(viewer: Any, points: ArrayLike) -> FloatArray:
+def project(viewer: Any, points: ArrayLike, size: Sequence[int] | None = None) -> FloatArray:
     """Pixel coordinates ``(u, v)`` (right, down) of world points in the first page's view.
 
     A pinhole camera at ``camera.position`` looking at ``camera.look_at`` with the
-    vertical field of view ``camera.fov`` and the page's canvas size (what three.js's
-    ``PerspectiveCamera`` renders).
+    vertical field of view ``camera.fov`` (what three.js's ``PerspectiveCamera`` renders)
+    on a canvas of ``size = (width, height)`` pixels (default: the size the page last
+    reported; pass the size of the image read back, since the GUI panel can resize the
+    canvas).
     """
     client = next(iter(viewer.server.get_clients().values()))
     cam = client.camera
@@ -218,7 +220,8 @@ def project(viewer: Any, points: ArrayLike) -> FloatArray:
     true_up = np.cross(right, forward)
     p = np.asarray(points, dtype=float).reshape(-1, 3) - eye
     x, y, z = p @ right, p @ true_up, p @ forward
-    w, h = float(cam.image_width), float(cam.image_height)
+    w, h = ((float(cam.image_width), float(cam.image_height)) if size is None
+            else (float(size[0]), float(size[1])))
     f = 0.5 * h / math.tan(0.5 * float(cam.fov))
     return np.stack([0.5 * w + f * x / z, 0.5 * h - f * y / z], axis=-1)
 
