@@ -115,6 +115,8 @@ class LinkVisual:
         ``(radius,)`` of a sphere, ``()`` for a mesh (m).
     rgba : tuple of 4 float or None
         The material colour if the URDF gives one (inline or by material name).
+    urdf_dir : str
+        The directory of the URDF file, where relative mesh paths start ("" for URDF text).
     """
 
     link: str
@@ -125,6 +127,7 @@ class LinkVisual:
     scale: tuple[float, float, float] = (1.0, 1.0, 1.0)
     size: tuple[float, ...] = ()
     rgba: tuple[float, float, float, float] | None = None
+    urdf_dir: str = ""
 
 
 @dataclass
@@ -155,6 +158,7 @@ class _Inertial:
 class _Tree:
     name: str
     source: str  # "file '<path>'" or "the URDF text", for messages
+    directory: str = ""  # the URDF file's directory ("" for URDF text)
     links: dict[str, _Inertial | None] = field(default_factory=dict)
     visuals: dict[str, list[tuple[ET.Element, str]]] = field(default_factory=dict)
     colours: dict[str, tuple[float, float, float, float]] = field(default_factory=dict)
@@ -315,7 +319,9 @@ def _colour(material: ET.Element | None) -> tuple[float, float, float, float] | 
 def _parse(source: str | os.PathLike[str]) -> _Tree:
     root = _read_root(source)
     label = _source_label(source)
-    tree = _Tree(name=root.get("name", "robot"), source=label)
+    text = os.fspath(source)
+    directory = "" if text.lstrip().startswith("<") else str(Path(text).resolve().parent)
+    tree = _Tree(name=root.get("name", "robot"), source=label, directory=directory)
     _check_children(root, "robot", "<robot>", label)
     for material in root.findall("material"):
         rgba = _colour(material)
@@ -513,7 +519,7 @@ def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray, tre
     if shape.tag == "mesh":
         sx, sy, sz = _numbers(shape.get("scale"), 3, f"<mesh scale> of {where}", "1 1 1")
         return LinkVisual(link, body, origin, "mesh", shape.get("filename"), (sx, sy, sz),
-                          rgba=rgba)
+                          rgba=rgba, urdf_dir=tree.directory)
     if shape.tag == "box":
         size = tuple(_numbers(shape.get("size"), 3, f"<box size> of {where}", ""))
     elif shape.tag == "cylinder":
@@ -522,4 +528,5 @@ def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray, tre
         size = (_attr(shape, "radius", where, 0.0),)
     else:  # e.g. <capsule>: no geometry robotik knows how to draw; nothing kinematic either
         return None
-    return LinkVisual(link, body, origin, shape.tag, size=size, rgba=rgba)
+    return LinkVisual(link, body, origin, shape.tag, size=size, rgba=rgba,
+                      urdf_dir=tree.directory)
