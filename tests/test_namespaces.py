@@ -18,12 +18,7 @@ from robotik.errors import RobotikError, SingularityError
 #: Stray names still in modules that another engineer is rewriting right now (issue 18:
 #: robotik.testing and robotik.symbolic). The test asserts them exactly, so it fails as
 #: soon as they are cleaned up (then drop the entry) or a new stray name appears.
-PENDING = {
-    "robotik.exercises": {"annotations"},
-    "robotik.symbolic": {"annotations"},
-    "robotik.testing": {"Any", "ArrayLike", "Callable", "FloatArray", "Mapping", "NDArray",
-                        "Sequence", "annotations", "np", "warnings"},
-}
+PENDING: dict[str, set[str]] = {}
 #: course material below these packages (each exercise's task, solution and grading files,
 #: which students copy and run as scripts), not library namespaces
 NOT_API = ("robotik.exercises.",)

@@ -25,8 +25,6 @@ Examples
 ['rotations', 'transforms', 'dh']
 """
 
-from __future__ import annotations
-
 from ._catalog import CHAPTERS, Chapter, get_chapter
 from ._cli import add_command, run_command
 from ._workspace import check, find_chapter_folders, format_variant, list_chapters, start

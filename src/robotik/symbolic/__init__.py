@@ -11,8 +11,6 @@ called, so ``import robotik.symbolic`` works without it.
 cos(q1) + cos(q1 + q2)
 """
 
-from __future__ import annotations
-
 from robotik.symbolic._forward import joint_symbols, symbolic_forward_kinematics
 from robotik.symbolic._jacobian import (
     JacobianDeterminant,
