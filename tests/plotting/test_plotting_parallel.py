@@ -46,7 +46,7 @@ def test_delta_accepts_a_transform_and_rejects_bad_poses() -> None:
     T[:3, 3] = [0.0, 0.05, -0.6]
     art = plot_parallel(robot, T)
     np.testing.assert_allclose(art.frame.origins, T[:3, 3])
-    with pytest.raises(UnreachablePoseError):
+    with pytest.raises(UnreachablePoseError, match="outside the Delta workspace"):
         plot_parallel(robot, [0.0, 0.0, -5.0])
     with pytest.raises(ValueError, match=r"Expected pose \(effector position\) with shape"):
         plot_parallel(robot, [0.0, 0.0])

@@ -155,7 +155,7 @@ def test_check_rotation_matrix_error_messages() -> None:
 
 def test_check_rotation_matrix_tolerance_is_a_parameter() -> None:
     R = rot.rot_z(0.3) + 1e-7
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match=r"max \|R R\^T - I\| = 2.5e-07; .*pass atol=1e-06"):
         rot.check_rotation_matrix(R)
     rot.check_rotation_matrix(R, atol=1e-6)
 

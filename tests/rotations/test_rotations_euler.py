@@ -210,11 +210,11 @@ def test_consecutive_equal_axes_message() -> None:
 
 
 def test_extrinsic_is_required_and_boolean() -> None:
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match="required keyword-only argument: 'extrinsic'"):
         rot.matrix_from_euler([0.1, 0.2, 0.3], "ZYZ")  # type: ignore[call-arg]
     with pytest.raises(ValueError, match="extrinsic to be True or False"):
         rot.matrix_from_euler([0.1, 0.2, 0.3], "ZYZ", extrinsic="yes")  # type: ignore[arg-type]
-    with pytest.raises(TypeError):
+    with pytest.raises(TypeError, match="required keyword-only argument: 'extrinsic'"):
         rot.euler_from_matrix(np.eye(3), "ZYZ")  # type: ignore[call-arg]
 
 
