@@ -120,3 +120,17 @@ def test_rotations_and_transforms_chapters_write_a_figure(chapter: str, figure: 
     assert [p.name for p in ctx.saved] == [figure]
     assert (tmp_path / figure).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (tmp_path / figure).stat().st_size > 10_000
+
+
+def test_command_line_runs_without_the_test_extras() -> None:
+    # `pip install robotik` installs no pytest: the command line (and the exercises command's
+    # help) must start without it; only grading asks for pytest, with a message
+    code = ("import runpy, sys\n"
+            "sys.modules['pytest'] = None\n"        # import pytest now raises ImportError
+            "sys.argv = ['robotik', 'exercises', '--help']\n"
+            "runpy.run_module('robotik', run_name='__main__')\n")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          timeout=300, check=False,
+                          env={"MPLBACKEND": "Agg", "PATH": "/usr/bin:/bin"})
+    assert proc.returncode == 0, proc.stderr
+    assert "exercises" in proc.stdout

@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import importlib
+import json
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CHAPTERS", "Chapter", "get_chapter"]
+__all__ = ["CHAPTERS", "Chapter", "get_chapter", "read_seed"]
 
 
 @dataclass(frozen=True)
@@ -103,3 +104,12 @@ def get_chapter(name: str) -> Chapter:
     except KeyError:
         raise ValueError(f"Expected a chapter name, one of {', '.join(CHAPTERS)}; "
                          f"got {name!r}") from None
+
+
+def read_seed(folder: Path) -> int | None:
+    """The variant seed recorded in ``folder/exercise.json`` (None: the printed task)."""
+    info = folder / "exercise.json"
+    if not info.exists():
+        return None
+    seed = json.loads(info.read_text()).get("seed")
+    return None if seed is None else int(seed)

@@ -16,9 +16,9 @@ from typing import Any
 
 import pytest
 
-from ._catalog import get_chapter
+from ._catalog import get_chapter, read_seed
 
-__all__ = ["load_module", "read_seed"]
+__all__ = ["load_module"]
 
 
 def pytest_addoption(parser: pytest.Parser) -> None:
@@ -37,15 +37,6 @@ def load_module(path: Path, name: str) -> ModuleType:
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
-
-
-def read_seed(folder: Path) -> int | None:
-    """The variant seed recorded in ``folder/exercise.json`` (None: the printed task)."""
-    info = folder / "exercise.json"
-    if not info.exists():
-        return None
-    seed = json.loads(info.read_text()).get("seed")
-    return None if seed is None else int(seed)
 
 
 def _chapter_of(request: pytest.FixtureRequest) -> str:

@@ -15,8 +15,7 @@ from typing import Any, TextIO
 
 import numpy as np
 
-from ._catalog import CHAPTERS, Chapter, get_chapter
-from ._plugin import read_seed
+from ._catalog import CHAPTERS, Chapter, get_chapter, read_seed
 
 __all__ = ["check", "find_chapter_folders", "format_variant", "list_chapters", "start"]
 
