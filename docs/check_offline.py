@@ -42,15 +42,37 @@ def external_resources(html: str) -> list[str]:
     return [url for url in parser.found if url.strip().lower().startswith(EXTERNAL)]
 
 
+def missing_resources(html: str, folder: Path) -> list[str]:
+    """The site's own scripts and stylesheets of a page (in ``folder``) that do not exist.
+
+    A page that points to ``_static/mathjax/tex-chtml.js`` when the docs build did not copy
+    MathJax shows raw formulas offline as surely as one that loads it from a CDN.
+    """
+    parser = _Resources()
+    parser.feed(html)
+    missing = []
+    for url in parser.found:
+        if url.strip().lower().startswith(EXTERNAL):
+            continue
+        path = url.split("#", 1)[0].split("?", 1)[0]
+        if path and not (folder / path).exists():
+            missing.append(url)
+    return missing
+
+
 def check_site(root: Path) -> list[str]:
-    """One line ``page: url`` per external script or stylesheet in the site at ``root``."""
+    """One line ``page: url`` per external script or stylesheet in the site at ``root``,
+    and ``page: missing url`` per script or stylesheet of the site that is not there."""
     problems = []
     pages = sorted(root.rglob("*.html"))
     if not pages:
         return [f"{root}: no HTML pages (build the docs first)"]
     for page in pages:
-        for url in external_resources(page.read_text(encoding="utf-8", errors="replace")):
+        html = page.read_text(encoding="utf-8", errors="replace")
+        for url in external_resources(html):
             problems.append(f"{page.relative_to(root)}: {url}")
+        for url in missing_resources(html, page.parent):
+            problems.append(f"{page.relative_to(root)}: missing {url}")
     return problems
 
 
@@ -59,7 +81,7 @@ def main(argv: list[str]) -> int:
     problems = check_site(root)
     for line in problems:
         print(line)
-    print(f"{len(problems)} external scripts or stylesheets in {root}")
+    print(f"{len(problems)} external or missing scripts or stylesheets in {root}")
     return 1 if problems else 0
 
 

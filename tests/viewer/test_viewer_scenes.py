@@ -180,7 +180,8 @@ def test_server_listens_on_loopback_only_and_closes() -> None:
     v.close()
     v.close()  # idempotent
     assert v.closed and "closed" in repr(v)
-    with pytest.raises(OSError, match="[Cc]onnection refused"), socket.create_connection(("127.0.0.1", port), timeout=2):
+    with pytest.raises(OSError, match=r"[Cc]onnection refused"), \
+            socket.create_connection(("127.0.0.1", port), timeout=2):
         pass
     with pytest.raises(ValueError, match="Expected port"):
         Viewer(irb1100(), port=-1)
