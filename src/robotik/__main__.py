@@ -1,12 +1,17 @@
-"""Command line: ``python -m robotik tour`` runs the guided tour of the formula sheet."""
+"""Command line: ``python -m robotik tour`` (the guided tour) and ``... exercises`` (coursework)."""
 
 from __future__ import annotations
 
 import argparse
+import functools
+import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
+from typing import ParamSpec
 
 import robotik
+from robotik.exercises import add_command, run_command
 from robotik.tour import CHAPTERS, run_tour
 
 
@@ -26,15 +31,46 @@ def build_parser() -> argparse.ArgumentParser:
     tour.add_argument("--chapter", action="append", choices=list(CHAPTERS), metavar="NAME",
                       help="run only this chapter (repeatable); see the list below")
     tour.add_argument("--plots", type=Path, metavar="DIR", help="write the figures as PNG to DIR")
+    add_command(sub)
     return parser
 
 
+#: exit status when the reader of the output goes away, as for a command killed by SIGPIPE
+#: (128 + 13), which is what ``yes | head`` and other command-line tools report
+EXIT_BROKEN_PIPE = 141
+
+
+_P = ParamSpec("_P")
+
+
+def _quiet_on_broken_pipe(run: Callable[_P, int]) -> Callable[_P, int]:
+    """``run``, but a reader that stops early (``python -m robotik tour | head``) ends it
+    quietly with :data:`EXIT_BROKEN_PIPE` instead of a ``BrokenPipeError`` traceback."""
+
+    @functools.wraps(run)
+    def wrapper(*args: _P.args, **kwargs: _P.kwargs) -> int:
+        try:
+            status = run(*args, **kwargs)
+            sys.stdout.flush()  # a closed pipe shows up here at the latest
+        except BrokenPipeError:
+            # the interpreter flushes stdout once more at exit: let that go to /dev/null
+            devnull = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(devnull, sys.stdout.fileno())
+            return EXIT_BROKEN_PIPE
+        return status
+
+    return wrapper
+
+
+@_quiet_on_broken_pipe
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     if args.command is None:
         parser.print_help()
         return 0
+    if args.command == "exercises":
+        return run_command(args, sys.stdout)
     run_tour(sys.stdout, chapters=args.chapter, plots_dir=args.plots)
     return 0
 

@@ -4,8 +4,6 @@ The kernels work on the arrays of a :class:`Chain`; :class:`robotik.robots.Seria
 methods delegate to them.
 """
 
-from __future__ import annotations
-
 from robotik.kinematics._chain import (
     Chain,
     ChainLike,

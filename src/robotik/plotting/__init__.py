@@ -23,8 +23,6 @@ array([0., 0., 0.])
 >>> plt.close("all")
 """
 
-from __future__ import annotations
-
 from robotik.plotting._animation import (
     RobotAnimation,
     VehicleAnimation,
@@ -40,6 +38,12 @@ from robotik.plotting._ellipses import (
 )
 from robotik.plotting._frames import FrameArtists, plot_frame, plot_rotation
 from robotik.plotting._maps import GridArtists, VehicleArtists, plot_grid, plot_vehicle
+from robotik.plotting._motion import (
+    DriveReportArtists,
+    TrackingArtists,
+    plot_drive_report,
+    plot_tracking,
+)
 from robotik.plotting._parallel import ParallelArtists, plot_parallel
 from robotik.plotting._planners import (
     BugTraceArtists,
@@ -64,11 +68,14 @@ from robotik.plotting._signals import (
     plot_trajectory,
 )
 from robotik.plotting._style import set_axes_equal
+from robotik.plotting._teach import Teach, format_readout, teach
+from robotik.plotting._teach_model import TeachModel, teach_model
 
 __all__ = [
     "BugTraceArtists",
     "ConfigurationsArtists",
     "CovarianceEllipseArtists",
+    "DriveReportArtists",
     "EllipsoidArtists",
     "FilterArtists",
     "FrameArtists",
@@ -77,6 +84,9 @@ __all__ = [
     "RoadmapArtists",
     "RobotAnimation",
     "RobotArtists",
+    "Teach",
+    "TeachModel",
+    "TrackingArtists",
     "TrajectoryArtists",
     "TreeArtists",
     "VehicleAnimation",
@@ -84,9 +94,11 @@ __all__ = [
     "WorkspaceArtists",
     "animate_robot",
     "animate_vehicle",
+    "format_readout",
     "plot_bug_trace",
     "plot_configurations",
     "plot_covariance_ellipse",
+    "plot_drive_report",
     "plot_ellipsoid",
     "plot_filter",
     "plot_frame",
@@ -95,10 +107,13 @@ __all__ = [
     "plot_roadmap",
     "plot_robot",
     "plot_rotation",
+    "plot_tracking",
     "plot_trajectory",
     "plot_tree",
     "plot_vehicle",
     "plot_workspace",
     "save_animation",
     "set_axes_equal",
+    "teach",
+    "teach_model",
 ]

@@ -22,19 +22,14 @@ from robotik.kinematics import Chain, OPWParameters
 
 from . import _describe, _dh, _urdf
 from ._dh import DHTable
+from ._urdf import LinkVisual
 
 if TYPE_CHECKING:
-    from robotik.dynamics import CartesianDynamics, Trajectory
+    from robotik.dynamics import CartesianDynamics, SimulationResult
 
 __all__ = ["SerialRobot"]
 
 FloatArray = NDArray[np.float64]
-
-
-def _ro(a: ArrayLike) -> FloatArray:
-    arr = np.array(a, dtype=np.float64, copy=True)
-    arr.setflags(write=False)
-    return arr
 
 
 @dataclass(frozen=True, eq=False, repr=False, init=False)
@@ -64,6 +59,9 @@ class SerialRobot:
     opw_parameters : OPWParameters, optional
         Not needed: the parameters of the analytic OPW inverse kinematics are derived from
         the chain (``chain.opw``). A value given is checked against the derived one.
+    visuals : sequence of LinkVisual, optional
+        Visual geometry (meshes, boxes, ...) of the bodies, as read from a URDF; plain data
+        for viewers, not used by any computation.
 
     Attributes
     ----------
@@ -100,12 +98,14 @@ class SerialRobot:
     name: str
     joint_names: tuple[str, ...]
     dh: DHTable | None
+    visuals: tuple[LinkVisual, ...]
 
     def __init__(self, chain: Chain, name: str = "robot", joint_names: Sequence[str] = (),
                  lower: ArrayLike | None = None, upper: ArrayLike | None = None,
                  velocity_limits: ArrayLike | None = None,
                  effort_limits: ArrayLike | None = None, dh: DHTable | None = None,
-                 opw_parameters: OPWParameters | None = None) -> None:
+                 opw_parameters: OPWParameters | None = None,
+                 visuals: Sequence[LinkVisual] = ()) -> None:
         if not isinstance(chain, Chain):
             raise TypeError(f"Expected chain to be a Chain, got {type(chain).__name__}")
         n = chain.n_joints
@@ -127,14 +127,18 @@ class SerialRobot:
         chain = chain.replace(names=names, **limits)
         if opw_parameters is not None:
             _check_opw_parameters(chain, opw_parameters, name)
-        attributes = {"chain": chain, "name": name, "joint_names": names, "dh": dh}
+        visuals = tuple(visuals)
+        if any(not isinstance(v, LinkVisual) or not 0 <= v.body <= n for v in visuals):
+            raise ValueError(f"Expected visuals as LinkVisual entries with body in 0..{n}")
+        attributes = {"chain": chain, "name": name, "joint_names": names, "dh": dh,
+                      "visuals": visuals}
         for key, item in attributes.items():
             object.__setattr__(self, key, item)
 
     def __reduce__(self) -> tuple[type[SerialRobot], tuple[Any, ...]]:
         # pickle and deepcopy through __init__, so copies are checked and read-only too
         return (type(self), (self.chain, self.name, self.joint_names, None, None, None, None,
-                             self.dh))
+                             self.dh, None, self.visuals))
 
     @property
     def opw_parameters(self) -> OPWParameters | None:
@@ -191,15 +195,19 @@ class SerialRobot:
         A new ``chain`` brings its own limits unless limits are given too; everything derived
         from the chain (OPW parameters, generated kernels, combined inertias) lives on it,
         so nothing of the old robot carries over.
+        ``visuals`` stay with their bodies while the number of joints stays (else they are
+        dropped).
         """
         fields = ("chain", "name", "joint_names", "lower", "upper", "velocity_limits",
-                  "effort_limits", "dh", "opw_parameters")
+                  "effort_limits", "dh", "opw_parameters", "visuals")
         unknown = [k for k in changes if k not in fields]
         if unknown:
             raise TypeError(f"SerialRobot has no field {unknown[0]!r}; its fields are "
                             f"{', '.join(fields)}")
         values: dict[str, Any] = {"chain": self.chain, "name": self.name,
                                   "joint_names": self.joint_names, "dh": self.dh}
+        if changes.get("chain", self.chain).n_joints == self.n_joints:
+            values["visuals"] = self.visuals
         values.update(changes)
         return type(self)(**values)
 
@@ -259,7 +267,9 @@ class SerialRobot:
         """
         qa = self.check_q(q)
         tol = check_scalar(tol, "tol", nonnegative=True)
-        return np.asarray(np.all((qa >= self.lower - tol) & (qa <= self.upper + tol), axis=-1))
+        inside: NDArray[np.bool_] = np.all((qa >= self.lower - tol) & (qa <= self.upper + tol),
+                                           axis=-1)
+        return inside
 
     # ------------------------------------------------------------- constructors
     @classmethod
@@ -680,13 +690,15 @@ class SerialRobot:
         return forward_dynamics(self.chain, q, qd, tau, f_tcp=f_tcp, gravity=gravity)
 
     def simulate(self, q0: ArrayLike, qd0: ArrayLike,
-                 torque: ArrayLike | Callable[[float, FloatArray, FloatArray], ArrayLike],
-                 t_span: tuple[float, float], *, dt: float | None = None,
-                 method: str = "rk4", gravity: ArrayLike = (0.0, 0.0, -9.81)) -> Trajectory:
+                 torque: ArrayLike | Callable[[float, FloatArray, FloatArray], ArrayLike] | Any,
+                 t_span: tuple[float, float] | None = None, *, dt: float | None = None,
+                 method: str = "rk4", gravity: ArrayLike = (0.0, 0.0, -9.81)
+                 ) -> SimulationResult:
         """Simulate under drive torques (constant, sampled or ``torque(t, q, qd)``).
 
-        Returns a :class:`robotik.dynamics.Trajectory` (t, q, qd, qdd, tau, energy, stuck).
-        See :func:`robotik.dynamics.simulate`.
+        Returns a :class:`robotik.dynamics.SimulationResult` (t, q, qd, qdd, tau, energy,
+        stuck); ``t_span`` defaults to a controller's reference trajectory. See
+        :func:`robotik.dynamics.simulate`.
         """
         from robotik.dynamics import simulate
 

@@ -11,8 +11,6 @@ Examples
 array([1., 1., 0.])
 """
 
-from __future__ import annotations
-
 from robotik.transforms._pose import check_pose
 from robotik.transforms._transform import (
     apply_transform,
