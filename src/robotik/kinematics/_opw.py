@@ -37,10 +37,10 @@ FloatArray = NDArray[np.float64]
 
 #: relative slack on the law-of-cosines argument before a pose counts as out of reach
 _REACH_TOL = 1e-12
-#: a law-of-cosines argument within this of +-1 is the stretched (folded) elbow itself: the
-#: forward kinematics of a stretched arm rounds it to 1 - 1e-15, and arccos would turn that
-#: into two elbow branches 1e-7 rad apart (sqrt conditioning) instead of one; snapping moves
-#: the wrist centre by c2 kappa 1e-14 / s, below 1e-14 m
+#: a wrist centre within this fraction of the reach c2 + k of the stretched (or folded)
+#: elbow is that elbow itself: the forward kinematics of a stretched arm rounds the distance
+#: by ~1e-16 (c2 + k), which would otherwise give two elbow branches 1e-8 rad apart instead of
+#: one; snapping moves the wrist centre by at most 1e-14 (c2 + k)
 _ELBOW_EXACT = 1e-14
 #: below this |sin theta5| only theta4 + theta6 (or theta4 - theta6) is determined
 _WRIST_EXACT = 1e-12
@@ -49,19 +49,6 @@ _SHOULDER_EXACT = 1e-13
 #: (m^2) c_x^2 + c_y^2 - b^2 down to -RHO2_TOL is rounding: the wrist centre is on the
 #: cylinder of radius b about axis 1 (shoulder singularity for b != 0), not inside it
 RHO2_TOL = 1e-14
-
-
-def acos_clip(ops: Ops, x: Column) -> tuple[Column, Column]:
-    """arccos of a law-of-cosines argument, and the argument used.
-
-    Arguments within the reach tolerance of [-1, 1] count as in reach, and those within
-    ``_ELBOW_EXACT`` of +-1 as exactly +-1 (the stretched or folded elbow); beyond the
-    tolerance (and for NaN) both are NaN.
-    """
-    ax = ops.abs(x)
-    c = ops.where(ax <= 1.0 + _REACH_TOL, ops.where(ax >= 1.0 - _ELBOW_EXACT, ops.sign(x), x),
-                  math.nan)
-    return ops.acos(c), c
 
 
 def sqrt_clip(ops: Ops, x: Column) -> Column:
@@ -91,6 +78,8 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
     k2 = a2 * a2 + c3 * c3
     k = math.sqrt(k2)
     psi3 = math.atan2(a2, c3)
+    s_len, e_len, inv4 = c2 + k, c2 - k, 1.0 / (4.0 * c2 * k)
+    snap = _ELBOW_EXACT * s_len
     # wrist centre C = p - c4 * z_flange
     cx = px - c4 * r02
     cy = py - c4 * r12
@@ -122,11 +111,28 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
         n1 = xp.sqrt(cos1 * cos1 + sin1 * sin1)
         n1 = xp.where(n1 > 0.0, n1, 1.0)
         co1, s1 = cos1 / n1, sin1 / n1
-        cos_raw = (X * X + Z * Z - c2 * c2 - k2) / (2.0 * c2 * k)
-        beta, cos_phi = acos_clip(xp, cos_raw)
-        t1 = t1 + 0.0 * beta  # NaN where the elbow cannot reach
-        sin_beta = xp.sqrt((1.0 - cos_phi) * (1.0 + cos_phi))
-        A = c2 + k * cos_phi
+        # the elbow angle beta (0 = stretched) from the distance D of the wrist centre from
+        # axis 2, by the half-angle forms of the law of cosines, which stay exact next to the
+        # stretched (D = c2 + k) and the folded (D = |c2 - k|) arm, where the textbook
+        # cos(beta) = (D^2 - c2^2 - k^2) / (2 c2 k) and arccos lose half the digits:
+        #   sin^2(beta/2) = (c2 + k - D)(c2 + k + D) / (4 c2 k),
+        #   cos^2(beta/2) = (D - c2 + k)(D + c2 - k) / (4 c2 k)
+        D = xp.hypot(X, Z)
+        sin2h = (s_len - D) * (s_len + D) * inv4
+        cos2h = (D - e_len) * (D + e_len) * inv4
+        cos_raw = xp.where(sin2h < 0.5, 1.0 - 2.0 * sin2h, 2.0 * cos2h - 1.0)
+        # within rounding of fully stretched or folded: exactly so (one branch, not two
+        # 1e-8 rad apart); beyond the reach tolerance (or NaN): no solution
+        sin2h = xp.where(xp.abs(s_len - D) <= snap, 0.0, sin2h)
+        cos2h = xp.where(xp.abs(D - abs(e_len)) <= snap, 0.0, cos2h)
+        reach = (sin2h >= -_REACH_TOL) & (cos2h >= -_REACH_TOL)
+        sh_ = xp.sqrt(xp.where(sin2h > 0.0, sin2h, 0.0))
+        ch_ = xp.sqrt(xp.where(cos2h > 0.0, cos2h, 0.0))
+        beta = xp.where(reach, 2.0 * xp.atan2(sh_, ch_), math.nan)
+        nan = 0.0 * beta  # NaN where the elbow cannot reach
+        t1 = t1 + nan
+        sin_beta = 2.0 * sh_ * ch_ + nan
+        A = e_len + 2.0 * k * ch_ * ch_ + nan  # c2 + k cos(beta), exact when folded
         # Rz(-theta1) applied to the columns of R (shared by both elbows)
         ux0, ux1, ux2 = co1 * r00 + s1 * r10, co1 * r01 + s1 * r11, co1 * r02 + s1 * r12
         m10, m11, m12 = co1 * r10 - s1 * r00, co1 * r11 - s1 * r01, co1 * r12 - s1 * r02
