@@ -21,7 +21,7 @@ from robotik.kinematics import (
     manipulability,
     singularities,
 )
-from robotik.models import irb1100, puma560, ur5
+from robotik.models import irb1100, ur5
 from robotik.parallel import DeltaRobot, StewartPlatform
 from robotik.plotting import Teach, teach, teach_model
 from robotik.rotations import euler_from_matrix, matrix_from_euler
