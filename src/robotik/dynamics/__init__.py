@@ -26,7 +26,6 @@ from robotik.dynamics._cartesian import (
 from robotik.dynamics._coriolis import coriolis_matrix, mass_matrix_derivatives
 from robotik.dynamics._drive import DriveTrajectory, LinearDrive
 from robotik.dynamics._forward import cholesky_solve, forward_dynamics
-from robotik.dynamics._model import check_inertials
 from robotik.dynamics._payload import combine_inertias, with_friction, with_payload
 from robotik.dynamics._simulate import Trajectory, mechanical_energy, simulate
 from robotik.dynamics._terms import (
@@ -37,6 +36,7 @@ from robotik.dynamics._terms import (
     tcp_force_torques,
     velocity_torques,
 )
+from robotik.kinematics import check_inertials  # re-export: the chain checks its inertials
 
 __all__ = [
     "CartesianDynamics",

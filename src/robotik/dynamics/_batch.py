@@ -1,54 +1,142 @@
-"""Running the column kernels on one state (Python floats) or a batch (numpy columns)."""
+"""Checked inputs of the dynamics functions: joint states, gravity, TCP wrenches, time spans.
+
+A single clean state (plain floats by :func:`robotik._columns.single`) runs the kernels on
+Python floats; everything else is validated here and runs as a batch through
+:func:`robotik._columns.run_batch`.
+"""
 
 from __future__ import annotations
 
-import math
-from collections.abc import Callable
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar, check_vector
-from robotik.kinematics._chain import chain_frames
+from robotik._columns import single
+from robotik._validation import check_array, check_scalar
+from robotik.kinematics import Chain, chain_frames
 
 __all__ = [
-    "CHUNK",
+    "GRAVITY",
+    "NO_GRAVITY",
     "base_gravity",
     "check_states",
     "check_time_span",
-    "fast_list",
-    "map_columns",
+    "check_wrench",
+    "single_states",
     "tcp_wrench_in_last_frame",
 ]
 
 FloatArray = NDArray[np.float64]
 
-#: batch rows processed at once: columns of this length stay in the CPU cache
-CHUNK = 4096
+#: Standard gravity in world coordinates (m/s^2), the default of every dynamics function.
+GRAVITY = (0.0, 0.0, -9.81)
+#: No gravity (the velocity and TCP-wrench terms alone).
+NO_GRAVITY = (0.0, 0.0, 0.0)
 
 
-def check_states(n: int, **arrays: ArrayLike | None) -> tuple[tuple[int, ...], list[Any]]:
+def single_states(n: int, *values: ArrayLike | None) -> list[list[float] | None] | None:
+    """Each value as n plain floats (None stays None), or None unless all are single states.
+
+    The one rule :func:`robotik._columns.single` decides; a batch, a wrong shape or NaN
+    returns None, so the caller's validating batch path raises the proper message.
+    """
+    out: list[list[float] | None] = []
+    for value in values:
+        if value is None:
+            out.append(None)
+            continue
+        floats = single(value, (n,))
+        if floats is None:
+            return None
+        out.append(floats)
+    return out
+
+
+def check_states(n: int, **arrays: ArrayLike | None) -> tuple[tuple[int, ...],
+                                                               dict[str, FloatArray]]:
     """Validate joint arrays of shape (..., n) and broadcast their batch shapes.
 
-    Returns the common batch shape and the arrays (None stays None).
+    Returns the common batch shape and the checked arrays by name (None values are left out).
+
+    Examples
+    --------
+    >>> batch, arrays = check_states(2, q=np.zeros((3, 2)), qd=None)
+    >>> batch, list(arrays)
+    ((3,), ['q'])
+    >>> check_states(2, q=np.zeros((3, 2)), qd=np.zeros((4, 2)))
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected broadcastable batch shapes, got q (3,), qd (4,)
     """
-    checked: list[Any] = []
-    shapes = []
-    for name, value in arrays.items():
-        if value is None:
-            checked.append(None)
-            continue
-        arr = check_array(value, name, (n,), what="joint values")
-        checked.append(arr)
-        shapes.append(arr.shape[:-1])
+    checked = {name: check_array(value, name, (n,), what="joint values")
+               for name, value in arrays.items() if value is not None}
     try:
-        batch = np.broadcast_shapes(*shapes) if shapes else ()
+        batch = np.broadcast_shapes(*(a.shape[:-1] for a in checked.values()))
     except ValueError as exc:
-        names = [k for k, v in arrays.items() if v is not None]
-        got = ", ".join(f"{k} {s}" for k, s in zip(names, shapes, strict=True))
+        got = ", ".join(f"{k} {a.shape[:-1]}" for k, a in checked.items())
         raise ValueError(f"Expected broadcastable batch shapes, got {got}") from exc
     return tuple(batch), checked
+
+
+def check_wrench(f_tcp: ArrayLike, batch: tuple[int, ...]) -> tuple[tuple[int, ...],
+                                                                     FloatArray]:
+    """The TCP wrench, shape (..., 6), and its batch shape broadcast with the states'.
+
+    Examples
+    --------
+    >>> check_wrench([0, 0, 1.0], ())
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected f_tcp (wrench [force; moment] in N and N m) with shape (..., 6), \
+got shape (3,)
+    """
+    f = check_array(f_tcp, "f_tcp", (6,), what="wrench [force; moment] in N and N m")
+    try:
+        return tuple(np.broadcast_shapes(batch, f.shape[:-1])), f
+    except ValueError:
+        raise ValueError(f"Expected f_tcp with a batch shape that broadcasts against the joint "
+                         f"values' {batch}, got shape {f.shape}") from None
+
+
+def base_gravity(chain: Chain, gravity: ArrayLike) -> tuple[float, float, float]:
+    """The gravity vector (given in world coordinates) in the base frame, as floats.
+
+    Examples
+    --------
+    >>> from robotik.kinematics import Chain
+    >>> c = Chain(placements=np.eye(4)[None], axes=[[0, 0, 1]], prismatic=[False])
+    >>> base_gravity(c, (0, 0, -9.81))
+    (0.0, 0.0, -9.81)
+    >>> base_gravity(c, 9.81)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected gravity with shape (3,): the vector (gx, gy, gz) in world \
+coordinates (m/s^2), such as (0, 0, -9.81); got 9.81 with shape ()
+    """
+    if gravity is NO_GRAVITY:
+        return NO_GRAVITY
+    if gravity is GRAVITY:
+        gx, gy, gz = GRAVITY
+    else:
+        values = single(gravity, (3,))
+        if values is None:
+            try:
+                shape = np.shape(gravity)
+            except ValueError:
+                shape = None
+            if shape != (3,):
+                raise ValueError(
+                    f"Expected gravity with shape (3,): the vector (gx, gy, gz) in world "
+                    f"coordinates (m/s^2), such as (0, 0, -9.81); got {gravity!r}"
+                    + ("" if shape is None else f" with shape {shape}"))
+            values = check_array(gravity, "gravity", (3,), batch=False).tolist()
+        gx, gy, gz = values
+    (r00, r01, r02, _), (r10, r11, r12, _), (r20, r21, r22, _), _ = chain.base.tolist()
+    # R_world_base^T g
+    return (r00 * gx + r10 * gy + r20 * gz, r01 * gx + r11 * gy + r21 * gz,
+            r02 * gx + r12 * gy + r22 * gz)
 
 
 def check_time_span(t_span: Any) -> tuple[float, float]:
@@ -72,102 +160,25 @@ def check_time_span(t_span: Any) -> tuple[float, float]:
     return t0, t1
 
 
-def fast_list(x: Any, n: int) -> list[float] | None:
-    """Plain floats of a single, finite joint vector of length n, or None for anything else.
+def tcp_wrench_in_last_frame(chain: Chain, q: FloatArray, f_tcp: FloatArray) -> FloatArray:
+    """The TCP wrench (world-aligned, at the TCP) in the canonical last frame, about its origin.
 
-    The lean path of single-state calls: anything unusual (a batch, a wrong shape, NaN,
-    another dtype) returns None and goes through the full :func:`check_states`, which
-    raises the proper error.
-    """
-    if type(x) is np.ndarray:
-        if x.shape != (n,) or x.dtype.kind not in "fiu":
-            return None
-        values = x.tolist()
-    elif type(x) in (list, tuple) and len(x) == n:
-        try:
-            values = [float(v) for v in x]
-        except (TypeError, ValueError):
-            return None
-    else:
-        return None
-    if not math.isfinite(math.fsum(values)):
-        return None
-    return values  # type: ignore[no-any-return]
-
-
-_GRAVITY_CACHE: dict[tuple[bytes, tuple[float, ...]], tuple[float, float, float]] = {}
-
-
-def base_gravity(base: FloatArray, gravity: ArrayLike) -> tuple[float, float, float]:
-    """The gravity vector (given in world coordinates) in the base frame, as floats."""
-    if type(gravity) is tuple and len(gravity) == 3:
-        key = (base.tobytes(), gravity)
-        cached = _GRAVITY_CACHE.get(key)
-        if cached is not None:
-            return cached
-        if len(_GRAVITY_CACHE) > 256:
-            _GRAVITY_CACHE.clear()
-        _GRAVITY_CACHE[key] = value = base_gravity(base, np.array(gravity, dtype=float))
-        return value
-    g = check_vector(gravity, "gravity", 3)
-    gb = base[:3, :3].T @ g
-    return float(gb[0]), float(gb[1]), float(gb[2])
-
-
-def map_columns(
-    batch: tuple[int, ...],
-    arrays: list[FloatArray | None],
-    kernel: Callable[..., Any],
-    out_tail: tuple[int, ...],
-) -> FloatArray:
-    """Run ``kernel(columns..., sin, cos)`` on one state or on chunks of a batch.
-
-    ``arrays`` are (..., k) arrays (or None); the kernel gets, for each, a list of k columns
-    (Python floats for a single state, 1-D arrays for a batch) and returns nested lists whose
-    structure is ``out_tail``. The result has shape ``batch + out_tail``.
-    """
-    if batch == ():
-        cols = [None if a is None else a.tolist() for a in arrays]
-        return np.array(kernel(*cols, math.sin, math.cos), dtype=np.float64)
-    size = math.prod(batch)
-    if size == 0:
-        return np.empty((*batch, *out_tail))
-    flat = [None if a is None else np.broadcast_to(a, (*batch, a.shape[-1])).reshape(size, -1)
-            for a in arrays]
-    out = np.empty((size, *out_tail))
-    for start in range(0, size, CHUNK):
-        stop = min(start + CHUNK, size)
-        cols = [None if a is None else list(np.ascontiguousarray(a[start:stop].T)) for a in flat]
-        res = kernel(*cols, np.sin, np.cos)
-        leaves = np.array(_leaves(res, stop - start)).reshape(*out_tail, stop - start)
-        out[start:stop] = np.moveaxis(leaves, -1, 0)
-    return out.reshape(*batch, *out_tail)
-
-
-def _leaves(res: Any, m: int) -> list[Any]:
-    """Flatten nested lists of columns (floats or arrays of length m) to a list of arrays."""
-    out: list[Any] = []
-    stack = [res]
-    while stack:
-        item = stack.pop()
-        if isinstance(item, list):
-            stack.extend(reversed(item))
-        else:
-            out.append(np.broadcast_to(np.asarray(item, dtype=np.float64), (m,)))
-    return out
-
-
-def tcp_wrench_in_last_frame(chain: Any, model: Any, q: FloatArray,
-                             f_tcp: FloatArray) -> FloatArray:
-    """Convert the TCP wrench (world-aligned, at the TCP) to frame n' about its origin.
-
-    ``f_tcp`` (..., 6) = [force; moment]; returns (..., 6) in the canonical last frame.
+    ``q`` (..., n) and ``f_tcp`` (..., 6) = [force; moment] of one batch shape; returns
+    (..., 6).
     """
     n = chain.n_joints
     frames = chain_frames(chain, q)
-    R = frames[..., n, :3, :3] @ model.align[n - 1]  # world rotation of frame n'
+    canonical = chain.canonical
+    R = frames[..., n, :3, :3] @ canonical.align[n - 1]  # world rotation of frame n'
     force = np.einsum("...ji,...j->...i", R, f_tcp[..., :3])
     moment = np.einsum("...ji,...j->...i", R, f_tcp[..., 3:])
-    r = model.tcp[:3, 3]
+    r = canonical.tail[:3, 3]
     moment = moment + np.cross(np.broadcast_to(r, force.shape), force)
     return np.concatenate([force, moment], axis=-1)
+
+
+def joint_lists(chain: Chain) -> tuple[Sequence[bool], Sequence[float]]:
+    """The joint types and offsets of ``chain`` as Python values (for the kernels)."""
+    prismatic: list[bool] = chain.prismatic.tolist()
+    offsets: list[float] = chain.offsets.tolist()
+    return prismatic, offsets

@@ -9,19 +9,12 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
-from robotik.dynamics._batch import check_states
-from robotik.dynamics._forward import _cholesky_solve
-from robotik.dynamics._model import as_chain, dynamics_model
-from robotik.dynamics._terms import (
-    GRAVITY,
-    friction_law,
-    gravity_torques,
-    mass_matrix,
-    velocity_torques,
-)
 from robotik.errors import SingularityError
-from robotik.kinematics import jacobian, jacobian_derivative
-from robotik.kinematics._singularities import raise_if_singular
+from robotik.kinematics import as_chain, jacobian, jacobian_derivative, raise_if_singular
+
+from ._batch import GRAVITY, check_states
+from ._forward import solve_spd
+from ._terms import friction_torques, gravity_torques, mass_matrix, velocity_torques
 
 __all__ = ["CartesianDynamics", "cartesian_dynamics", "jacobian_derivative_times_velocity"]
 
@@ -66,7 +59,8 @@ class CartesianDynamics:
         a wrong shape or NaN. :meth:`torques` maps the wrench to joint torques, ``J^T f``.
         """
         a = check_array(x_dd, "x_dd", (6,), what="TCP acceleration [a; alpha]")
-        return np.einsum("...ij,...j->...i", self.Lambda, a) + self.mu + self.p
+        f: FloatArray = np.einsum("...ij,...j->...i", self.Lambda, a) + self.mu + self.p
+        return f
 
     def torques(self, x_dd: ArrayLike) -> FloatArray:
         """Joint torques ``tau = J^T (Lambda x_dd + mu + p)`` for a desired TCP acceleration.
@@ -95,7 +89,8 @@ class CartesianDynamics:
         >>> np.round(robot.jacobian(q) @ qdd, 9) + 0.0
         array([0., 0., 1., 0., 0., 0.])
         """
-        return np.einsum("...ji,...j->...i", self.J, self.wrench(x_dd))
+        tau: FloatArray = np.einsum("...ji,...j->...i", self.J, self.wrench(x_dd))
+        return tau
 
 
 def jacobian_derivative_times_velocity(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
@@ -136,8 +131,10 @@ def jacobian_derivative_times_velocity(chain: Any, q: ArrayLike, qd: ArrayLike) 
     array([-4.,  0.,  0.,  0.,  0.,  0.])
     """
     chain = as_chain(chain)
-    _, (qa, qda) = check_states(chain.n_joints, q=q, qd=qd)
-    return np.einsum("...ij,...j->...i", jacobian_derivative(chain, qa, qda), qda)
+    _, a = check_states(chain.n_joints, q=q, qd=qd)
+    qa, qda = a["q"], a["qd"]
+    acc: FloatArray = np.einsum("...ij,...j->...i", jacobian_derivative(chain, qa, qda), qda)
+    return acc
 
 
 def cartesian_dynamics(chain: Any, q: ArrayLike, qd: ArrayLike, *,
@@ -190,26 +187,26 @@ def cartesian_dynamics(chain: Any, q: ArrayLike, qd: ArrayLike, *,
     ((6, 6), True)
     """
     chain = as_chain(chain)
-    model = dynamics_model(chain)
-    n = model.n
-    batch, (qa, qda) = check_states(n, q=q, qd=qd)
+    n = chain.n_joints
+    batch, a = check_states(n, q=q, qd=qd)
+    qa, qda = a["q"], a["qd"]
     qa = np.broadcast_to(qa, (*batch, n))
     qda = np.broadcast_to(qda, (*batch, n))
     J = jacobian(chain, qa, frame="world")
     M = mass_matrix(chain, qa)
     # M^-1 J^T: one Cholesky factorization per state, the 6 rows of J as right-hand sides
-    Minv_JT = np.swapaxes(_cholesky_solve(M[..., None, :, :], J), -1, -2)
+    Minv_JT = np.swapaxes(solve_spd(M, J), -1, -2)
     if n < 6:
         raise SingularityError(f"J M^-1 J^T (6 x 6) is singular with fewer than 6 joints, "
                                f"got {n}: the TCP cannot be accelerated in every direction")
     raise_if_singular(J, _SINGULAR_TOL, ": a singular configuration, J M^-1 J^T has no "
                       "inverse")
     A = J @ Minv_JT  # J M^-1 J^T, positive definite for a J of full row rank
-    Lambda = np.swapaxes(_cholesky_solve(A[..., None, :, :], np.eye(6)), -1, -2)
+    Lambda = np.swapaxes(solve_spd(A, np.broadcast_to(np.eye(6), A.shape)), -1, -2)
     Lambda = 0.5 * (Lambda + np.swapaxes(Lambda, -1, -2))
     h_v = velocity_torques(chain, qa, qda)
-    if model.has_friction:
-        h_v = h_v + friction_law(chain, qda)
+    if chain.canonical_inertials.has_friction:
+        h_v = h_v + friction_torques(chain, qda)
     G = gravity_torques(chain, qa, gravity=gravity)
     jdqd = jacobian_derivative_times_velocity(chain, qa, qda)
     # Lambda J M^-1 x = (M^-1 J^T Lambda)^T x

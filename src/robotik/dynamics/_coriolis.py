@@ -7,9 +7,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.dynamics._batch import check_states
-from robotik.dynamics._model import as_chain, dynamics_model
-from robotik.dynamics._spatial import crf, crm, world_axes_and_inertias
+from robotik.kinematics import as_chain
+
+from ._batch import check_states
+from ._spatial import crf, crm, world_axes_and_inertias
 
 __all__ = ["coriolis_matrix", "mass_matrix_derivatives"]
 
@@ -35,7 +36,8 @@ def _derivatives(chain: Any, q: FloatArray) -> FloatArray:
     DM = D[..., :, mx, :, :]  # [k, i, j] -> D[k, max(i, j)]
     t1 = np.einsum("...kia,...ijab,...jb->...kij", X, IcM, S, optimize=True)
     t3 = np.einsum("...ia,...kijab,...jb->...kij", S, DM, S, optimize=True)
-    return t1 + np.swapaxes(t1, -1, -2) + t3
+    dM: FloatArray = t1 + np.swapaxes(t1, -1, -2) + t3
+    return dM
 
 
 def mass_matrix_derivatives(chain: Any, q: ArrayLike) -> FloatArray:
@@ -75,8 +77,8 @@ def mass_matrix_derivatives(chain: Any, q: ArrayLike) -> FloatArray:
     (1, 1, 1)
     """
     chain = as_chain(chain)
-    dynamics_model(chain)
-    _, (qa,) = check_states(chain.n_joints, q=q)
+    _, a = check_states(chain.n_joints, q=q)
+    qa = a["q"]
     return _derivatives(chain, qa)
 
 
@@ -129,13 +131,14 @@ def coriolis_matrix(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
            [ 0.5,  0. ]])
     """
     chain = as_chain(chain)
-    dynamics_model(chain)
     n = chain.n_joints
-    batch, (qa, qda) = check_states(n, q=q, qd=qd)
+    batch, a = check_states(n, q=q, qd=qd)
+    qa, qda = a["q"], a["qd"]
     qa = np.broadcast_to(qa, (*batch, n))
     qda = np.broadcast_to(qda, (*batch, n))
     dM = _derivatives(chain, qa)
     a = np.einsum("...kij,...k->...ij", dM, qda)
     b = np.einsum("...jik,...k->...ij", dM, qda)
     c = np.einsum("...ijk,...k->...ij", dM, qda)
-    return 0.5 * (a + b - c)
+    C: FloatArray = 0.5 * (a + b - c)
+    return C

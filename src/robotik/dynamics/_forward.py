@@ -1,27 +1,40 @@
 """Direct (forward) dynamics: joint accelerations for given torques, by a Cholesky solve.
 
-One state (no TCP wrench) takes a lean path: the RNEA bias and the CRBA mass matrix on
-Python floats, then a hand-written Cholesky solve on floats (no validation repeated, no
-LAPACK call overhead). Batches go through the column kernels and a vectorized solve.
+One kernel for one state (Python floats) and a batch (numpy columns): the Newton-Euler bias,
+the composite-rigid-body mass matrix (sharing the joint transforms) and the Cholesky solve of
+:mod:`robotik.dynamics._kernels`.
 """
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import FLOAT, Column, Ops, run_batch, single
 from robotik._validation import check_array
-from robotik.dynamics._batch import base_gravity, check_states, fast_list
-from robotik.dynamics._kernels import crba_columns, rnea_columns
-from robotik.dynamics._model import as_chain, dynamics_model
-from robotik.dynamics._terms import GRAVITY, inverse_dynamics, mass_matrix
-from robotik.errors import SingularityError
+from robotik.kinematics import Chain, as_chain
 
-__all__ = ["cholesky_solve", "forward_dynamics"]
+from ._batch import (
+    GRAVITY,
+    base_gravity,
+    check_states,
+    check_wrench,
+    joint_lists,
+    tcp_wrench_in_last_frame,
+)
+from ._kernels import (
+    cholesky_factor,
+    cholesky_substitute,
+    composite_inertia_matrix,
+    friction,
+    joint_transforms,
+    newton_euler,
+)
+
+__all__ = ["cholesky_solve", "forward_dynamics", "solve_spd"]
 
 FloatArray = NDArray[np.float64]
 
@@ -63,80 +76,53 @@ def cholesky_solve(M: ArrayLike, b: ArrayLike) -> FloatArray:
         raise ValueError(f"Expected M with shape (..., n, n), got shape {Ma.shape}")
     ba = check_array(b, "b", (n,), what="right-hand sides")
     try:
-        np.broadcast_shapes(Ma.shape[:-2], ba.shape[:-1])
+        batch = np.broadcast_shapes(Ma.shape[:-2], ba.shape[:-1])
     except ValueError:
         raise ValueError(f"Expected M and b with broadcastable batch shapes, got shapes "
                          f"{Ma.shape} and {ba.shape}") from None
-    return _cholesky_solve(Ma, ba)
+    return solve_spd(Ma, ba[..., None, :], batch)[..., 0, :]
 
 
-_NOT_SPD = ("mass matrix is not positive definite (does every joint move a mass "
-            "with inertia?)")
+def solve_spd(M: FloatArray, B: FloatArray, batch: tuple[int, ...] | None = None) -> FloatArray:
+    """``X`` with ``M X_k = B_k`` for checked M (..., n, n) and k right-hand sides B (..., k, n).
 
-
-def _cholesky_solve_floats(M: list[list[float]], b: list[float]) -> list[float]:
-    """Solve ``M x = b`` for one small SPD matrix given as nested lists of Python floats.
-
-    Plain Cholesky ``M = L L^T`` (lower triangle of M only) with forward and backward
-    substitution; cheaper than any numpy/LAPACK call for the n <= 10 of a robot arm.
+    One Cholesky factorization per M (the kernels of :mod:`._kernels`), then k
+    substitutions; the result has shape ``batch + (k, n)`` (``batch`` defaults to the
+    broadcast of M's and B's batch shapes).
     """
-    n = len(b)
-    L: list[list[float]] = [[0.0] * n for _ in range(n)]
-    for i in range(n):
-        Li = L[i]
-        Mi = M[i]
-        for j in range(i):
-            Lj = L[j]
-            s = Mi[j]
-            for k in range(j):
-                s -= Li[k] * Lj[k]
-            Li[j] = s / Lj[j]
-        s = Mi[i]
-        for k in range(i):
-            s -= Li[k] * Li[k]
-        if not s > 0.0:
-            raise SingularityError(_NOT_SPD)
-        Li[i] = math.sqrt(s)
-    y = [0.0] * n
-    for i in range(n):
-        Li = L[i]
-        s = b[i]
-        for k in range(i):
-            s -= Li[k] * y[k]
-        y[i] = s / Li[i]
-    x = [0.0] * n
-    for i in range(n - 1, -1, -1):
-        s = y[i]
-        for k in range(i + 1, n):
-            s -= L[k][i] * x[k]
-        x[i] = s / L[i][i]
-    return x
-
-
-def _cholesky_solve(M: FloatArray, b: FloatArray) -> FloatArray:
-    """:func:`cholesky_solve` for checked float arrays."""
-    if M.ndim == 2:
-        try:
-            factor = scipy.linalg.cho_factor(M, lower=True, check_finite=False)
-        except np.linalg.LinAlgError as exc:
-            raise SingularityError(_NOT_SPD) from exc
-        if b.ndim <= 2:  # one vector, or a stack of right-hand sides as rows
-            return np.asarray(scipy.linalg.cho_solve(factor, b.T, check_finite=False).T)
-    try:
-        L = np.linalg.cholesky(M)
-    except np.linalg.LinAlgError as exc:
-        raise SingularityError(_NOT_SPD) from exc
     n = M.shape[-1]
-    b = np.broadcast_to(b, np.broadcast_shapes(b.shape, M.shape[:-1]))
-    y = np.empty(b.shape)
-    for i in range(n):
-        y[..., i] = (b[..., i] - np.einsum("...k,...k->...", L[..., i, :i], y[..., :i])) / L[
-            ..., i, i]
-    x = np.empty(b.shape)
-    for i in range(n - 1, -1, -1):
-        x[..., i] = (y[..., i] - np.einsum("...k,...k->...", L[..., i + 1:, i], x[..., i + 1:])
-                     ) / L[..., i, i]
-    return x
+    k = B.shape[-2]
+    if batch is None:
+        batch = np.broadcast_shapes(M.shape[:-2], B.shape[:-2])
+    if not batch:
+        Ml, Bl = single(M, (n, n)), single(B, (k, n))
+        if Ml is not None and Bl is not None:
+            L = cholesky_factor(FLOAT, [Ml[i * n:i * n + i + 1] for i in range(n)])
+            return np.array([cholesky_substitute(L, Bl[r * n:(r + 1) * n])
+                             for r in range(k)])
+
+    def kernel(ops: Ops, m: list[Column], b: list[Column]) -> list[Column]:
+        L = cholesky_factor(ops, [m[i * n:i * n + i + 1] for i in range(n)])
+        return [x for r in range(k) for x in cholesky_substitute(L, b[r * n:(r + 1) * n])]
+
+    out = run_batch(kernel, [M.reshape(*M.shape[:-2], n * n), B.reshape(*B.shape[:-2], k * n)],
+                    tuple(batch), k * n)
+    return out.reshape(*batch, k, n)
+
+
+def _accelerations(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Column],
+                   tau: Sequence[Column], gravity: tuple[float, float, float],
+                   wrench: Sequence[Column] | None) -> list[Column]:
+    """The forward-dynamics kernel: ``M(q)^-1 (tau - h(q, qd))`` by a Cholesky solve."""
+    prismatic, offsets = joint_lists(chain)
+    joints = joint_transforms(ops, chain, prismatic, offsets, q)
+    bias = newton_euler(chain, joints, qd, None, gravity, wrench)
+    if chain.canonical_inertials.has_friction:
+        rhs = [t - b - f for t, b, f in zip(tau, bias, friction(ops, chain, qd), strict=True)]
+    else:
+        rhs = [t - b for t, b in zip(tau, bias, strict=True)]
+    L = cholesky_factor(ops, composite_inertia_matrix(chain, joints))
+    return cholesky_substitute(L, rhs)
 
 
 def forward_dynamics(
@@ -198,33 +184,29 @@ def forward_dynamics(
     >>> np.round(forward_dynamics(c, [0.0], [0.0], [0.0]), 4)
     array([-19.62])
     """
-    chain = as_chain(chain)
-    model = dynamics_model(chain)
+    c = as_chain(chain)
+    n = c.n_joints
+    g = base_gravity(c, gravity)
     if f_tcp is None:
-        # lean path for one state: the RNEA bias and the CRBA mass matrix on Python floats
-        # (the kernels of inverse_dynamics and mass_matrix), then a Cholesky solve on floats
-        n = model.n
-        ql, qdl, tl = fast_list(q, n), fast_list(qd, n), fast_list(tau, n)
+        ql, qdl, tl = single(q, (n,)), single(qd, (n,)), single(tau, (n,))
         if ql is not None and qdl is not None and tl is not None:
-            g = base_gravity(model.base, gravity)
-            lean = rnea_columns(model, ql, qdl, [0.0] * n, g, None, math.sin, math.cos)
-            if model.has_friction:
-                for i, joint in enumerate(model.joints):
-                    v = qdl[i]
-                    lean[i] += joint[8] * v + (joint[9] if v > 0 else -joint[9] if v < 0
-                                               else 0.0)
-            return np.array(_cholesky_solve_floats(crba_columns(model, ql, math.sin, math.cos),
-                                                  [tl[i] - lean[i] for i in range(n)]))
-    t = check_array(tau, "tau", (model.n,), what="joint torques")
-    zero = np.zeros(model.n)
+            return np.array(_accelerations(FLOAT, c, ql, qdl, tl, g, None))
+    ta = check_array(tau, "tau", (n,), what="joint torques")
     try:
-        bias = inverse_dynamics(chain, q, qd, zero, f_tcp=f_tcp, gravity=gravity)
+        batch, a = check_states(n, q=q, qd=qd)
     except ValueError:
-        check_states(model.n, q=q, qd=qd, tau=t)  # name the caller's arguments, not qdd
+        check_states(n, q=q, qd=qd, tau=ta)  # name all three arguments
         raise
     try:
-        rhs = t - bias
+        batch = tuple(np.broadcast_shapes(batch, ta.shape[:-1]))
     except ValueError:
         raise ValueError(f"Expected tau with a batch shape that broadcasts against q's and "
-                         f"qd's {bias.shape[:-1]}, got shape {t.shape}") from None
-    return _cholesky_solve(mass_matrix(chain, q), rhs)
+                         f"qd's {batch}, got shape {ta.shape}") from None
+    if f_tcp is None:
+        return run_batch(lambda ops, cq, cqd, ct: _accelerations(ops, c, cq, cqd, ct, g, None),
+                         [a["q"], a["qd"], ta], batch, n)
+    batch, f = check_wrench(f_tcp, batch)
+    qb = np.broadcast_to(a["q"], (*batch, n))
+    fb = tcp_wrench_in_last_frame(c, qb, np.broadcast_to(f, (*batch, 6)))
+    return run_batch(lambda ops, cq, cqd, ct, cf: _accelerations(ops, c, cq, cqd, ct, g, cf),
+                     [qb, a["qd"], ta, fb], batch, n)

@@ -1,14 +1,17 @@
-"""Recursive Newton-Euler and composite-rigid-body kernels on columns.
+"""The dynamics column kernels: joint transforms, Newton-Euler, composite bodies, Cholesky.
 
-Both kernels take lists of joint values whose entries are either Python floats (one state,
-with ``math.sin``/``math.cos``) or 1-D numpy arrays of equal length (a batch, with
-``np.sin``/``np.cos``): the same ``+ - *`` code serves both. They work in the canonical
-joint frames of :mod:`robotik.dynamics._model` (every joint moves about or along its z axis).
+Each kernel is written once with ``+ - * /`` and the operations object ``ops`` of
+:mod:`robotik._columns`: its entries are Python floats for one state (``ops`` =
+:data:`~robotik._columns.FLOAT`) or 1-D numpy columns for a batch (:data:`~robotik._columns.ARRAY`,
+driven by :func:`~robotik._columns.run_batch`). They work in the chain's canonical joint frames
+(:attr:`Chain.canonical <robotik.kinematics.Chain.canonical>`): every joint moves about or along
+its own z axis, with the link inertials of :attr:`Chain.canonical_inertials
+<robotik.kinematics.Chain.canonical_inertials>` (mass m, first moment h = m c, rotational
+inertia I about the joint origin).
 
 Notation (Craig, ch. 6): in frame i, ``w`` angular velocity, ``wd`` angular acceleration,
-``vd`` linear acceleration of the frame origin (gravity enters as a base acceleration
-``-g``), ``h = m c`` first mass moment, ``I`` rotational inertia about the origin. The
-body's Newton-Euler wrench at its origin is
+``vd`` linear acceleration of the frame origin (gravity enters as a base acceleration ``-g``).
+The body's Newton-Euler wrench about its origin is
 
     f = m vd + wd x h + w x (w x h),      n = I wd + w x (I w) + h x vd,
 
@@ -19,67 +22,101 @@ and the backward pass accumulates ``f_i = F_i + R f_{i+1}``,
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from typing import Any
+from operator import mul
+from typing import TypeAlias
 
-from robotik.dynamics._model import DynamicsModel
+from robotik._columns import Column, Ops
+from robotik.errors import SingularityError
+from robotik.kinematics import Chain
 
-__all__ = ["crba_columns", "rnea_columns"]
+__all__ = [
+    "JointTransform",
+    "cholesky_factor",
+    "cholesky_substitute",
+    "composite_inertia_matrix",
+    "friction",
+    "full_matrix",
+    "joint_transforms",
+    "newton_euler",
+]
+
+#: ``(x, y, z) -> R v`` with a constant rotation folded in (``Chain.canonical.rotate``).
+Rotation: TypeAlias = Callable[[Column, Column, Column], tuple[Column, Column, Column]]
+#: Per joint: ``rotate`` (R'_i v), ``rotate_back`` (R'_i^T v), cos and sin of the joint angle
+#: (1 and 0 for a prismatic joint), the joint origin p in the parent frame and whether the
+#: joint is prismatic. The rotation from joint frame i to its parent is ``R'_i Rz(theta_i)``.
+JointTransform: TypeAlias = tuple[Rotation, Rotation, Column, Column, Column, Column, Column,
+                                  bool]
+
+NOT_POSITIVE_DEFINITE = ("mass matrix is not positive definite (does every joint move a mass "
+                         "with inertia?)")
 
 
-def rnea_columns(
-    model: DynamicsModel,
-    q: Sequence[Any],
-    qd: Sequence[Any] | None,
-    qdd: Sequence[Any] | None,
-    gravity: tuple[float, float, float],
-    fext: Sequence[Any] | None,
-    sin: Callable[[Any], Any],
-    cos: Callable[[Any], Any],
-) -> list[Any]:
-    """Joint torques of the rigid-body dynamics (no friction), one entry per joint.
+def joint_transforms(ops: Ops, chain: Chain, prismatic: Sequence[bool],
+                     offsets: Sequence[float], q: Sequence[Column]) -> list[JointTransform]:
+    """The parent-to-child transforms of every joint at the joint values ``q``.
 
-    ``gravity`` is given in the base (link 0) frame; ``fext`` is the wrench
-    (fx, fy, fz, nx, ny, nz) the last body exerts on its environment, in frame n' about its
-    origin (or None). ``qd``/``qdd`` None mean zero.
+    ``prismatic`` and ``offsets`` are the chain's, as Python values (``chain.prismatic``
+    and ``chain.offsets`` as lists); a prismatic joint slides its origin along its axis,
+    ``p + theta R'_i e_z``.
     """
-    zero = 0.0
-    # base: at rest, accelerated upwards by -g
-    wx = wy = wz = zero
-    ax = ay = az = zero
-    vx, vy, vz = -gravity[0], -gravity[1], -gravity[2]
+    frames = chain.canonical
+    out: list[JointTransform] = []
+    for rotate, back, (px, py, pz), r, pris, off, qi in zip(
+            frames.rotate, frames.rotate_back, frames.positions, frames.rotations, prismatic,
+            offsets, q, strict=True):
+        theta = qi + off
+        if pris:
+            out.append((rotate, back, 1.0, 0.0, px + r[2] * theta, py + r[5] * theta,
+                        pz + r[8] * theta, True))
+        else:
+            out.append((rotate, back, ops.cos(theta), ops.sin(theta), px, py, pz, False))
+    return out
+
+
+def newton_euler(chain: Chain, joints: Sequence[JointTransform], qd: Sequence[Column] | None,
+                 qdd: Sequence[Column] | None, gravity: tuple[float, float, float],
+                 wrench: Sequence[Column] | None) -> list[Column]:
+    """Joint torques of the rigid-body dynamics (recursive Newton-Euler, no friction).
+
+    ``gravity`` is given in the base (link 0) frame; ``wrench`` is the wrench
+    (fx, fy, fz, nx, ny, nz) the last body exerts on its environment, in the canonical last
+    frame about its origin (or None). ``qd``/``qdd`` None mean zero.
+    """
+    inertials = chain.canonical_inertials
+    zero: Column = 0.0
+    # the base is at rest, accelerated upwards by -g
+    wx: Column = 0.0
+    wy: Column = 0.0
+    wz: Column = 0.0
+    ax: Column = 0.0
+    ay: Column = 0.0
+    az: Column = 0.0
+    vx: Column = -gravity[0]
+    vy: Column = -gravity[1]
+    vz: Column = -gravity[2]
     moving = False  # whether w is non-zero so far (skips work at the base)
     spinning = False  # whether wd is non-zero so far
-    rot: list[tuple[Any, ...]] = []
-    forces: list[list[Any]] = []
-    for i, joint in enumerate(model.joints):
-        pris, off, _, p, rz, m, h, inertia, _, _ = joint
-        px, py, pz = p
-        theta = q[i] + off
-        dq = qd[i] if qd is not None else zero
-        ddq = qdd[i] if qdd is not None else zero
-        if pris:
-            c, s = 1.0, 0.0
-            px = px + rz[0] * theta
-            py = py + rz[1] * theta
-            pz = pz + rz[2] * theta
+    forces: list[tuple[Column, Column, Column, Column, Column, Column]] = []
+    for i, ((_, back, c, s, px, py, pz, pris), m, (hx, hy, hz),
+            (Ixx, Ixy, Ixz, Iyy, Iyz, Izz)) in enumerate(zip(
+                joints, inertials.masses, inertials.first_moments, inertials.inertias,
+                strict=True)):
+        # acceleration of the new origin in the parent frame: wd x p + w x (w x p) + vd
+        if spinning:
+            tx = ay * pz - az * py + vx
+            ty = az * px - ax * pz + vy
+            tz = ax * py - ay * px + vz
         else:
-            c, s = cos(theta), sin(theta)
-        # acceleration of the new origin in the parent frame
-        if moving or spinning:
-            # t = wd x p + w x (w x p) + vd
-            tx = ay * pz - az * py
-            ty = az * px - ax * pz
-            tz = ax * py - ay * px
+            tx, ty, tz = vx, vy, vz
+        if moving:
             ux = wy * pz - wz * py
             uy = wz * px - wx * pz
             uz = wx * py - wy * px
-            tx = tx + wy * uz - wz * uy + vx
-            ty = ty + wz * ux - wx * uz + vy
-            tz = tz + wx * uy - wy * ux + vz
-        else:
-            tx, ty, tz = vx, vy, vz
-        # rotate into the new frame: R^T = Rz^T R'^T
-        back = model.rotate_back[i]
+            tx = tx + wy * uz - wz * uy
+            ty = ty + wz * ux - wx * uz
+            tz = tz + wx * uy - wy * ux
+        # into the new frame: R^T = Rz^T R'^T
         bx, by, vz = back(tx, ty, tz)
         vx = c * bx + s * by
         vy = c * by - s * bx
@@ -94,31 +131,33 @@ def rnea_columns(
         if pris:
             if qd is not None and moving:
                 # Coriolis term 2 w x (dq z)
-                vx = vx + 2.0 * wy * dq
-                vy = vy - 2.0 * wx * dq
-            vz = vz + ddq
+                vx = vx + 2.0 * wy * qd[i]
+                vy = vy - 2.0 * wx * qd[i]
+            if qdd is not None:
+                vz = vz + qdd[i]
         else:
             if qd is not None:
                 if moving:
                     # wd += w_parent' x (dq z)
-                    ax = ax + wy * dq
-                    ay = ay - wx * dq
+                    ax = ax + wy * qd[i]
+                    ay = ay - wx * qd[i]
                     spinning = True
-                wz = wz + dq
+                wz = wz + qd[i]
                 moving = True
             if qdd is not None:
-                az = az + ddq
+                az = az + qdd[i]
                 spinning = True
         # Newton-Euler wrench of body i about its origin
-        hx, hy, hz = h
-        Ixx, Ixy, Ixz, Iyy, Iyz, Izz = inertia
-        fx = m * vx + ay * hz - az * hy
-        fy = m * vy + az * hx - ax * hz
-        fz = m * vz + ax * hy - ay * hx
+        fx = m * vx
+        fy = m * vy
+        fz = m * vz
         nx = hy * vz - hz * vy
         ny = hz * vx - hx * vz
         nz = hx * vy - hy * vx
         if spinning:
+            fx = fx + ay * hz - az * hy
+            fy = fy + az * hx - ax * hz
+            fz = fz + ax * hy - ay * hx
             nx = nx + Ixx * ax + Ixy * ay + Ixz * az
             ny = ny + Ixy * ax + Iyy * ay + Iyz * az
             nz = nz + Ixz * ax + Iyz * ay + Izz * az
@@ -135,142 +174,165 @@ def rnea_columns(
             nx = nx + wy * lz - wz * ly
             ny = ny + wz * lx - wx * lz
             nz = nz + wx * ly - wy * lx
-        forces.append([fx, fy, fz, nx, ny, nz])
-        rot.append((model.rotate[i], c, s, px, py, pz))
-    # backward pass
-    n = model.n
-    tau: list[Any] = [zero] * n
-    if fext is not None:
-        fx, fy, fz, nx, ny, nz = fext
-        have = True
+        forces.append((fx, fy, fz, nx, ny, nz))
+    # backward pass, from the tip to the base
+    n = len(joints)
+    if n == 0:
+        return []
+    tau: list[Column] = [zero] * n
+    if wrench is not None:
+        fx, fy, fz, nx, ny, nz = wrench
+        fx, fy, fz = forces[-1][0] + fx, forces[-1][1] + fy, forces[-1][2] + fz
+        nx, ny, nz = forces[-1][3] + nx, forces[-1][4] + ny, forces[-1][5] + nz
     else:
-        fx = fy = fz = nx = ny = nz = zero
-        have = False
-    for i in range(n - 1, -1, -1):
-        F = forces[i]
-        if have:
-            fx = F[0] + fx
-            fy = F[1] + fy
-            fz = F[2] + fz
-            nx = F[3] + nx
-            ny = F[4] + ny
-            nz = F[5] + nz
-        else:
-            fx, fy, fz, nx, ny, nz = F
-            have = True
-        tau[i] = fz if model.joints[i][0] else nz
-        if i == 0:
-            break
-        rotate, c, s, px, py, pz = rot[i]
+        fx, fy, fz, nx, ny, nz = forces[-1]
+    for i in range(n - 1, 0, -1):
+        rotate, _, c, s, px, py, pz, pris = joints[i]
+        tau[i] = fz if pris else nz
         # to the parent frame: R = R' Rz
         fx, fy, fz = rotate(c * fx - s * fy, s * fx + c * fy, fz)
         mx, my, mz = rotate(c * nx - s * ny, s * nx + c * ny, nz)
-        nx = mx + py * fz - pz * fy
-        ny = my + pz * fx - px * fz
-        nz = mz + px * fy - py * fx
+        F = forces[i - 1]
+        nx = F[3] + (mx + py * fz - pz * fy)
+        ny = F[4] + (my + pz * fx - px * fz)
+        nz = F[5] + (mz + px * fy - py * fx)
+        fx, fy, fz = F[0] + fx, F[1] + fy, F[2] + fz
+    tau[0] = fz if joints[0][7] else nz
     return tau
 
 
-def crba_columns(
-    model: DynamicsModel,
-    q: Sequence[Any],
-    sin: Callable[[Any], Any],
-    cos: Callable[[Any], Any],
-) -> list[list[Any]]:
-    """The joint-space mass matrix (composite rigid bodies), as nested lists (rows).
+def composite_inertia_matrix(chain: Chain, joints: Sequence[JointTransform]
+                             ) -> list[list[Column]]:
+    """The joint-space mass matrix by composite rigid bodies, as lower-triangle rows.
 
-    Composite inertias (m, h, I about the origin) are accumulated from the tip to the base;
-    column j is the wrench that the composite body j needs for a unit acceleration of joint
-    j, carried down to the base: ``M_ij = n_i . z`` (or ``f_i . z``).
+    Row i holds ``M_i0 .. M_ii`` (M is symmetric). Composite inertias (m, h, I about the
+    origin) are accumulated from the tip to the base. Column j is the wrench the composite
+    body j needs for a unit acceleration of joint j (``[-h_y, h_x, 0; I_xz, I_yz, I_zz]`` for
+    a revolute joint), carried down towards the base: ``M_ij = n_i . z`` (or ``f_i . z``) in
+    frame i.
     """
-    n = model.n
-    rot = []
-    for i, joint in enumerate(model.joints):
-        pris, off, _, p, rz, *_ = joint
-        theta = q[i] + off
-        if pris:
-            rot.append((model.rotate[i], 1.0, 0.0, p[0] + rz[0] * theta, p[1] + rz[1] * theta,
-                        p[2] + rz[2] * theta, True))
-        else:
-            rot.append((model.rotate[i], cos(theta), sin(theta), p[0], p[1], p[2], False))
-    comp: list[Any] = [None] * n
-    Mrows: list[list[Any]] = [[0.0] * n for _ in range(n)]
-    m_c = 0.0
-    hx = hy = hz = 0.0
-    Ixx = Ixy = Ixz = Iyy = Iyz = Izz = 0.0
+    inertials = chain.canonical_inertials
+    n = len(joints)
+    m_c: Column = 0.0
+    hx: Column = 0.0
+    hy: Column = 0.0
+    hz: Column = 0.0
+    Ixx: Column = 0.0
+    Ixy: Column = 0.0
+    Ixz: Column = 0.0
+    Iyy: Column = 0.0
+    Iyz: Column = 0.0
+    Izz: Column = 0.0
+    rows: list[list[Column]] = []  # M_jj, M_j(j-1), ..., built from the tip (reversed below)
+    # the columns j >= i carried into the current frame i: (row j, f, n)
+    columns: list[tuple[list[Column], Column, Column, Column, Column, Column, Column]] = []
     for i in range(n - 1, -1, -1):
-        joint = model.joints[i]
-        m_i = joint[5]
-        h = joint[6]
-        inertia = joint[7]
-        m_c = m_c + m_i
-        hx, hy, hz = hx + h[0], hy + h[1], hz + h[2]
-        Ixx, Ixy, Ixz = Ixx + inertia[0], Ixy + inertia[1], Ixz + inertia[2]
-        Iyy, Iyz, Izz = Iyy + inertia[3], Iyz + inertia[4], Izz + inertia[5]
-        comp[i] = (m_c, hx, hy, hz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz)
+        rotate, _, c, s, px, py, pz, pris = joints[i]
+        bx, by, bz = inertials.first_moments[i]
+        bxx, bxy, bxz, byy, byz, bzz = inertials.inertias[i]
+        m_c = m_c + inertials.masses[i]
+        hx, hy, hz = hx + bx, hy + by, hz + bz
+        Ixx, Ixy, Ixz = Ixx + bxx, Ixy + bxy, Ixz + bxz
+        Iyy, Iyz, Izz = Iyy + byy, Iyz + byz, Izz + bzz
+        if pris:
+            row = [m_c]
+            columns.append((row, 0.0, 0.0, m_c, hy, -hx, 0.0))
+        else:
+            row = [Izz]
+            columns.append((row, -hy, hx, 0.0, Ixz, Iyz, Izz))
+        rows.append(row)
         if i == 0:
             break
-        # carry the composite body into the parent's frame: R = R' Rz, origin at p
-        Rs, c, s, px, py, pz, pris = rot[i]
-        if pris:
-            bx, by = hx, hy
-            Jxx, Jyy, Jxy, Jxz, Jyz = Ixx, Iyy, Ixy, Ixz, Iyz
-        else:
-            bx = c * hx - s * hy
-            by = s * hx + c * hy
-            # Rz I Rz^T
-            cc, ss, cs = c * c, s * s, c * s
-            Jxx = cc * Ixx - 2.0 * cs * Ixy + ss * Iyy
-            Jyy = ss * Ixx + 2.0 * cs * Ixy + cc * Iyy
-            Jxy = cs * (Ixx - Iyy) + (cc - ss) * Ixy
-            Jxz = c * Ixz - s * Iyz
-            Jyz = s * Ixz + c * Iyz
-        Jzz = Izz
-        gx, gy, gz = Rs(bx, by, hz)  # g = R h
-        # K = R' J R'^T: R' times the columns of J, then R' times the rows of the result
-        b0 = Rs(Jxx, Jxy, Jxz)
-        b1 = Rs(Jxy, Jyy, Jyz)
-        b2 = Rs(Jxz, Jyz, Jzz)
-        Kxx, Kxy, Kxz = Rs(b0[0], b1[0], b2[0])
-        _, Kyy, Kyz = Rs(b0[1], b1[1], b2[1])
-        Kzz = Rs(b0[2], b1[2], b2[2])[2]
-        # parallel axis about the parent origin (body origin at p, first moment g = R h):
-        # I_o' = I_o + m (p.p E - p p^T) + 2 (p.g) E - p g^T - g p^T
-        pp = px * px + py * py + pz * pz
-        pg = px * gx + py * gy + pz * gz
-        diag = m_c * pp + 2.0 * pg
-        Ixx = Kxx + diag - m_c * px * px - 2.0 * px * gx
-        Iyy = Kyy + diag - m_c * py * py - 2.0 * py * gy
-        Izz = Kzz + diag - m_c * pz * pz - 2.0 * pz * gz
-        Ixy = Kxy - m_c * px * py - px * gy - gx * py
-        Ixz = Kxz - m_c * px * pz - px * gz - gx * pz
-        Iyz = Kyz - m_c * py * pz - py * gz - gy * pz
-        hx, hy, hz = gx + m_c * px, gy + m_c * py, gz + m_c * pz
-    for j in range(n):
-        m_c, hx, hy, hz, Ixx, Ixy, Ixz, Iyy, Iyz, Izz = comp[j]
-        if model.joints[j][0]:
-            fx, fy, fz = 0.0, 0.0, m_c
-            nx, ny, nz = hy, -hx, 0.0
-            Mrows[j][j] = m_c
-        else:
-            fx, fy, fz = -hy, hx, 0.0
-            nx, ny, nz = Ixz, Iyz, Izz
-            Mrows[j][j] = Izz
-        for i in range(j - 1, -1, -1):
-            Rs, c, s, px, py, pz, pris = rot[i + 1]
-            if not pris:
-                fx, fy = c * fx - s * fy, s * fx + c * fy
-                nx, ny = c * nx - s * ny, s * nx + c * ny
-            fx, fy, fz = Rs(fx, fy, fz)
-            mx, my, mz = Rs(nx, ny, nz)
-            if model.joints[i][0]:
-                Mrows[i][j] = Mrows[j][i] = fz
-            else:
-                nz = mz + px * fy - py * fx
-                Mrows[i][j] = Mrows[j][i] = nz
-            if i:
-                nx = mx + py * fz - pz * fy
-                ny = my + pz * fx - px * fz
-                if model.joints[i][0]:
-                    nz = mz + px * fy - py * fx
-    return Mrows
+        # carry the columns into the parent's frame (R = R' Rz, origin at p) and read
+        # M_j(i-1) there; Rz is the identity (c = 1, s = 0) for a prismatic joint
+        force = joints[i - 1][7]
+        more = i > 1  # whether the columns go on to frame i - 2
+        carried = []
+        for row, fx, fy, fz, nx, ny, nz in columns:
+            fx, fy, fz = rotate(c * fx - s * fy, s * fx + c * fy, fz)
+            mx, my, mz = rotate(c * nx - s * ny, s * nx + c * ny, nz)
+            nz = mz + px * fy - py * fx
+            row.append(fz if force else nz)
+            if more:
+                carried.append((row, fx, fy, fz, mx + py * fz - pz * fy,
+                                my + pz * fx - px * fz, nz))
+        columns = carried
+        # and the composite body: the rotation Rz, then R', then the parallel axis
+        # I' = K + m (p.p E - p p^T) + 2 (p.g) E - p g^T - g p^T, h' = g + m p, where
+        # g = R h and K = R' J R'^T with J = Rz I Rz^T (R' times the columns, then the rows)
+        cc, ss, cs = c * c, s * s, c * s
+        g0, g1, g2 = rotate(c * hx - s * hy, s * hx + c * hy, hz)
+        Jxy = cs * (Ixx - Iyy) + (cc - ss) * Ixy
+        Jxz = c * Ixz - s * Iyz
+        Jyz = s * Ixz + c * Iyz
+        a0, a1, a2 = rotate(cc * Ixx - 2.0 * cs * Ixy + ss * Iyy, Jxy, Jxz)
+        b0, b1, b2 = rotate(Jxy, ss * Ixx + 2.0 * cs * Ixy + cc * Iyy, Jyz)
+        d0, d1, d2 = rotate(Jxz, Jyz, Izz)
+        hx, hy, hz = g0 + m_c * px, g1 + m_c * py, g2 + m_c * pz
+        ex, ey = hx + g0, hy + g1
+        Izz = rotate(a2, b2, d2)[2] + px * ex + py * ey
+        if more:  # frame 0 needs I_zz only (the rest goes into a column never carried)
+            Kxx, Kxy, Kxz = rotate(a0, b0, d0)
+            _, Kyy, Kyz = rotate(a1, b1, d1)
+            ez = hz + g2
+            Ixx = Kxx + py * ey + pz * ez
+            Iyy = Kyy + px * ex + pz * ez
+            Ixy = Kxy - px * hy - g0 * py
+            Ixz = Kxz - px * hz - g0 * pz
+            Iyz = Kyz - py * hz - g1 * pz
+    rows.reverse()
+    for row in rows:
+        row.reverse()
+    return rows
+
+
+def full_matrix(lower: Sequence[Sequence[Column]]) -> list[Column]:
+    """The n^2 entries (row-major) of the symmetric matrix with the given lower rows."""
+    n = len(lower)
+    return [lower[i][j] if j <= i else lower[j][i] for i in range(n) for j in range(n)]
+
+
+def cholesky_factor(ops: Ops, M: Sequence[Sequence[Column]]) -> list[list[Column]]:
+    """The Cholesky factor of ``M = L L^T`` from the lower rows of M: the rows of L.
+
+    Row i of either holds entries 0..i. Raises ``SingularityError`` if a pivot is not
+    positive (M not positive definite), for any item of a batch.
+    """
+    L: list[list[Column]] = []
+    for Mi in M:
+        Li: list[Column] = []
+        for j, Lj in enumerate(L):
+            Li.append((Mi[j] - sum(map(mul, Li, Lj))) / Lj[j])
+        d = Mi[-1] - sum(map(mul, Li, Li))
+        if ops.any(d <= 0.0):
+            raise SingularityError(NOT_POSITIVE_DEFINITE)
+        Li.append(ops.sqrt(d))
+        L.append(Li)
+    return L
+
+
+def cholesky_substitute(L: Sequence[Sequence[Column]], b: Sequence[Column]) -> list[Column]:
+    """``x`` with ``L L^T x = b`` (L from :func:`cholesky_factor`): forward, then backward."""
+    x: list[Column] = []
+    for Li, bi in zip(L, b, strict=True):
+        x.append((bi - sum(map(mul, Li, x))) / Li[-1])
+    for i in range(len(x) - 1, -1, -1):
+        Li = L[i]
+        xi = x[i] = x[i] / Li[i]
+        for k in range(i):
+            x[k] = x[k] - Li[k] * xi
+    return x
+
+
+def friction(ops: Ops, chain: Chain, qd: Sequence[Column],
+             direction: Sequence[Column] | None = None) -> list[Column]:
+    """Joint friction ``F_i = f_v,i qd_i + f_c,i d_i`` with ``d_i = sign(qd_i)``.
+
+    :func:`~robotik.dynamics.simulate` passes the slip direction ``d`` it keeps fixed over a
+    step (stick-slip); everything else uses ``sign(qd)`` (``sign(0) = 0``).
+    """
+    inertials = chain.canonical_inertials
+    if direction is None:
+        direction = [ops.sign(v) for v in qd]
+    return [fv * v + fc * d for fv, fc, v, d in zip(inertials.viscous, inertials.coulomb, qd,
+                                                   direction, strict=True)]

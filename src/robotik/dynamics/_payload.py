@@ -8,8 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar, check_vector
-from robotik.dynamics._model import as_chain
-from robotik.kinematics._chain import Chain
+from robotik.kinematics import Chain, as_chain
 
 __all__ = ["combine_inertias", "with_friction", "with_payload"]
 
@@ -110,7 +109,7 @@ def with_payload(chain: Any, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
     >>> float(loaded.masses[-1] - robot.chain.masses[-1])
     4.0
     """
-    chain = as_chain(chain)
+    original = as_chain(chain)
     m_p = check_scalar(mass, "mass", nonnegative=True)
     c_p = check_vector(com, "com", 3)
     I_p = np.zeros((3, 3)) if inertia is None else check_array(inertia, "inertia", (3, 3),
@@ -121,16 +120,16 @@ def with_payload(chain: Any, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
               inertias=I_p[None])
     except ValueError as exc:
         raise ValueError(str(exc).replace("link 1", "the payload")) from None
-    T = chain.flange @ chain.tool
+    T = original.flange @ original.tool
     R = T[:3, :3]
-    n = chain.n_joints
-    m, c, I = combine_inertias(float(chain.masses[-1]), chain.coms[-1], chain.inertias[-1],
-                               m_p, R @ c_p + T[:3, 3], R @ I_p @ R.T)
-    masses = np.array(chain.masses)
-    coms = np.array(chain.coms)
-    inertias = np.array(chain.inertias)
+    n = original.n_joints
+    m, c, I = combine_inertias(float(original.masses[-1]), original.coms[-1],
+                               original.inertias[-1], m_p, R @ c_p + T[:3, 3], R @ I_p @ R.T)
+    masses = np.array(original.masses)
+    coms = np.array(original.coms)
+    inertias = np.array(original.inertias)
     masses[n - 1], coms[n - 1], inertias[n - 1] = m, c, I
-    return chain.replace(masses=masses, coms=coms, inertias=inertias)
+    return original.replace(masses=masses, coms=coms, inertias=inertias)
 
 
 def with_friction(chain: Any, viscous: ArrayLike, coulomb: ArrayLike) -> Chain:
@@ -159,8 +158,8 @@ def with_friction(chain: Any, viscous: ArrayLike, coulomb: ArrayLike) -> Chain:
     >>> with_friction(irb1100(), 0.0, [1, 1, 1, 0.5, 0.5, 0.5]).coulomb.tolist()
     [1.0, 1.0, 1.0, 0.5, 0.5, 0.5]
     """
-    chain = as_chain(chain)
-    n = chain.n_joints
+    original = as_chain(chain)
+    n = original.n_joints
     values = {}
     for name, value in (("viscous", viscous), ("coulomb", coulomb)):
         arr = check_array(value, name, (), what="friction coefficients")
@@ -169,4 +168,5 @@ def with_friction(chain: Any, viscous: ArrayLike, coulomb: ArrayLike) -> Chain:
         if arr.shape != (n,):
             raise ValueError(f"Expected {name} with shape ({n},), got shape {arr.shape}")
         values[name] = arr
-    return chain.replace(**values)  # checks the coefficients
+    # the new chain checks the coefficients (naming the joint)
+    return original.replace(viscous=values["viscous"], coulomb=values["coulomb"])

@@ -27,19 +27,27 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
-import scipy.linalg
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import FLOAT
 from robotik._validation import check_array, check_scalar, check_vector
-from robotik.dynamics._batch import base_gravity, check_states, check_time_span
-from robotik.dynamics._kernels import crba_columns, rnea_columns
-from robotik.dynamics._model import as_chain, dynamics_model
-from robotik.dynamics._spatial import world_axes_and_inertias
-from robotik.dynamics._terms import GRAVITY, mass_matrix
-from robotik.errors import SingularityError
+from robotik.kinematics import Chain, as_chain
+
+from ._batch import GRAVITY, base_gravity, check_states, check_time_span, joint_lists
+from ._kernels import (
+    cholesky_factor,
+    cholesky_substitute,
+    composite_inertia_matrix,
+    friction,
+    full_matrix,
+    joint_transforms,
+    newton_euler,
+)
+from ._spatial import world_axes_and_inertias
+from ._terms import mass_matrix
 
 __all__ = ["Trajectory", "mechanical_energy", "simulate"]
 
@@ -115,7 +123,8 @@ def mechanical_energy(chain: Any, q: ArrayLike, qd: ArrayLike, *,
     """
     chain = as_chain(chain)
     n = chain.n_joints
-    batch, (qa, qda) = check_states(n, q=q, qd=qd)
+    batch, a = check_states(n, q=q, qd=qd)
+    qa, qda = a["q"], a["qd"]
     qa = np.broadcast_to(qa, (*batch, n))
     g = check_vector(gravity, "gravity", 3)
     M = mass_matrix(chain, qa)
@@ -124,27 +133,35 @@ def mechanical_energy(chain: Any, q: ArrayLike, qd: ArrayLike, *,
     # the first mass moment m c sits in the spatial inertia: block [w; v] = m [c]
     h = np.stack([inertia[..., 5, 1], inertia[..., 3, 2], inertia[..., 4, 0]], -1)
     potential = -np.einsum("...kj,j->...", h, g)
-    return kinetic + potential
+    energy: FloatArray = kinetic + potential
+    return energy
 
 
 class _Dynamics:
-    """Lean single-state dynamics on Python floats for the integrator."""
+    """The integrator's single-state dynamics, on Python floats (the forward-dynamics kernels)."""
 
-    def __init__(self, chain: Any, gravity: ArrayLike) -> None:
-        self.model = dynamics_model(chain)
-        self.g = base_gravity(self.model.base, gravity)
-        self.n = self.model.n
-        self.viscous = [float(v) for v in chain.viscous]
-        self.coulomb = [float(v) for v in chain.coulomb]
+    def __init__(self, chain: Chain, gravity: ArrayLike) -> None:
+        self.chain = chain
+        self.g = base_gravity(chain, gravity)
+        self.n = chain.n_joints
+        self.prismatic, self.offsets = joint_lists(chain)
 
     def terms(self, q: list[float], qd: list[float], direction: list[float]) -> tuple[
-            FloatArray, FloatArray]:
-        """M and the bias ``h = V qd + G + f_v qd + f_c d``."""
-        h = rnea_columns(self.model, q, qd, None, self.g, None, math.sin, math.cos)
-        for i in range(self.n):
-            h[i] = h[i] + self.viscous[i] * qd[i] + self.coulomb[i] * direction[i]
-        M = np.array(crba_columns(self.model, q, math.sin, math.cos))
-        return M, np.array(h)
+            list[list[float]], list[float]]:
+        """The lower rows of M and the bias h, as floats."""
+        chain = self.chain
+        joints = joint_transforms(FLOAT, chain, self.prismatic, self.offsets, q)
+        h = newton_euler(chain, joints, qd, None, self.g, None)
+        f = friction(FLOAT, chain, qd, direction)
+        M = composite_inertia_matrix(chain, joints)
+        return (cast(list[list[float]], M),
+                cast(list[float], [a + b for a, b in zip(h, f, strict=True)]))
+
+    def accelerations(self, tau: list[float], q: list[float], qd: list[float],
+                      direction: list[float], free: list[bool]) -> list[float]:
+        """``qdd`` with the non-free joints locked, for drive torques ``tau``."""
+        M, h = self.terms(q, qd, direction)
+        return self.solve(M, [t - b for t, b in zip(tau, h, strict=True)], free)
 
     def stop(self, q: list[float], qd: FloatArray, held: NDArray[np.bool_]) -> FloatArray:
         """Velocities after the joints ``held`` stop: the M-orthogonal projection onto
@@ -152,25 +169,33 @@ class _Dynamics:
         out = np.array(qd, dtype=float)
         free = ~held
         if free.any():
-            M = np.array(crba_columns(self.model, q, math.sin, math.cos))
+            joints = joint_transforms(FLOAT, self.chain, self.prismatic, self.offsets, q)
+            lower = cast(list[list[float]], composite_inertia_matrix(self.chain, joints))
+            M = np.array(full_matrix(lower)).reshape(self.n, self.n)
             coupling = M[np.ix_(free, held)] @ out[held]
-            out[free] += self.solve(M[np.ix_(free, free)], coupling, np.ones(free.sum(), bool))
+            out[free] += self.solve(lower, coupling.tolist(), free.tolist(), compact=True)
         out[held] = 0.0
         return out
 
     @staticmethod
-    def solve(M: FloatArray, rhs: FloatArray, free: NDArray[np.bool_]) -> FloatArray:
-        """Accelerations with the non-free joints locked (qdd = 0 there)."""
-        qdd = np.zeros(len(rhs))
-        if not free.any():
-            return qdd
-        Mf = M[np.ix_(free, free)] if not free.all() else M
-        try:
-            factor = scipy.linalg.cho_factor(Mf, lower=True, check_finite=False)
-        except np.linalg.LinAlgError as exc:
-            raise SingularityError("mass matrix is not positive definite") from exc
-        qdd[free] = scipy.linalg.cho_solve(factor, rhs[free], check_finite=False)
-        return qdd
+    def solve(M: list[list[float]], rhs: list[float], free: list[bool], *,
+              compact: bool = False) -> list[float]:
+        """``M x = rhs`` (M as lower rows) with ``x = 0`` for the joints that are not free.
+
+        ``compact``: ``rhs`` and the result hold the free joints only.
+        """
+        if all(free):
+            return cast(list[float], cholesky_substitute(cholesky_factor(FLOAT, M), rhs))
+        idx = [i for i, f in enumerate(free) if f]
+        sub = [[M[i][j] for j in idx if j <= i] for i in idx]
+        x = cast(list[float], cholesky_substitute(
+            cholesky_factor(FLOAT, sub), rhs if compact else [rhs[i] for i in idx]))
+        if compact:
+            return x
+        out = [0.0] * len(rhs)
+        for i, v in zip(idx, x, strict=True):
+            out[i] = v
+        return out
 
 
 def _torque_source(torque: Any, n: int, steps: int) -> Callable[[int, float, Any, Any],
@@ -271,7 +296,7 @@ def simulate(
     steps = max(1, round((t1 - t0) / h))
     h = (t1 - t0) / steps
     source = _torque_source(torque, n, steps)
-    coulomb = np.array(dyn.coulomb)
+    coulomb = np.array(chain.coulomb)
     sticky = coulomb > 0
 
     T = t0 + h * np.arange(steps + 1, dtype=np.float64)
@@ -287,11 +312,15 @@ def simulate(
                      for i, v in enumerate(qd)]
         stuck = np.array([sticky[i] and qd[i] == 0.0 for i in range(n)])
         tau = np.asarray(source(k, t, np.array(q), np.array(qd)), dtype=float)
-        M, bias = dyn.terms(q, qd, direction)
+        if not stuck.any():
+            qdd = np.array(dyn.accelerations(tau.tolist(), q, qd, direction, [True] * n))
+            return direction, stuck, tau, qdd
+        lower, h = dyn.terms(q, qd, direction)
+        M, bias = np.array(full_matrix(lower)).reshape(n, n), np.array(h)
         while True:
             rhs = tau - bias
             free = ~stuck
-            qdd = dyn.solve(M, rhs, free)
+            qdd = np.array(dyn.solve(lower, rhs.tolist(), free.tolist()))
             if not stuck.any():
                 break
             need = M[stuck] @ qdd - rhs[stuck]  # friction torque the locked joints need
@@ -307,10 +336,9 @@ def simulate(
         return direction, stuck, tau, qdd
 
     def accel(t: float, k: int, q: list[float], qd: list[float], direction: list[float],
-              free: NDArray[np.bool_]) -> FloatArray:
+              free: list[bool]) -> FloatArray:
         tau = np.asarray(source(k, t, np.array(q), np.array(qd)), dtype=float)
-        M, bias = dyn.terms(q, qd, direction)
-        return dyn.solve(M, tau - bias, free)
+        return np.array(dyn.accelerations(tau.tolist(), q, qd, direction, free))
 
     for k in range(steps + 1):
         t = float(T[k])
@@ -318,7 +346,7 @@ def simulate(
         Q[k], QD[k], QDD[k], TAU[k], STUCK[k] = q, qd, a1, tau, stuck
         if k == steps:
             break
-        free = ~stuck
+        free = (~stuck).tolist()
         qa = np.array(q)
         va = np.array(qd)
         if method == "euler":

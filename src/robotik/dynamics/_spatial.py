@@ -8,24 +8,15 @@ prismatic one.
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from numpy.typing import NDArray
 
-from robotik.kinematics._chain import Chain, chain_frames
+from robotik.kinematics import Chain, chain_frames
+from robotik.rotations import skew
 
-__all__ = ["crf", "crm", "skew", "world_axes_and_inertias"]
+__all__ = ["crf", "crm", "world_axes_and_inertias"]
 
 FloatArray = NDArray[np.float64]
-
-
-def skew(v: FloatArray) -> FloatArray:
-    """Skew matrices [v] with [v] u = v x u, shape (..., 3, 3)."""
-    x, y, z = v[..., 0], v[..., 1], v[..., 2]
-    zero = np.zeros_like(x)
-    return np.stack([np.stack([zero, -z, y], -1), np.stack([z, zero, -x], -1),
-                     np.stack([-y, x, zero], -1)], -2)
 
 
 def crm(V: FloatArray) -> FloatArray:
@@ -43,7 +34,8 @@ def crf(V: FloatArray) -> FloatArray:
     return -np.swapaxes(crm(V), -1, -2)
 
 
-def world_axes_and_inertias(chain: Chain, q: FloatArray) -> tuple[Any, ...]:
+def world_axes_and_inertias(chain: Chain, q: FloatArray) -> tuple[FloatArray, FloatArray,
+                                                                   FloatArray]:
     """Joint twists S (..., n, 6), link spatial inertias (..., n, 6, 6) and the TCP pose.
 
     Both at the world origin in world coordinates. Returns ``(S, inertias, T_world_tcp)``.

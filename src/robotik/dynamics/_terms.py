@@ -14,24 +14,36 @@ and serves one state, shape (n,), or any batch, shape (..., n).
 
 from __future__ import annotations
 
-import math
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._columns import FLOAT, Column, Ops, run_batch, single
 from robotik._validation import check_array
-from robotik.dynamics._batch import (
+from robotik.kinematics import Chain, as_chain
+
+from ._batch import (
+    GRAVITY,
+    NO_GRAVITY,
     base_gravity,
     check_states,
-    fast_list,
-    map_columns,
+    check_wrench,
+    joint_lists,
+    single_states,
     tcp_wrench_in_last_frame,
 )
-from robotik.dynamics._kernels import crba_columns, rnea_columns
-from robotik.dynamics._model import as_chain, dynamics_model
+from ._kernels import (
+    composite_inertia_matrix,
+    friction,
+    full_matrix,
+    joint_transforms,
+    newton_euler,
+)
 
 __all__ = [
+    "GRAVITY",
     "friction_torques",
     "gravity_torques",
     "inverse_dynamics",
@@ -42,35 +54,42 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 
-GRAVITY = (0.0, 0.0, -9.81)
+
+def _torques(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Column] | None,
+             qdd: Sequence[Column] | None, gravity: tuple[float, float, float],
+             wrench: Sequence[Column] | None, with_friction: bool) -> list[Column]:
+    """Newton-Euler torques plus (optionally) friction: the kernel of :func:`_rnea`."""
+    prismatic, offsets = joint_lists(chain)
+    joints = joint_transforms(ops, chain, prismatic, offsets, q)
+    tau = newton_euler(chain, joints, qd, qdd, gravity, wrench)
+    if with_friction and qd is not None:
+        return [t + f for t, f in zip(tau, friction(ops, chain, qd), strict=True)]
+    return tau
 
 
 def _rnea(chain: Any, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike | None,
-          f_tcp: ArrayLike | None, gravity: ArrayLike) -> FloatArray:
-    chain = as_chain(chain)
-    model = dynamics_model(chain)
-    n = model.n
-    batch, (qa, qda, qdda) = check_states(n, q=q, qd=qd, qdd=qdd)
-    g = base_gravity(model.base, gravity)
+          f_tcp: ArrayLike | None, gravity: ArrayLike, with_friction: bool) -> FloatArray:
+    """Torques for one state (on floats) or a batch (on columns)."""
+    c = as_chain(chain)
+    n = c.n_joints
+    g = base_gravity(c, gravity)
+    with_friction = with_friction and c.canonical_inertials.has_friction
     if f_tcp is None:
-        return map_columns(
-            batch, [qa, qda, qdda],
-            lambda c_q, c_qd, c_qdd, sin, cos: rnea_columns(model, c_q, c_qd, c_qdd, g, None,
-                                                            sin, cos),
-            (n,))
-    f = check_array(f_tcp, "f_tcp", (6,), what="wrench [force; moment]")
-    try:
-        batch = tuple(np.broadcast_shapes(batch, f.shape[:-1]))
-    except ValueError:
-        raise ValueError(f"Expected f_tcp with a batch shape that broadcasts against the joint "
-                         f"values' {batch}, got shape {f.shape}") from None
+        ql = single(q, (n,))
+        states = single_states(n, qd, qdd)
+        if ql is not None and states is not None:
+            qdl, qddl = states
+            return np.array(_torques(FLOAT, c, ql, qdl, qddl, g, None, with_friction))
+    batch, a = check_states(n, q=q, qd=qd, qdd=qdd)
+    qa, qda, qdda = a["q"], a.get("qd"), a.get("qdd")
+    if f_tcp is None:
+        return run_batch(lambda ops, cq, cqd, cqdd: _torques(
+            ops, c, cq, cqd, cqdd, g, None, with_friction), [qa, qda, qdda], batch, n)
+    batch, f = check_wrench(f_tcp, batch)
     qb = np.broadcast_to(qa, (*batch, n))
-    fb = tcp_wrench_in_last_frame(chain, model, qb, np.broadcast_to(f, (*batch, 6)))
-    return map_columns(
-        batch, [qb, qda, qdda, fb],
-        lambda c_q, c_qd, c_qdd, c_f, sin, cos: rnea_columns(model, c_q, c_qd, c_qdd, g, c_f,
-                                                             sin, cos),
-        (n,))
+    fb = tcp_wrench_in_last_frame(c, qb, np.broadcast_to(f, (*batch, 6)))
+    return run_batch(lambda ops, cq, cqd, cqdd, cf: _torques(
+        ops, c, cq, cqd, cqdd, g, cf, with_friction), [qb, qda, qdda, fb], batch, n)
 
 
 def friction_torques(chain: Any, qd: ArrayLike) -> FloatArray:
@@ -114,15 +133,13 @@ def friction_torques(chain: Any, qd: ArrayLike) -> FloatArray:
            [ 0. ],
            [ 3.5]])
     """
-    chain = as_chain(chain)
-    dynamics_model(chain)  # validates the coefficients
-    qda = check_array(qd, "qd", (chain.n_joints,), what="joint velocities")
-    return friction_law(chain, qda)
-
-
-def friction_law(chain: Any, qd: FloatArray) -> FloatArray:
-    """``f_v qd + f_c sign(qd)`` for checked joint velocities (..., n) of a chain."""
-    return chain.viscous * qd + chain.coulomb * np.sign(qd)
+    c = as_chain(chain)
+    n = c.n_joints
+    qdl = single(qd, (n,))
+    if qdl is not None:
+        return np.array(friction(FLOAT, c, qdl))
+    qda = check_array(qd, "qd", (n,), what="joint velocities")
+    return run_batch(lambda ops, cqd: friction(ops, c, cqd), [qda], qda.shape[:-1], n)
 
 
 def inverse_dynamics(
@@ -180,25 +197,7 @@ def inverse_dynamics(
     >>> float(np.round(inverse_dynamics(c, [0.0], [0.0], [0.0])[0], 4))
     4.905
     """
-    c = as_chain(chain)
-    model = dynamics_model(c)
-    if f_tcp is None:
-        # lean path for one state: plain floats through the same kernel
-        n = model.n
-        ql, qdl, qddl = fast_list(q, n), fast_list(qd, n), fast_list(qdd, n)
-        if ql is not None and qdl is not None and qddl is not None:
-            g = base_gravity(model.base, gravity)
-            out = rnea_columns(model, ql, qdl, qddl, g, None, math.sin, math.cos)
-            if model.has_friction:
-                for i, joint in enumerate(model.joints):
-                    v = qdl[i]
-                    out[i] += joint[8] * v + (joint[9] if v > 0 else -joint[9] if v < 0
-                                              else 0.0)
-            return np.array(out)
-    tau = _rnea(c, q, qd, qdd, f_tcp, gravity)
-    if model.has_friction:
-        tau = tau + friction_law(c, check_array(qd, "qd", (model.n,)))
-    return tau
+    return _rnea(chain, q, qd, qdd, f_tcp, gravity, True)
 
 
 def gravity_torques(chain: Any, q: ArrayLike, *,
@@ -239,7 +238,7 @@ def gravity_torques(chain: Any, q: ArrayLike, *,
     array([[9.81 ],
            [4.905]])
     """
-    return _rnea(chain, q, None, None, None, gravity)
+    return _rnea(chain, q, None, None, None, gravity, False)
 
 
 def velocity_torques(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
@@ -271,7 +270,7 @@ def velocity_torques(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
     >>> velocity_torques(c, [0.0], [2.0])  # one joint: no Coriolis torque about its axis
     array([0.])
     """
-    return _rnea(chain, q, qd, None, None, (0.0, 0.0, 0.0))
+    return _rnea(chain, q, qd, None, None, NO_GRAVITY, False)
 
 
 def tcp_force_torques(chain: Any, q: ArrayLike, f_tcp: ArrayLike) -> FloatArray:
@@ -317,7 +316,7 @@ def tcp_force_torques(chain: Any, q: ArrayLike, f_tcp: ArrayLike) -> FloatArray:
     >>> tcp_force_torques(c, [0.0], [0, 10, 0, 0, 0, 0])
     array([10.])
     """
-    return _rnea(chain, q, None, None, f_tcp, (0.0, 0.0, 0.0))
+    return _rnea(chain, q, None, None, f_tcp, NO_GRAVITY, False)
 
 
 def mass_matrix(chain: Any, q: ArrayLike) -> FloatArray:
@@ -358,12 +357,14 @@ def mass_matrix(chain: Any, q: ArrayLike) -> FloatArray:
     >>> mass_matrix(c, [0.3])  # m r^2
     array([[0.5]])
     """
-    chain = as_chain(chain)
-    model = dynamics_model(chain)
-    n = model.n
-    ql = fast_list(q, n)
+    c = as_chain(chain)
+    n = c.n_joints
+    prismatic, offsets = joint_lists(c)
+    ql = single(q, (n,))
     if ql is not None:
-        return np.array(crba_columns(model, ql, math.sin, math.cos))
-    batch, (qa,) = check_states(n, q=q)
-    return map_columns(batch, [qa], lambda c_q, sin, cos: crba_columns(model, c_q, sin, cos),
-                       (n, n))
+        joints = joint_transforms(FLOAT, c, prismatic, offsets, ql)
+        return np.array(full_matrix(composite_inertia_matrix(c, joints))).reshape(n, n)
+    batch, a = check_states(n, q=q)
+    M = run_batch(lambda ops, cq: full_matrix(composite_inertia_matrix(
+        c, joint_transforms(ops, c, prismatic, offsets, cq))), [a["q"]], batch, n * n)
+    return M.reshape(*batch, n, n)

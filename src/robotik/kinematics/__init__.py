@@ -6,7 +6,7 @@ methods delegate to them.
 
 from __future__ import annotations
 
-from robotik.kinematics._chain import Chain, chain_frames, check_inertials
+from robotik.kinematics._chain import Chain, as_chain, chain_frames, check_inertials
 from robotik.kinematics._forward import forward_kinematics, link_frames
 from robotik.kinematics._ik import IKSolutions, analytic_inverse_kinematics, confdata_from_joints
 from robotik.kinematics._jacobian import (
@@ -27,6 +27,7 @@ from robotik.kinematics._singularities import (
     manipulability,
     manipulability_ellipsoid,
     opw_singularity_factors,
+    raise_if_singular,
     singular_values,
     singularities,
 )
@@ -43,6 +44,7 @@ __all__ = [
     "Singularity",
     "analytic_inverse_kinematics",
     "analytic_jacobian",
+    "as_chain",
     "cartesian_path",
     "chain_frames",
     "check_inertials",
@@ -60,6 +62,7 @@ __all__ = [
     "opw_forward",
     "opw_inverse",
     "opw_singularity_factors",
+    "raise_if_singular",
     "resolved_rate",
     "singular_values",
     "singularities",
