@@ -264,7 +264,8 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     if type(x) is np.ndarray:
         if x.shape != shape or x.dtype.kind not in "fiu":
             return None
-        values: list[float] = x.ravel().tolist()
+        # (a vector needs no ravel, which would make a new array object per call)
+        values: list[float] = (x if x.ndim == 1 else x.ravel()).tolist()
         if x.dtype.kind != "f":
             values = [float(v) for v in values]
     elif (type(x) is list or type(x) is tuple) and len(shape) == 1 and len(x) == shape[0]:

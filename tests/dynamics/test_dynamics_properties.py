@@ -20,8 +20,10 @@ def test_rnea_is_sum_of_terms(q, qd, qdd) -> None:
     M = ROBOT.mass_matrix(q)
     C = ROBOT.coriolis_matrix(q, qd)
     G = ROBOT.gravity_torques(q)
+    # torques of at most a few hundred N m, formed in two ways: rounding ~ n eps |terms|,
+    # below 1e-13 N m (3e-14 observed over 400 states)
     np.testing.assert_allclose(ROBOT.inverse_dynamics(q, qd, qdd), M @ qdd + C @ qd + G,
-                               atol=1e-9)
+                               rtol=0, atol=1e-12)
 
 
 @given(vectors, vectors)
@@ -29,7 +31,8 @@ def test_qd_skew_identity(q, qd) -> None:
     # qd^T (M_dot - 2 C) qd = 0 for the Christoffel C
     dM = dyn.mass_matrix_derivatives(ROBOT, q)
     Mdot = np.einsum("kij,k->ij", dM, qd)
-    assert abs(qd @ (Mdot - 2 * ROBOT.coriolis_matrix(q, qd)) @ qd) < 1e-9
+    # an exact identity: only rounding of the O(100) products remains (3e-14 observed)
+    assert abs(qd @ (Mdot - 2 * ROBOT.coriolis_matrix(q, qd)) @ qd) < 1e-11
 
 
 @given(vectors, vectors, vectors)
@@ -39,4 +42,6 @@ def test_power_balance(q, qd, tau) -> None:
     h = 1e-6
     e_plus = dyn.mechanical_energy(ROBOT, q + h * qd, qd + h * qdd)
     e_minus = dyn.mechanical_energy(ROBOT, q - h * qd, qd - h * qdd)
-    np.testing.assert_allclose((e_plus - e_minus) / (2 * h), qd @ tau, atol=1e-4)
+    # central difference: rounding eps |E| / h with |E| up to ~100 J gives ~2e-8 (3e-8
+    # observed), the O(h^2) truncation is far below it
+    np.testing.assert_allclose((e_plus - e_minus) / (2 * h), qd @ tau, rtol=0, atol=1e-6)

@@ -7,7 +7,6 @@ Python floats; everything else is validated here and runs as a batch through
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -24,7 +23,6 @@ __all__ = [
     "check_states",
     "check_time_span",
     "check_wrench",
-    "single_states",
     "tcp_wrench_in_last_frame",
 ]
 
@@ -34,24 +32,6 @@ FloatArray = NDArray[np.float64]
 GRAVITY = (0.0, 0.0, -9.81)
 #: No gravity (the velocity and TCP-wrench terms alone).
 NO_GRAVITY = (0.0, 0.0, 0.0)
-
-
-def single_states(n: int, *values: ArrayLike | None) -> list[list[float] | None] | None:
-    """Each value as n plain floats (None stays None), or None unless all are single states.
-
-    The one rule :func:`robotik._columns.single` decides; a batch, a wrong shape or NaN
-    returns None, so the caller's validating batch path raises the proper message.
-    """
-    out: list[list[float] | None] = []
-    for value in values:
-        if value is None:
-            out.append(None)
-            continue
-        floats = single(value, (n,))
-        if floats is None:
-            return None
-        out.append(floats)
-    return out
 
 
 def check_states(n: int, **arrays: ArrayLike | None) -> tuple[tuple[int, ...],
@@ -134,6 +114,8 @@ coordinates (m/s^2), such as (0, 0, -9.81); got 9.81 with shape ()
             values = check_array(gravity, "gravity", (3,), batch=False).tolist()
         gx, gy, gz = values
     (r00, r01, r02, _), (r10, r11, r12, _), (r20, r21, r22, _), _ = chain.base.tolist()
+    if r00 == r11 == r22 == 1.0 and r01 == r02 == r10 == r12 == r20 == r21 == 0.0:
+        return gx, gy, gz  # the base is not rotated
     # R_world_base^T g
     return (r00 * gx + r10 * gy + r20 * gz, r01 * gx + r11 * gy + r21 * gz,
             r02 * gx + r12 * gy + r22 * gz)
@@ -176,9 +158,3 @@ def tcp_wrench_in_last_frame(chain: Chain, q: FloatArray, f_tcp: FloatArray) -> 
     moment = moment + np.cross(np.broadcast_to(r, force.shape), force)
     return np.concatenate([force, moment], axis=-1)
 
-
-def joint_lists(chain: Chain) -> tuple[Sequence[bool], Sequence[float]]:
-    """The joint types and offsets of ``chain`` as Python values (for the kernels)."""
-    prismatic: list[bool] = chain.prismatic.tolist()
-    offsets: list[float] = chain.offsets.tolist()
-    return prismatic, offsets

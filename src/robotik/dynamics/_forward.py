@@ -8,6 +8,7 @@ the composite-rigid-body mass matrix (sharing the joint transforms) and the Chol
 from __future__ import annotations
 
 from collections.abc import Sequence
+from operator import sub
 from typing import Any
 
 import numpy as np
@@ -22,7 +23,6 @@ from ._batch import (
     base_gravity,
     check_states,
     check_wrench,
-    joint_lists,
     tcp_wrench_in_last_frame,
 )
 from ._kernels import (
@@ -114,13 +114,11 @@ def _accelerations(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Col
                    tau: Sequence[Column], gravity: tuple[float, float, float],
                    wrench: Sequence[Column] | None) -> list[Column]:
     """The forward-dynamics kernel: ``M(q)^-1 (tau - h(q, qd))`` by a Cholesky solve."""
-    prismatic, offsets = joint_lists(chain)
-    joints = joint_transforms(ops, chain, prismatic, offsets, q)
+    joints = joint_transforms(ops, chain, q)
     bias = newton_euler(chain, joints, qd, None, gravity, wrench)
+    rhs = list(map(sub, tau, bias))
     if chain.canonical_inertials.has_friction:
-        rhs = [t - b - f for t, b, f in zip(tau, bias, friction(ops, chain, qd), strict=True)]
-    else:
-        rhs = [t - b for t, b in zip(tau, bias, strict=True)]
+        rhs = list(map(sub, rhs, friction(ops, chain, qd)))
     L = cholesky_factor(ops, composite_inertia_matrix(chain, joints))
     return cholesky_substitute(L, rhs)
 

@@ -52,25 +52,28 @@ NOT_POSITIVE_DEFINITE = ("mass matrix is not positive definite (does every joint
                          "with inertia?)")
 
 
-def joint_transforms(ops: Ops, chain: Chain, prismatic: Sequence[bool],
-                     offsets: Sequence[float], q: Sequence[Column]) -> list[JointTransform]:
-    """The parent-to-child transforms of every joint at the joint values ``q``.
+def joint_transforms(ops: Ops, chain: Chain, q: Sequence[Column]) -> list[JointTransform]:
+    """The parent-to-child transforms of every joint at the joint values ``q`` (n entries).
 
-    ``prismatic`` and ``offsets`` are the chain's, as Python values (``chain.prismatic``
-    and ``chain.offsets`` as lists); a prismatic joint slides its origin along its axis,
-    ``p + theta R'_i e_z``.
+    The joint angle is ``q_i + offset_i``; a prismatic joint slides its origin along its
+    axis, ``p + theta R'_i e_z``.
     """
     frames = chain.canonical
+    prismatic: list[bool] = chain.prismatic.tolist()
+    offsets: list[float] = chain.offsets.tolist()
+    cos, sin = ops.cos, ops.sin
     out: list[JointTransform] = []
-    for rotate, back, (px, py, pz), r, pris, off, qi in zip(
+    # zip without strict=: its keyword costs more than the rest of a joint's setup, and every
+    # sequence has the chain's n entries (q is checked by the caller)
+    for rotate, back, (px, py, pz), r, pris, off, qi in zip(  # noqa: B905
             frames.rotate, frames.rotate_back, frames.positions, frames.rotations, prismatic,
-            offsets, q, strict=True):
+            offsets, q):
         theta = qi + off
         if pris:
             out.append((rotate, back, 1.0, 0.0, px + r[2] * theta, py + r[5] * theta,
                         pz + r[8] * theta, True))
         else:
-            out.append((rotate, back, ops.cos(theta), ops.sin(theta), px, py, pz, False))
+            out.append((rotate, back, cos(theta), sin(theta), px, py, pz, False))
     return out
 
 
@@ -99,9 +102,8 @@ def newton_euler(chain: Chain, joints: Sequence[JointTransform], qd: Sequence[Co
     spinning = False  # whether wd is non-zero so far
     forces: list[tuple[Column, Column, Column, Column, Column, Column]] = []
     for i, ((_, back, c, s, px, py, pz, pris), m, (hx, hy, hz),
-            (Ixx, Ixy, Ixz, Iyy, Iyz, Izz)) in enumerate(zip(
-                joints, inertials.masses, inertials.first_moments, inertials.inertias,
-                strict=True)):
+            (Ixx, Ixy, Ixz, Iyy, Iyz, Izz)) in enumerate(zip(  # noqa: B905 (as above)
+                joints, inertials.masses, inertials.first_moments, inertials.inertias)):
         # acceleration of the new origin in the parent frame: wd x p + w x (w x p) + vd
         if spinning:
             tx = ay * pz - az * py + vx
@@ -314,7 +316,7 @@ def cholesky_factor(ops: Ops, M: Sequence[Sequence[Column]]) -> list[list[Column
 def cholesky_substitute(L: Sequence[Sequence[Column]], b: Sequence[Column]) -> list[Column]:
     """``x`` with ``L L^T x = b`` (L from :func:`cholesky_factor`): forward, then backward."""
     x: list[Column] = []
-    for Li, bi in zip(L, b, strict=True):
+    for Li, bi in zip(L, b):  # noqa: B905 (hot: see joint_transforms)
         x.append((bi - sum(map(mul, Li, x))) / Li[-1])
     for i in range(len(x) - 1, -1, -1):
         Li = L[i]
@@ -334,5 +336,5 @@ def friction(ops: Ops, chain: Chain, qd: Sequence[Column],
     inertials = chain.canonical_inertials
     if direction is None:
         direction = [ops.sign(v) for v in qd]
-    return [fv * v + fc * d for fv, fc, v, d in zip(inertials.viscous, inertials.coulomb, qd,
-                                                   direction, strict=True)]
+    return [fv * v + fc * d for fv, fc, v, d in zip(  # noqa: B905 (hot: see joint_transforms)
+        inertials.viscous, inertials.coulomb, qd, direction)]

@@ -36,7 +36,7 @@ from robotik._columns import FLOAT
 from robotik._validation import check_array, check_scalar, check_vector
 from robotik.kinematics import Chain, as_chain
 
-from ._batch import GRAVITY, base_gravity, check_states, check_time_span, joint_lists
+from ._batch import GRAVITY, base_gravity, check_states, check_time_span
 from ._kernels import (
     cholesky_factor,
     cholesky_substitute,
@@ -144,13 +144,12 @@ class _Dynamics:
         self.chain = chain
         self.g = base_gravity(chain, gravity)
         self.n = chain.n_joints
-        self.prismatic, self.offsets = joint_lists(chain)
 
     def terms(self, q: list[float], qd: list[float], direction: list[float]) -> tuple[
             list[list[float]], list[float]]:
         """The lower rows of M and the bias h, as floats."""
         chain = self.chain
-        joints = joint_transforms(FLOAT, chain, self.prismatic, self.offsets, q)
+        joints = joint_transforms(FLOAT, chain, q)
         h = newton_euler(chain, joints, qd, None, self.g, None)
         f = friction(FLOAT, chain, qd, direction)
         M = composite_inertia_matrix(chain, joints)
@@ -169,7 +168,7 @@ class _Dynamics:
         out = np.array(qd, dtype=float)
         free = ~held
         if free.any():
-            joints = joint_transforms(FLOAT, self.chain, self.prismatic, self.offsets, q)
+            joints = joint_transforms(FLOAT, self.chain, q)
             lower = cast(list[list[float]], composite_inertia_matrix(self.chain, joints))
             M = np.array(full_matrix(lower)).reshape(self.n, self.n)
             coupling = M[np.ix_(free, held)] @ out[held]

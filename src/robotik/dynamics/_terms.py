@@ -15,6 +15,7 @@ and serves one state, shape (n,), or any batch, shape (..., n).
 from __future__ import annotations
 
 from collections.abc import Sequence
+from operator import add
 from typing import Any
 
 import numpy as np
@@ -30,8 +31,6 @@ from ._batch import (
     base_gravity,
     check_states,
     check_wrench,
-    joint_lists,
-    single_states,
     tcp_wrench_in_last_frame,
 )
 from ._kernels import (
@@ -59,11 +58,9 @@ def _torques(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Column] |
              qdd: Sequence[Column] | None, gravity: tuple[float, float, float],
              wrench: Sequence[Column] | None, with_friction: bool) -> list[Column]:
     """Newton-Euler torques plus (optionally) friction: the kernel of :func:`_rnea`."""
-    prismatic, offsets = joint_lists(chain)
-    joints = joint_transforms(ops, chain, prismatic, offsets, q)
-    tau = newton_euler(chain, joints, qd, qdd, gravity, wrench)
-    if with_friction and qd is not None:
-        return [t + f for t, f in zip(tau, friction(ops, chain, qd), strict=True)]
+    tau = newton_euler(chain, joint_transforms(ops, chain, q), qd, qdd, gravity, wrench)
+    if with_friction and qd is not None and chain.canonical_inertials.has_friction:
+        return list(map(add, tau, friction(ops, chain, qd)))
     return tau
 
 
@@ -73,12 +70,12 @@ def _rnea(chain: Any, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike | None,
     c = as_chain(chain)
     n = c.n_joints
     g = base_gravity(c, gravity)
-    with_friction = with_friction and c.canonical_inertials.has_friction
     if f_tcp is None:
         ql = single(q, (n,))
-        states = single_states(n, qd, qdd)
-        if ql is not None and states is not None:
-            qdl, qddl = states
+        qdl = None if qd is None else single(qd, (n,))
+        qddl = None if qdd is None else single(qdd, (n,))
+        if ql is not None and (qdl is not None or qd is None) and (
+                qddl is not None or qdd is None):
             return np.array(_torques(FLOAT, c, ql, qdl, qddl, g, None, with_friction))
     batch, a = check_states(n, q=q, qd=qd, qdd=qdd)
     qa, qda, qdda = a["q"], a.get("qd"), a.get("qdd")
@@ -359,12 +356,11 @@ def mass_matrix(chain: Any, q: ArrayLike) -> FloatArray:
     """
     c = as_chain(chain)
     n = c.n_joints
-    prismatic, offsets = joint_lists(c)
     ql = single(q, (n,))
     if ql is not None:
-        joints = joint_transforms(FLOAT, c, prismatic, offsets, ql)
+        joints = joint_transforms(FLOAT, c, ql)
         return np.array(full_matrix(composite_inertia_matrix(c, joints))).reshape(n, n)
     batch, a = check_states(n, q=q)
     M = run_batch(lambda ops, cq: full_matrix(composite_inertia_matrix(
-        c, joint_transforms(ops, c, prismatic, offsets, cq))), [a["q"]], batch, n * n)
+        c, joint_transforms(ops, c, cq))), [a["q"]], batch, n * n)
     return M.reshape(*batch, n, n)
