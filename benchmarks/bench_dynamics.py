@@ -8,6 +8,11 @@
 - batched ``forward_dynamics`` against a loop over ``pin.aba`` (no target, for information);
 - a single ``forward_dynamics`` call next to one ``pin.aba`` call (no target, for
   information);
+- a single ``robot.forward_dynamics(q, qd, tau)`` call on the UR5 ``SerialRobot`` read from
+  example-robot-data's URDF (tip ``tool0``), as a user calls it, random q, qd, tau, next to
+  robotik's own single ``robot.inverse_dynamics`` call on the same robot (target: at most
+  twice its time, ratio >= 0.5; Pinocchio's ``aba`` costs about 1.8x its ``rnea``), with
+  the scaling of a batched call over 100, 1,000 and 10,000 states;
 - ``simulate`` of the IRB 1100 with viscous and Coulomb friction for 1 simulated second
   (target <= 1 s of compute; the Robotics Toolbox needs about 150 s for a Puma 560).
 """
@@ -52,6 +57,19 @@ def make_cases(quick: bool) -> list[Case]:
         return out
 
     q1, qd1, qdd1 = Q[0], QD[0], QDD[0]
+
+    from example_robot_data import load
+
+    from robotik.robots import SerialRobot
+
+    urdf_ur5 = SerialRobot.from_urdf(load("ur5").urdf, tip_link="tool0")
+    q_u, qd_u, tau_u = (rng.uniform(-np.pi, np.pi, 6), rng.uniform(-2, 2, 6),
+                        rng.uniform(-20, 20, 6))
+
+    def fd_states(size: int):
+        Qs, QDs, TAUs = Q[:size], QD[:size], QDD[:size] * 10.0
+        return lambda: urdf_ur5.forward_dynamics(Qs, QDs, TAUs)
+
     irb = irb1100()
     q0 = np.deg2rad([0, 30, -20, 0, 40, 0])
     return [
@@ -67,6 +85,12 @@ def make_cases(quick: bool) -> list[Case]:
         Case("forward_dynamics single", lambda: forward_dynamics(chain, q1, qd1, qdd1),
              lambda: pin.aba(model, data, q1, qd1, qdd1), "pin.aba one call",
              note="information only"),
+        Case("robot.forward_dynamics single, UR5 SerialRobot (URDF)",
+             lambda: urdf_ur5.forward_dynamics(q_u, qd_u, tau_u),
+             lambda: urdf_ur5.inverse_dynamics(q_u, qd_u, tau_u),
+             "robotik robot.inverse_dynamics one call", target=0.5,
+             note="target: at most 2x robotik's own inverse dynamics",
+             scaling=fd_states, sizes=(100, 1_000, 10_000), size_unit="states"),
         Case("simulate IRB 1100 + friction, 1 s", lambda: simulate(
             irb, q0, np.zeros(6), 0.0, (0.0, 1.0)), None, "", max_seconds=1.0,
             note="RK4 at 1 ms with stick-slip Coulomb friction"),
