@@ -262,11 +262,12 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     (True, True)
     """
     if type(x) is np.ndarray:
-        if x.shape != shape or x.dtype.kind not in "fiu":
+        kind = x.dtype.kind
+        if x.shape != shape or kind not in "fiu":
             return None
         # (a vector needs no ravel, which would make a new array object per call)
-        values: list[float] = (x if x.ndim == 1 else x.ravel()).tolist()
-        if x.dtype.kind != "f":
+        values: list[float] = (x if len(shape) == 1 else x.ravel()).tolist()
+        if kind != "f":
             values = [float(v) for v in values]
     elif (type(x) is list or type(x) is tuple) and len(shape) == 1 and len(x) == shape[0]:
         try:

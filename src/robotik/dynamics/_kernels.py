@@ -62,18 +62,18 @@ def joint_transforms(ops: Ops, chain: Chain, q: Sequence[Column]) -> list[JointT
     prismatic: list[bool] = chain.prismatic.tolist()
     offsets: list[float] = chain.offsets.tolist()
     cos, sin = ops.cos, ops.sin
+    rotate, back, positions = frames.rotate, frames.rotate_back, frames.positions
     out: list[JointTransform] = []
-    # zip without strict=: its keyword costs more than the rest of a joint's setup, and every
-    # sequence has the chain's n entries (q is checked by the caller)
-    for rotate, back, (px, py, pz), r, pris, off, qi in zip(  # noqa: B905
-            frames.rotate, frames.rotate_back, frames.positions, frames.rotations, prismatic,
-            offsets, q):
-        theta = qi + off
-        if pris:
-            out.append((rotate, back, 1.0, 0.0, px + r[2] * theta, py + r[5] * theta,
+    # indexed loops: cheaper than zip here (which with strict= parses its keyword per call)
+    for i in range(len(offsets)):
+        theta = q[i] + offsets[i]
+        px, py, pz = positions[i]
+        if prismatic[i]:
+            r = frames.rotations[i]
+            out.append((rotate[i], back[i], 1.0, 0.0, px + r[2] * theta, py + r[5] * theta,
                         pz + r[8] * theta, True))
         else:
-            out.append((rotate, back, cos(theta), sin(theta), px, py, pz, False))
+            out.append((rotate[i], back[i], cos(theta), sin(theta), px, py, pz, False))
     return out
 
 
@@ -101,9 +101,12 @@ def newton_euler(chain: Chain, joints: Sequence[JointTransform], qd: Sequence[Co
     moving = False  # whether w is non-zero so far (skips work at the base)
     spinning = False  # whether wd is non-zero so far
     forces: list[tuple[Column, Column, Column, Column, Column, Column]] = []
-    for i, ((_, back, c, s, px, py, pz, pris), m, (hx, hy, hz),
-            (Ixx, Ixy, Ixz, Iyy, Iyz, Izz)) in enumerate(zip(  # noqa: B905 (as above)
-                joints, inertials.masses, inertials.first_moments, inertials.inertias)):
+    masses, moments, inertias = inertials.masses, inertials.first_moments, inertials.inertias
+    for i in range(len(joints)):
+        _, back, c, s, px, py, pz, pris = joints[i]
+        m = masses[i]
+        hx, hy, hz = moments[i]
+        Ixx, Ixy, Ixz, Iyy, Iyz, Izz = inertias[i]
         # acceleration of the new origin in the parent frame: wd x p + w x (w x p) + vd
         if spinning:
             tx = ay * pz - az * py + vx
@@ -133,18 +136,20 @@ def newton_euler(chain: Chain, joints: Sequence[JointTransform], qd: Sequence[Co
         if pris:
             if qd is not None and moving:
                 # Coriolis term 2 w x (dq z)
-                vx = vx + 2.0 * wy * qd[i]
-                vy = vy - 2.0 * wx * qd[i]
+                dq = 2.0 * qd[i]
+                vx = vx + wy * dq
+                vy = vy - wx * dq
             if qdd is not None:
                 vz = vz + qdd[i]
         else:
             if qd is not None:
+                dq = qd[i]
                 if moving:
                     # wd += w_parent' x (dq z)
-                    ax = ax + wy * qd[i]
-                    ay = ay - wx * qd[i]
+                    ax = ax + wy * dq
+                    ay = ay - wx * dq
                     spinning = True
-                wz = wz + qd[i]
+                wz = wz + dq
                 moving = True
             if qdd is not None:
                 az = az + qdd[i]
@@ -194,11 +199,11 @@ def newton_euler(chain: Chain, joints: Sequence[JointTransform], qd: Sequence[Co
         # to the parent frame: R = R' Rz
         fx, fy, fz = rotate(c * fx - s * fy, s * fx + c * fy, fz)
         mx, my, mz = rotate(c * nx - s * ny, s * nx + c * ny, nz)
-        F = forces[i - 1]
-        nx = F[3] + (mx + py * fz - pz * fy)
-        ny = F[4] + (my + pz * fx - px * fz)
-        nz = F[5] + (mz + px * fy - py * fx)
-        fx, fy, fz = F[0] + fx, F[1] + fy, F[2] + fz
+        Fx, Fy, Fz, Nx, Ny, Nz = forces[i - 1]
+        nx = Nx + (mx + py * fz - pz * fy)
+        ny = Ny + (my + pz * fx - px * fz)
+        nz = Nz + (mz + px * fy - py * fx)
+        fx, fy, fz = Fx + fx, Fy + fy, Fz + fz
     tau[0] = fz if joints[0][7] else nz
     return tau
 
@@ -214,6 +219,7 @@ def composite_inertia_matrix(chain: Chain, joints: Sequence[JointTransform]
     frame i.
     """
     inertials = chain.canonical_inertials
+    masses, moments, inertias = inertials.masses, inertials.first_moments, inertials.inertias
     n = len(joints)
     m_c: Column = 0.0
     hx: Column = 0.0
@@ -230,9 +236,9 @@ def composite_inertia_matrix(chain: Chain, joints: Sequence[JointTransform]
     columns: list[tuple[list[Column], Column, Column, Column, Column, Column, Column]] = []
     for i in range(n - 1, -1, -1):
         rotate, _, c, s, px, py, pz, pris = joints[i]
-        bx, by, bz = inertials.first_moments[i]
-        bxx, bxy, bxz, byy, byz, bzz = inertials.inertias[i]
-        m_c = m_c + inertials.masses[i]
+        bx, by, bz = moments[i]
+        bxx, bxy, bxz, byy, byz, bzz = inertias[i]
+        m_c = m_c + masses[i]
         hx, hy, hz = hx + bx, hy + by, hz + bz
         Ixx, Ixy, Ixz = Ixx + bxx, Ixy + bxy, Ixz + bxz
         Iyy, Iyz, Izz = Iyy + byy, Iyz + byz, Izz + bzz
@@ -316,7 +322,7 @@ def cholesky_factor(ops: Ops, M: Sequence[Sequence[Column]]) -> list[list[Column
 def cholesky_substitute(L: Sequence[Sequence[Column]], b: Sequence[Column]) -> list[Column]:
     """``x`` with ``L L^T x = b`` (L from :func:`cholesky_factor`): forward, then backward."""
     x: list[Column] = []
-    for Li, bi in zip(L, b):  # noqa: B905 (hot: see joint_transforms)
+    for Li, bi in zip(L, b):  # noqa: B905 (hot: zip's strict= keyword costs a parse per call)
         x.append((bi - sum(map(mul, Li, x))) / Li[-1])
     for i in range(len(x) - 1, -1, -1):
         Li = L[i]
@@ -336,5 +342,5 @@ def friction(ops: Ops, chain: Chain, qd: Sequence[Column],
     inertials = chain.canonical_inertials
     if direction is None:
         direction = [ops.sign(v) for v in qd]
-    return [fv * v + fc * d for fv, fc, v, d in zip(  # noqa: B905 (hot: see joint_transforms)
+    return [fv * v + fc * d for fv, fc, v, d in zip(  # noqa: B905 (hot: see cholesky_substitute)
         inertials.viscous, inertials.coulomb, qd, direction)]
