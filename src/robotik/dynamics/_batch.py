@@ -113,10 +113,11 @@ coordinates (m/s^2), such as (0, 0, -9.81); got 9.81 with shape ()
                     + ("" if shape is None else f" with shape {shape}"))
             values = check_array(gravity, "gravity", (3,), batch=False).tolist()
         gx, gy, gz = values
+    # R_world_base^T g: for a vertical g (the usual case) the base's third row suffices
+    if gx == 0.0 and gy == 0.0:
+        r20, r21, r22, _ = chain.base[2].tolist()
+        return r20 * gz + 0.0, r21 * gz + 0.0, r22 * gz + 0.0  # (+ 0.0: no signed zeros)
     (r00, r01, r02, _), (r10, r11, r12, _), (r20, r21, r22, _), _ = chain.base.tolist()
-    if r00 == r11 == r22 == 1.0 and r01 == r02 == r10 == r12 == r20 == r21 == 0.0:
-        return gx, gy, gz  # the base is not rotated
-    # R_world_base^T g
     return (r00 * gx + r10 * gy + r20 * gz, r01 * gx + r11 * gy + r21 * gz,
             r02 * gx + r12 * gy + r22 * gz)
 

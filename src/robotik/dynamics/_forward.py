@@ -62,8 +62,11 @@ def cholesky_solve(M: ArrayLike, b: ArrayLike) -> FloatArray:
 
     Notes
     -----
-    Factorizes :math:`M = L L^T` (Cholesky) and substitutes forward, :math:`L y = b`, and
-    backward, :math:`L^T x = y`, vectorized over the batch.
+    Factorizes :math:`M = L L^T` (Cholesky, reading the lower triangle of M) and
+    substitutes forward, :math:`L y = b`, and backward, :math:`L^T x = y`. It is the
+    factorization of :func:`forward_dynamics`: one kernel, on Python floats for one matrix
+    and on numpy columns for a batch, made for the small matrices of robot dynamics (for
+    matrices of hundreds of rows, ``scipy.linalg.cho_factor`` is faster).
 
     Examples
     --------
