@@ -171,20 +171,40 @@ def set_camera(viewer: Any, position: ArrayLike, look_at: ArrayLike, *,
     """
     pos = np.asarray(position, dtype=float)
     target = np.asarray(look_at, dtype=float)
+    up = np.array([0.0, 0.0, 1.0])
+    fov = math.radians(fov_deg)
     viewer.server.initial_camera.position = tuple(pos)
     viewer.server.initial_camera.look_at = tuple(target)
-    for client in viewer.server.get_clients().values():
-        client.camera.up_direction = (0.0, 0.0, 1.0)
-        client.camera.fov = math.radians(fov_deg)
+
+    def matches(camera: Any) -> bool:
+        return bool(np.allclose(camera.position, pos, atol=1e-6)
+                    and np.allclose(camera.look_at, target, atol=1e-6)
+                    and np.allclose(camera.up_direction, up, atol=1e-6)
+                    and abs(float(camera.fov) - fov) < 1e-6)
+
+    # the camera setters update the server's copy at once; the page's camera follows when it
+    # has handled the messages and reports its camera back, and a report already on its way
+    # can overwrite the server's copy with the old camera meanwhile. So wait for a report
+    # from each page that shows the new camera.
+    confirmed: dict[int, bool] = {}
+    for key, client in viewer.server.get_clients().items():
+        if matches(client.camera):
+            continue
+        confirmed[key] = False
+
+        def report(camera: Any, key: int = key) -> None:
+            if key in confirmed and matches(camera):
+                confirmed[key] = True
+
+        client.camera.on_update(report)
+        client.camera.up_direction = tuple(up)
+        client.camera.fov = fov
         client.camera.position = tuple(pos)
         client.camera.look_at = tuple(target)
-
-    def arrived() -> bool:
-        return all(np.allclose(c.camera.position, pos, atol=1e-6)
-                   and np.allclose(c.camera.look_at, target, atol=1e-6)
-                   for c in viewer.server.get_clients().values())
-
-    _wait(arrived, timeout)
+    _wait(lambda: all(confirmed.values()), timeout)
+    for key, client in viewer.server.get_clients().items():
+        if key in confirmed and not matches(client.camera):   # an older report came last
+            raise TimeoutError("the page's camera did not stay where set_camera put it")
 
 
 def project(viewer: Any, points: ArrayLike, size: Sequence[int] | None = None) -> FloatArray:
