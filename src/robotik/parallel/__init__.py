@@ -19,10 +19,8 @@ Examples
 array([ 0.05, -0.02, -0.7 ])
 """
 
-from __future__ import annotations
-
-from ._delta import DeltaRobot
-from ._stewart import StewartForwardResult, StewartPlatform
+from robotik.parallel._delta import DeltaRobot
+from robotik.parallel._stewart import StewartForwardResult, StewartPlatform
 
 __all__ = [
     "DeltaRobot",
