@@ -25,26 +25,24 @@ Examples
 1.0
 """
 
-from __future__ import annotations
-
-from ._consistency import consistency_bounds, nees, nis
-from ._ekf import ExtendedKalmanFilter
-from ._history import FilterRun, FilterStep
-from ._kalman_filter import KalmanFilter, SmoothedRun, rts_smoother
-from ._linear import Correction, Prediction, kf_correct, kf_predict
-from ._lowpass import lowpass, measure_lag
-from ._residuals import (
+from robotik.estimation._consistency import consistency_bounds, nees, nis
+from robotik.estimation._ekf import ExtendedKalmanFilter
+from robotik.estimation._history import FilterRun, FilterStep
+from robotik.estimation._kalman_filter import KalmanFilter, SmoothedRun, rts_smoother
+from robotik.estimation._linear import Correction, Prediction, kf_correct, kf_predict
+from robotik.estimation._lowpass import lowpass, measure_lag
+from robotik.estimation._residuals import (
     angle_residual,
     bearing_mean,
     bearing_residual,
     numerical_jacobian,
 )
-from ._tuning import (
+from robotik.estimation._tuning import (
     measurement_noise,
     process_noise_from_inputs,
     white_noise_acceleration,
 )
-from ._ukf import SigmaPoints, UnscentedKalmanFilter, merwe_sigma_points
+from robotik.estimation._ukf import SigmaPoints, UnscentedKalmanFilter, merwe_sigma_points
 
 __all__ = [
     "Correction",

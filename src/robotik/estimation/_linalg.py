@@ -17,16 +17,34 @@ That is what keeps the Joseph form accurate for diffuse priors (see docs/kalman.
 
 from __future__ import annotations
 
+from functools import cache
+from typing import Any
+
 import numpy as np
 from numpy.typing import NDArray
-from scipy.linalg import lapack
 
 from robotik.errors import SingularityError
 
 FloatArray = NDArray[np.float64]
 
-_dgesv = lapack.dgesv
-_dposv = lapack.dposv
+
+
+@cache
+def _lapack() -> Any:
+    """scipy's LAPACK wrappers, imported on first use: scipy.linalg is slow to import."""
+    from scipy.linalg import lapack
+
+    return lapack
+
+
+def _dposv(S: FloatArray, B: FloatArray) -> Any:
+    """LAPACK's Cholesky solve ``dposv(S, B) -> (factor, X, info)``."""
+    return _lapack().dposv(S, B)
+
+
+def _dgesv(A: FloatArray, B: FloatArray) -> Any:
+    """LAPACK's LU solve ``dgesv(A, B) -> (lu, piv, X, info)``."""
+    return _lapack().dgesv(A, B)
 
 
 def tr(M: FloatArray) -> FloatArray:

@@ -3,15 +3,18 @@
 from __future__ import annotations
 
 import math
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.sparse import csr_matrix
 
 from robotik.errors import NoPathFoundError
 
 from ._grid import OccupancyGrid
 from ._path import Path, check_cell, make_path
+
+if TYPE_CHECKING:
+    from scipy.sparse import csr_matrix
 
 __all__ = ["distance_transform", "distance_transform_path", "grid_graph"]
 
@@ -81,6 +84,8 @@ def grid_graph(grid: OccupancyGrid, *, corner_cutting: bool = False) -> csr_matr
     offsets = np.array([dr * n_cols + dc for dr, dc in MOVES], dtype=np.int32)
     indices = (np.arange(n, dtype=np.int32)[:, None] + offsets)[ok]
     data = np.broadcast_to(np.array([1.0] * 4 + [SQRT2] * 4), (n, 8))[ok]
+    from scipy.sparse import csr_matrix  # imported on use: it is slow to import
+
     return csr_matrix((data, indices, indptr), shape=(n, n))
 
 

@@ -22,8 +22,6 @@ from collections.abc import Callable, Hashable, Iterable, Mapping
 from typing import Any, TypeAlias
 
 import numpy as np
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
 
 from robotik.errors import NoPathFoundError
 
@@ -139,11 +137,15 @@ class CompressedGraph:
         indptr[len(counts) + 1 :] = indptr[len(counts)]
         self.nodes = nodes
         self.index = index
+        from scipy.sparse import csr_matrix  # imported on use: scipy is slow to import
+
         self.matrix = csr_matrix((data, np.array(cols, dtype=np.int64), indptr), shape=(n, n))
 
     def shortest(self, source: Hashable
                  ) -> tuple[dict[Hashable, float], dict[Hashable, Hashable | None]]:
         """Distances and predecessors from ``source`` (scipy's compiled Dijkstra)."""
+        from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
+
         dist, pred = csgraph_dijkstra(self.matrix, directed=True, indices=self.index[source],
                                       return_predecessors=True)
         nodes = self.nodes

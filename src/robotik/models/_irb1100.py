@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from robotik.kinematics._opw_parameters import OPWParameters
+from robotik._validation import check_choice
 from robotik.models._solids import box_inertia, cylinder_inertia, sphere_inertia
-from robotik.robots._serial import SerialRobot
+from robotik.robots import SerialRobot
 
 __all__ = ["irb1100", "irb1100_dh_rows"]
 
@@ -22,9 +22,7 @@ _MASSES = [5.0, 4.0, 3.5, 2.0, 1.0, 0.5]
 
 
 def _lengths(variant: str) -> tuple[float, float]:
-    if variant not in _LENGTHS:
-        raise ValueError(f"Expected variant '0.475' or '0.58', got {variant!r}")
-    return _LENGTHS[variant]
+    return _LENGTHS[check_choice(variant, "variant", tuple(_LENGTHS))]
 
 
 def irb1100_dh_rows(variant: str = "0.58", convention: str = "modified") -> np.ndarray:
@@ -54,13 +52,11 @@ def irb1100_dh_rows(variant: str = "0.58", convention: str = "modified") -> np.n
     """
     L2, L3 = _lengths(variant)
     h = np.pi / 2
-    if convention == "modified":
+    if check_choice(convention, "convention", ("modified", "standard")) == "modified":
         return np.array([[0, 0, 0, _C1], [-h, 0, -h, 0], [0, L2, 0, 0], [-h, _ELBOW, 0, L3],
                          [h, 0, 0, 0], [-h, 0, np.pi, _C4]], dtype=float)
-    if convention == "standard":
-        return np.array([[0, _C1, 0, -h], [-h, 0, L2, 0], [0, 0, _ELBOW, -h], [0, L3, 0, h],
-                         [0, 0, 0, -h], [np.pi, _C4, 0, 0]], dtype=float)
-    raise ValueError(f"Expected convention 'modified' or 'standard', got {convention!r}")
+    return np.array([[0, _C1, 0, -h], [-h, 0, L2, 0], [0, 0, _ELBOW, -h], [0, L3, 0, h],
+                     [0, 0, 0, -h], [np.pi, _C4, 0, 0]], dtype=float)
 
 
 def _inertials(L2: float, L3: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -97,7 +93,9 @@ def irb1100(variant: str = "0.58") -> SerialRobot:
     -------
     SerialRobot
         Modified DH chain whose frame 6 is ABB's ``tool0`` (flange), with joint ranges,
-        axis speeds, approximate inertials and friction, and its ``opw_parameters``.
+        axis speeds, approximate inertials and friction. Its ``opw_parameters`` (derived
+        from the chain) are ``a1 = 0, a2 = -0.010, b = 0, c1 = 0.327, c2 = L2, c3 = L3,
+        c4 = 0.064`` m with ``offsets = (0, 0, -pi/2, 0, 0, 0)``, as published.
 
     Raises
     ------
@@ -133,11 +131,8 @@ def irb1100(variant: str = "0.58") -> SerialRobot:
     L2, L3 = _lengths(variant)
     masses, coms, inertias = _inertials(L2, L3)
     lower, upper = np.deg2rad(np.array(_RANGES_DEG, dtype=float)).T
-    opw = OPWParameters(a1=0.0, a2=-_ELBOW, b=0.0, c1=_C1, c2=L2, c3=L3, c4=_C4,
-                        offsets=(0.0, 0.0, -np.pi / 2, 0.0, 0.0, 0.0))
     return SerialRobot.from_modified_dh(
         irb1100_dh_rows(variant, "modified"), name=f"IRB 1100-4/{variant}",
         joint_names=tuple(f"axis{i}" for i in range(1, 7)), lower=lower, upper=upper,
         velocity_limits=np.deg2rad(np.array(_SPEEDS_DEG, dtype=float)), masses=masses,
-        coms=coms, inertias=inertias, viscous=_VISCOUS, coulomb=_COULOMB,
-        opw_parameters=opw)
+        coms=coms, inertias=inertias, viscous=_VISCOUS, coulomb=_COULOMB)

@@ -14,8 +14,6 @@ Examples
 True
 """
 
-from __future__ import annotations
-
 from robotik.rotations._axis_angle import axis_angle_from_matrix, matrix_from_axis_angle
 from robotik.rotations._checks import check_rotation_matrix, is_rotation_matrix, project_to_rotation
 from robotik.rotations._elementary import compose, matrix_from_axes, rot_x, rot_y, rot_z, skew
@@ -41,6 +39,8 @@ from robotik.rotations._quaternion import (
     quaternion_wxyz_from_xyzw,
     quaternion_xyzw_from_wxyz,
 )
+from robotik.rotations._rates import euler_rate_matrix
+from robotik.rotations._rotation_vector import matrix_from_rotation_vector
 
 __all__ = [
     "GIMBAL_LOCK_TOLERANCE",
@@ -51,11 +51,13 @@ __all__ = [
     "compose",
     "euler_from_matrix",
     "euler_from_quaternion",
+    "euler_rate_matrix",
     "is_rotation_matrix",
     "matrix_from_axes",
     "matrix_from_axis_angle",
     "matrix_from_euler",
     "matrix_from_quaternion",
+    "matrix_from_rotation_vector",
     "normalize_quaternion",
     "project_to_rotation",
     "quaternion_conjugate",
