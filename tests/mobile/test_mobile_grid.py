@@ -5,7 +5,7 @@ from __future__ import annotations
 import matplotlib.image
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import example, given
 from hypothesis import strategies as st
 from mobile_helpers import segment_touches_cell
 
@@ -54,6 +54,19 @@ def test_cells_touched_matches_exact_clipping_on_random_and_lattice_segments(rng
     for p0, p1 in np.concatenate([floats, lattice, centres]):
         got = {tuple(c) for c in grid.cells_touched(p0, p1).tolist()}
         assert got == brute_cells(tuple(p0), tuple(p1)), (p0, p1)
+
+
+def test_cells_touched_is_exact_a_rounding_error_away_from_corners_and_edges(rng):
+    # end points on the half-cell lattice moved by 0 to 3 ulps: the segment passes a cell
+    # corner or runs along an edge within rounding, and each cell is decided exactly (the
+    # float computation alone gets about one in ten of these wrong)
+    grid = OccupancyGrid(np.zeros((1, 1), bool))
+    tiny = np.array([0.0, 2.0**-55, 2.0**-54, 2.0**-53, 1e-16, 3e-16])
+    for _ in range(3000):
+        p0, p1 = (rng.integers(-6, 7, size=(2, 2)) / 2.0
+                  + rng.choice(tiny, size=(2, 2)) * rng.choice([-1.0, 1.0], size=(2, 2)))
+        got = {tuple(c) for c in grid.cells_touched(p0, p1).tolist()}
+        assert got == brute_cells(tuple(p0), tuple(p1)), (p0.tolist(), p1.tolist())
 
 
 def test_segment_free_batch_equals_loop_over_shapes(rng):
@@ -233,6 +246,8 @@ def test_property_supercover_is_exact_on_the_half_cell_lattice(p0, p1):
 
 
 @given(st.tuples(anywhere, anywhere), st.tuples(anywhere, anywhere))
+@example((0.0, 5.551115123125783e-17), (1.0, 1.0))   # found by hypothesis: hi + 0.5 rounds
+@example((5.551115123125783e-17, 0.0), (1.0, 1.0))   # the row at column 0.5 rounds to 0.5
 def test_property_supercover_is_exact_for_any_floats(p0, p1):
     grid = OccupancyGrid(np.zeros((1, 1), bool))
     assert {tuple(c) for c in grid.cells_touched(p0, p1).tolist()} == brute_cells(p0, p1)

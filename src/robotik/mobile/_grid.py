@@ -19,7 +19,9 @@ Conventions
 
 from __future__ import annotations
 
+import math
 from dataclasses import KW_ONLY, dataclass, field
+from fractions import Fraction
 from pathlib import Path as FilePath
 
 import numpy as np
@@ -529,8 +531,51 @@ def supercover(p0: FloatArray, p1: FloatArray) -> tuple[IntArray, IntArray, IntA
     vertical = flat[seg]
     ra = np.where(vertical, rs, ra)
     rb = np.where(vertical, re, rb)
-    strip, rows = touched_range(np.minimum(ra, rb), np.maximum(ra, rb))
+    r_lo, r_hi = np.minimum(ra, rb), np.maximum(ra, rb)
+    first, last = _cell_bounds(r_lo, r_hi)
+    # a row end computed within rounding of a cell edge (a half-integer) may lie on the wrong
+    # side of it: decide those few exactly, in rational arithmetic
+    tol = 16.0 * np.finfo(float).eps * (1.0 + np.abs(rs) + np.abs(re))
+    near = ~vertical & ((np.abs(r_lo - np.floor(r_lo) - 0.5) <= tol)
+                        | (np.abs(r_hi - np.floor(r_hi) - 0.5) <= tol))
+    for i in np.flatnonzero(near).tolist():
+        a, b = _exact_row(rs[i], cs[i], re[i], ce[i], lo[i]), _exact_row(
+            rs[i], cs[i], re[i], ce[i], hi[i])
+        low, high = min(a, b), max(a, b)
+        first[i] = math.ceil(low - Fraction(1, 2))
+        last[i] = math.floor(high + Fraction(1, 2))
+    strip, rows = _expand(first, last)
     return seg[strip], rows, col[strip]
+
+
+def _exact_row(rs: float, cs: float, re: float, ce: float, c: float) -> Fraction:
+    """The row of the line through ``(rs, cs)`` and ``(re, ce)`` at column ``c``, exactly."""
+    r0, c0 = Fraction(rs), Fraction(cs)
+    return r0 + (Fraction(c) - c0) * (Fraction(re) - r0) / (Fraction(ce) - c0)
+
+
+def _cell_bounds(lo: FloatArray, hi: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """The first and the last cell ``k`` with ``[k - 1/2, k + 1/2]`` meeting ``[lo, hi]``.
+
+    ``k + 1/2 >= lo`` and ``k - 1/2 <= hi``, decided exactly for the floats given:
+    ``lo - 1/2`` and ``hi + 1/2`` round (``hi = 0.5 - 2^-54`` gives ``hi + 0.5 == 1.0``, one
+    cell too many) but ``k +- 1/2`` do not, so each end is computed, then moved by one where
+    the exact comparison says it overshot (rounding is monotonic: it never falls short).
+    """
+    first = np.ceil(lo - 0.5)
+    first += first + 0.5 < lo
+    last = np.floor(hi + 0.5)
+    last -= last - 0.5 > hi
+    return first, last
+
+
+def _expand(first: FloatArray, last: FloatArray) -> tuple[IntArray, IntArray]:
+    """``owner, cells``: for each ``i`` in turn the cells ``first[i] .. last[i]``."""
+    first_i = first.astype(np.int64)
+    count = last.astype(np.int64) - first_i + 1
+    owner = np.repeat(np.arange(len(first_i)), count)
+    offset = np.arange(len(owner)) - (np.cumsum(count) - count)[owner]
+    return owner, first_i[owner] + offset
 
 
 def touched_range(lo: FloatArray, hi: FloatArray) -> tuple[IntArray, IntArray]:
@@ -551,8 +596,4 @@ def touched_range(lo: FloatArray, hi: FloatArray) -> tuple[IntArray, IntArray]:
     >>> touched_range(np.array([0.0, -0.5]), np.array([0.5, 0.2]))
     (array([0, 0, 1, 1]), array([ 0,  1, -1,  0]))
     """
-    first = np.ceil(lo - 0.5).astype(np.int64)
-    count = np.floor(hi + 0.5).astype(np.int64) - first + 1
-    owner = np.repeat(np.arange(len(lo)), count)
-    offset = np.arange(len(owner)) - (np.cumsum(count) - count)[owner]
-    return owner, first[owner] + offset
+    return _expand(*_cell_bounds(lo, hi))
