@@ -19,6 +19,7 @@ __all__ = [
     "check_finite",
     "check_positive",
     "check_scalar",
+    "check_time_span",
     "check_vector",
     "format_shape",
     "rng_from",
@@ -196,3 +197,24 @@ def rng_from(rng: np.random.Generator | int | None) -> np.random.Generator:
     if isinstance(rng, np.random.Generator):
         return rng
     return np.random.default_rng(rng)
+
+
+def check_time_span(t_span: Any) -> tuple[float, float]:
+    """``(t0, t1)`` of a simulation as finite floats with ``t1 > t0``.
+
+    Examples
+    --------
+    >>> check_time_span((0, 2))
+    (0.0, 2.0)
+    >>> check_time_span((1.0,))
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected t_span = (t0, t1), got (1.0,)
+    """
+    if isinstance(t_span, (str, bytes)) or np.shape(t_span) != (2,):
+        raise ValueError(f"Expected t_span = (t0, t1), got {t_span!r}")
+    t0 = check_scalar(t_span[0], "t_span[0]")
+    t1 = check_scalar(t_span[1], "t_span[1]")
+    if not t1 > t0:
+        raise ValueError(f"Expected t_span with t1 > t0, got {t_span}")
+    return t0, t1

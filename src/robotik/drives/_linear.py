@@ -11,23 +11,12 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar
+from robotik._validation import check_array, check_scalar, check_time_span
 from robotik.errors import ConvergenceError
 
 __all__ = ["DriveTrajectory", "LinearDrive"]
 
 FloatArray = NDArray[np.float64]
-
-
-def _time_span(t_span: Any) -> tuple[float, float]:
-    """``(t0, t1)`` as finite floats with ``t1 > t0``."""
-    if isinstance(t_span, (str, bytes)) or np.shape(t_span) != (2,):
-        raise ValueError(f"Expected t_span = (t0, t1), got {t_span!r}")
-    t0 = check_scalar(t_span[0], "t_span[0]")
-    t1 = check_scalar(t_span[1], "t_span[1]")
-    if not t1 > t0:
-        raise ValueError(f"Expected t_span with t1 > t0, got {t_span}")
-    return t0, t1
 
 
 def _keywords(method: str, args: tuple[Any, ...], names: tuple[str, str],
@@ -263,7 +252,7 @@ class LinearDrive:
         """
         from scipy.integrate import solve_ivp  # imported on use: it is slow to import
 
-        t0, t1 = _time_span(t_span)
+        t0, t1 = check_time_span(t_span)
         x = check_scalar(x0, "x0")
         v = check_scalar(v0, "v0")
         if t_eval is None:

@@ -7,13 +7,11 @@ Python floats; everything else is validated here and runs as a batch through
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import single
-from robotik._validation import check_array, check_scalar
+from robotik._validation import check_array
 from robotik.kinematics import Chain, chain_frames
 
 __all__ = [
@@ -21,7 +19,6 @@ __all__ = [
     "NO_GRAVITY",
     "base_gravity",
     "check_states",
-    "check_time_span",
     "check_wrench",
     "tcp_wrench_in_last_frame",
 ]
@@ -120,27 +117,6 @@ coordinates (m/s^2), such as (0, 0, -9.81); got 9.81 with shape ()
     (r00, r01, r02, _), (r10, r11, r12, _), (r20, r21, r22, _), _ = chain.base.tolist()
     return (r00 * gx + r10 * gy + r20 * gz, r01 * gx + r11 * gy + r21 * gz,
             r02 * gx + r12 * gy + r22 * gz)
-
-
-def check_time_span(t_span: Any) -> tuple[float, float]:
-    """``(t0, t1)`` of a simulation as finite floats with ``t1 > t0``.
-
-    Examples
-    --------
-    >>> check_time_span((0, 2))
-    (0.0, 2.0)
-    >>> check_time_span((1.0,))
-    Traceback (most recent call last):
-    ...
-    ValueError: Expected t_span = (t0, t1), got (1.0,)
-    """
-    if isinstance(t_span, (str, bytes)) or np.shape(t_span) != (2,):
-        raise ValueError(f"Expected t_span = (t0, t1), got {t_span!r}")
-    t0 = check_scalar(t_span[0], "t_span[0]")
-    t1 = check_scalar(t_span[1], "t_span[1]")
-    if not t1 > t0:
-        raise ValueError(f"Expected t_span with t1 > t0, got {t_span}")
-    return t0, t1
 
 
 def tcp_wrench_in_last_frame(chain: Chain, q: FloatArray, f_tcp: FloatArray) -> FloatArray:

@@ -33,10 +33,10 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import FLOAT
-from robotik._validation import check_array, check_scalar, check_vector
+from robotik._validation import check_array, check_scalar, check_time_span, check_vector
 from robotik.kinematics import Chain, as_chain
 
-from ._batch import GRAVITY, base_gravity, check_states, check_time_span
+from ._batch import GRAVITY, base_gravity, check_states
 from ._kernels import (
     cholesky_factor,
     cholesky_substitute,
