@@ -40,6 +40,19 @@ def _keywords(method: str, args: tuple[Any, ...], names: tuple[str, str],
     return values[0], values[1]
 
 
+class _Event:
+    """A terminal event of ``solve_ivp``: ``fun(t, y)`` crossing zero in ``direction``."""
+
+    terminal = True
+
+    def __init__(self, fun: Callable[[float, FloatArray], float], direction: float) -> None:
+        self.fun = fun
+        self.direction = direction
+
+    def __call__(self, t: float, y: FloatArray) -> float:
+        return self.fun(t, y)
+
+
 @dataclass(frozen=True)
 class DriveTrajectory:
     """Result of :meth:`LinearDrive.simulate`.
@@ -301,11 +314,7 @@ class LinearDrive:
             def rhs(s: float, y: FloatArray, d: float = direction) -> list[float]:
                 return [y[1], (float(F(s, y[0], y[1])) - fv * y[1] - fc * d - g) / m]
 
-            def stops(s: float, y: FloatArray) -> float:
-                return float(y[1])
-
-            stops.terminal = True  # type: ignore[attr-defined]
-            stops.direction = -direction  # type: ignore[attr-defined]
+            stops = _Event(lambda s, y: float(y[1]), direction=-direction)
             sol = solve_ivp(rhs, (t, t1), [x, v], method="RK45", rtol=rtol, atol=atol,
                             dense_output=True, events=stops)
             t_end = float(sol.t[-1])
@@ -336,11 +345,7 @@ class LinearDrive:
         g, fc = self.weight, self.coulomb
         tol = 1e-12 * max(1.0, fc)  # the same margin as the stick test
 
-        def breaks(s: float, y: Any) -> float:
-            return abs(float(F(s, x, 0.0)) - g) - fc - tol
-
-        breaks.terminal = True  # type: ignore[attr-defined]
-        breaks.direction = 1  # type: ignore[attr-defined]
+        breaks = _Event(lambda s, y: abs(float(F(s, x, 0.0)) - g) - fc - tol, direction=1.0)
         sol = solve_ivp(lambda s, y: [0.0], (t, t1), [0.0], rtol=rtol, atol=atol,
                         events=breaks, max_step=(t1 - t) / 200)
         return float(sol.t[-1]) if sol.status == 1 else t1

@@ -2,8 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from typing import Any
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -26,7 +26,7 @@ def measurements_array(zs: ArrayLike | Sequence[ArrayLike | None], m: int) -> Fl
     if isinstance(zs, np.ndarray):
         arr: Any = zs
     else:
-        items = list(zs)  # type: ignore[arg-type]
+        items: list[Any] = list(cast(Iterable[Any], zs))
         if not items:
             raise ValueError("Expected zs with at least one step, got none")
         shapes = [np.shape(z) for z in items if z is not None]
@@ -58,7 +58,7 @@ def measurement_or_nan(z: ArrayLike | None, m: int, batch: tuple[int, ...]) -> F
     return z_
 
 
-class DiscardedHistory(list):  # type: ignore[type-arg]
+class DiscardedHistory(list[Any]):
     """The ``history`` of a filter built with ``record_history=False``: stays empty.
 
     For long runs of large batches, where the records would hold every step's arrays.
@@ -167,7 +167,7 @@ class FilterBase:
         self._P = np.broadcast_to(P, (*shape, n, n)).copy()
         self.K = self.y = self.S = None
         self.history = new_history(record_history)
-        return n
+        return int(n)
 
     @property
     def x(self) -> FloatArray:
@@ -240,11 +240,12 @@ class FilterBase:
         """
         Z = measurements_array(zs, self._m)
         T = Z.shape[0]
-        if us is not None and len(us) != T:  # type: ignore[arg-type]
-            raise ValueError(f"Expected us with {T} steps like zs, got {len(us)}")  # type: ignore[arg-type]
+        inputs = None if us is None else cast(Sequence[Any], us)
+        if inputs is not None and len(inputs) != T:
+            raise ValueError(f"Expected us with {T} steps like zs, got {len(inputs)}")
         rows = []
         for k in range(T):
-            xp, Pp = self.predict(None if us is None else us[k])  # type: ignore[index]
+            xp, Pp = self.predict(None if inputs is None else inputs[k])
             c = self.correct(Z[k])
             rows.append((xp, Pp, c.x, c.P, c.K, c.y, c.S))
         xp_, Pp_, x_, P_, K_, y_, S_ = (np.stack(col) for col in zip(*rows, strict=True))

@@ -19,7 +19,8 @@ def _normalized_square(e: FloatArray, C: FloatArray, name: str) -> FloatArray:
         sol = np.linalg.solve(C, e[..., None])[..., 0]
     except np.linalg.LinAlgError:
         raise ValueError(f"Expected {name} positive definite, got a singular matrix") from None
-    return np.sum(e * sol, axis=-1)
+    result: FloatArray = np.sum(e * sol, axis=-1)
+    return result
 
 
 def nees(x_true: ArrayLike, x_est: ArrayLike, P: ArrayLike) -> FloatArray:

@@ -212,7 +212,7 @@ class KalmanFilter(FilterBase):
         self._x, self._P = x, P
         # tuple.__new__ skips the NamedTuples' Python-level __new__ (hot path)
         self.history.append(_tuple_new(FilterStep, ("predict", x, P, None, None, None)))
-        return _tuple_new(Prediction, (x, P))  # type: ignore[no-any-return]
+        return _tuple_new(Prediction, (x, P))
 
     def correct(
         self, z: ArrayLike | None, *, H: ArrayLike | None = None, R: ArrayLike | None = None

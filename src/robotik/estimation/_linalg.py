@@ -50,7 +50,8 @@ def _dgesv(A: FloatArray, B: FloatArray) -> Any:
 def tr(M: FloatArray) -> FloatArray:
     """Transpose of the last two axes, contiguous for stacks (a view for one matrix)."""
     if M.ndim == 2:
-        return M.T
+        result: FloatArray = M.T
+        return result
     return np.ascontiguousarray(M.swapaxes(-1, -2))
 
 
@@ -66,7 +67,8 @@ def mm(X: FloatArray, Y: FloatArray) -> FloatArray:
             out = X.dot(Y)
         else:
             out = X.reshape(-1, X.shape[-1]).dot(Y).reshape(*X.shape[:-1], Y.shape[-1])
-        return out
+        result: FloatArray = out
+        return result
     return X @ Y
 
 
@@ -110,7 +112,8 @@ def mv(M: FloatArray, v: FloatArray) -> FloatArray:
         out = v.dot(M.T)
     else:
         out = np.einsum("...ij,...j->...i", M, v)
-    return out
+    result: FloatArray = out
+    return result
 
 
 _S_HINT = ("the innovation covariance S = H P H^T + R", "(e.g. R = 0 and a state the "
@@ -164,13 +167,16 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
                 if info != 0:
                     raise _singular(_S_HINT)
                 out = Yt.T / diag
-                return out
-        return _lu_solve(S, B.T).T
+                result: FloatArray = out
+                return result
+        result = _lu_solve(S, B.T).T
+        return result
     if m == 1:
         if (S > 0).all():
             out = B / S
             return out
-        return _lu_solve(S, tr(B)).swapaxes(-1, -2)
+        result = _lu_solve(S, tr(B)).swapaxes(-1, -2)
+        return result
     if B.ndim > 2 and m == 2:
         s11 = S[..., 0, 0]
         if (s11 > 0).all():
@@ -193,7 +199,8 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     # Y (D^-1 S) = B with D = diag(S), then K = Y D^-1; (D^-1 S)^T = S D^-1 (S symmetric)
     scale = S.diagonal(axis1=-2, axis2=-1)[..., None, :]
     if not (scale > 0).all():
-        return _lu_solve(S, tr(B)).swapaxes(-1, -2)
+        result = _lu_solve(S, tr(B)).swapaxes(-1, -2)
+        return result
     out = _lu_solve(S / scale, tr(B)).swapaxes(-1, -2) / scale
     return out
 

@@ -59,7 +59,8 @@ class Correction(NamedTuple):
 
 
 def _T(M: FloatArray) -> FloatArray:
-    return M.swapaxes(-1, -2)
+    result: FloatArray = M.swapaxes(-1, -2)
+    return result
 
 
 #: tuple.__new__ skips the NamedTuples' Python-level __new__ (the filters' hot path)

@@ -139,7 +139,8 @@ def bearing_mean(points: ArrayLike, weights: ArrayLike) -> FloatArray:
     s = np.einsum("n,...nk->...k", w, np.sin(phi))
     c = np.einsum("n,...nk->...k", w, np.cos(phi))
     mean[..., 1::2] = np.arctan2(s, c)
-    return mean
+    result: FloatArray = mean
+    return result
 
 
 def numerical_jacobian(

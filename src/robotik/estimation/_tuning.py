@@ -54,7 +54,8 @@ def process_noise_from_inputs(B: ArrayLike, input_std: ArrayLike) -> FloatArray:
     if np.any(std < 0):
         raise ValueError(f"Expected input_std >= 0, got {std[std < 0].flat[0]!r}")
     Q = (B_ * (std * std)[..., None, :]) @ B_.swapaxes(-1, -2)
-    return 0.5 * (Q + Q.swapaxes(-1, -2))
+    result: FloatArray = 0.5 * (Q + Q.swapaxes(-1, -2))
+    return result
 
 
 def measurement_noise(std: ArrayLike) -> FloatArray:

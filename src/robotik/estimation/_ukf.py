@@ -129,11 +129,13 @@ def _points(x: FloatArray, P: FloatArray, Wm: FloatArray, n: int) -> FloatArray:
 
 
 def _weighted_mean(points: FloatArray, Wm: FloatArray) -> FloatArray:
-    return np.einsum("n,...nk->...k", Wm, points)
+    result: FloatArray = np.einsum("n,...nk->...k", Wm, points)
+    return result
 
 
 def _weighted_cov(dA: FloatArray, dB: FloatArray, Wc: FloatArray) -> FloatArray:
-    return np.einsum("n,...ni,...nj->...ij", Wc, dA, dB)
+    result: FloatArray = np.einsum("n,...ni,...nj->...ij", Wc, dA, dB)
+    return result
 
 
 class UnscentedKalmanFilter(FilterBase):

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -170,12 +171,12 @@ class _Walker:
             cells = np.vstack([cells, cells])
         stats = {"algorithm": self.name.lower(), "steps": len(self.trace) - 1,
                  "hits": len(self.hits)}
-        return make_path(  # type: ignore[return-value]
+        return cast(BugPath, make_path(
             grid, cells, stats, length=float(len(self.trace) - 1), cls=BugPath,
             hit_points=np.array(self.hits, dtype=np.int64).reshape(-1, 2),
             leave_points=np.array(self.leaves, dtype=np.int64).reshape(-1, 2),
             m_line=np.array(line, dtype=np.int64),
-        )
+        ))
 
 
 def bug2(grid: OccupancyGrid, start: ArrayLike, goal: ArrayLike, *,

@@ -454,7 +454,8 @@ class OccupancyGrid:
         bad = ~inside
         bad[inside] = self.occupied[rows[inside], cols[inside]]
         hits = np.bincount(seg[bad], minlength=a.shape[0])
-        return (hits == 0).reshape(batch)
+        result: BoolArray = (hits == 0).reshape(batch)
+        return result
 
     # ------------------------------------------------------------------ derived maps
     def inflate(self, radius: float) -> OccupancyGrid:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -459,6 +459,6 @@ class RRT:
             m = max(1, math.ceil(length / res / _SPACING))
             pieces.append(_edge_samples(tree, np.array([node]), m + 1)[0, 1:, :2])
         cells = self.grid.grid_from_world(np.vstack(pieces))
-        return make_path(  # type: ignore[return-value]
+        return cast(RRTPath, make_path(
             self.grid, cells, stats, length=float(lengths.sum() / res), cls=RRTPath,
-            poses=tree.poses[idx], curvatures=kappas, arc_lengths=lengths)
+            poses=tree.poses[idx], curvatures=kappas, arc_lengths=lengths))

@@ -87,8 +87,10 @@ class _SteppedAnimation(FuncAnimation):
         matplotlib's player with its Font Awesome stylesheet (a CDN link) removed and the
         button icons replaced by text symbols; Jupyter's ``_repr_html_`` uses this too.
         """
-        html = super().to_jshtml(fps=fps, embed_frames=embed_frames,  # type: ignore[arg-type]
-                                 default_mode=default_mode)  # (matplotlib's stub: int fps)
+        # matplotlib's stub says int fps; a float rate is what the player uses
+        options: dict[str, Any] = {"fps": fps, "embed_frames": embed_frames,
+                                   "default_mode": default_mode}
+        html = super().to_jshtml(**options)
         return offline_player_html(html)
 
     def show_frame(self, i: int) -> list[Any]:
@@ -430,5 +432,6 @@ def save_animation(anim: Animation, path: str | Path, *, fps: float | None = Non
     check_scalar(dpi, "dpi", positive=True)
     out.parent.mkdir(parents=True, exist_ok=True)
     # PillowWriter is annotated with int fps but uses 1000 / fps as the frame duration
-    anim.save(str(out), writer=PillowWriter(fps=rate), dpi=dpi)  # type: ignore[arg-type]
+    writer_options: dict[str, Any] = {"fps": rate}
+    anim.save(str(out), writer=PillowWriter(**writer_options), dpi=dpi)
     return out

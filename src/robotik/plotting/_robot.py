@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any, cast
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -25,6 +25,9 @@ from robotik.plotting._style import (
     label_axes,
     set_axes_equal,
 )
+
+if TYPE_CHECKING:
+    from mpl_toolkits.mplot3d.art3d import Text3D
 
 __all__ = [
     "ConfigurationsArtists",
@@ -261,7 +264,7 @@ def _move_triads(art: FrameArtists, R: FloatArray, o: FloatArray, length: float)
         coll.set_segments(np.stack([o, tips[..., :, j]], axis=1))
     for k, text in enumerate(art.texts):
         away = o[k] - 0.15 * length * R[k].sum(axis=1)
-        text.set_position_3d(tuple(away))  # type: ignore[attr-defined]
+        cast("Text3D", text).set_position_3d(tuple(away))
 
 
 # ---------------------------------------------------------------------------- public

@@ -9,7 +9,7 @@ moves the drawn artists whenever a slider moves. What is shown comes from
 from __future__ import annotations
 
 from functools import partial
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol, cast
 
 import numpy as np
 from matplotlib.axes import Axes
@@ -31,7 +31,18 @@ from robotik.plotting._robot import _move_triads as move_triads
 from robotik.plotting._style import axes_3d, set_axes_equal
 from robotik.plotting._teach_model import TeachModel, stewart_pose, teach_model
 
+if TYPE_CHECKING:
+    from mpl_toolkits.mplot3d.art3d import Line3D
+
 __all__ = ["Teach", "format_readout", "teach"]
+
+
+class _BlitCanvas(Protocol):
+    """What blitting needs of a canvas (the Agg-based ones, ipympl's too)."""
+
+    def copy_from_bbox(self, bbox: Any) -> Any: ...
+
+    def restore_region(self, region: Any) -> None: ...
 
 FloatArray = NDArray[np.float64]
 
@@ -196,7 +207,7 @@ class Teach:
         for line in art.ax.lines:
             if line.get_marker() != "o":
                 continue
-            data = np.column_stack(line.get_data_3d())  # type: ignore[attr-defined]
+            data = np.column_stack(cast("Line3D", line).get_data_3d())
             for key in ("platform", "elbows"):
                 ref = art.points.get(key)
                 if ref is not None and data.shape == ref.shape and np.allclose(data, ref):
@@ -298,7 +309,7 @@ class Teach:
         if canvas.is_saving():  # savefig draws animated artists itself, maybe at another dpi
             self._background = None
             return
-        self._background = canvas.copy_from_bbox(self.figure.bbox)  # type: ignore[attr-defined]
+        self._background = cast(_BlitCanvas, canvas).copy_from_bbox(self.figure.bbox)
         self._draw_dynamic()
 
     def _draw_dynamic(self) -> None:
@@ -317,7 +328,7 @@ class Teach:
         if self._background is None:
             canvas.draw()  # the draw_event handler caches the background
             return
-        canvas.restore_region(self._background)  # type: ignore[attr-defined]
+        cast(_BlitCanvas, canvas).restore_region(self._background)
         self._draw_dynamic()
         canvas.blit(self.figure.bbox)
 

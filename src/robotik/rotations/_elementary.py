@@ -270,7 +270,7 @@ def matrix_from_axes(
         raise ValueError("Expected all of x0, y0, z0 or none of them")
     if not any(given):
         return frame1
-    frame0 = _frame(x0, y0, z0, ("x0", "y0", "z0"), atol)  # type: ignore[arg-type]
+    frame0 = _frame(x0, y0, z0, ("x0", "y0", "z0"), atol)  # type: ignore[arg-type]  # all given (checked above)
     return np.asarray(np.matmul(np.swapaxes(frame0, -1, -2), frame1))
 
 

@@ -68,7 +68,8 @@ def _chapter_runner(name: str) -> _Callable[[TourContext], None]:
     """The ``run`` function of chapter ``name``."""
     module_name, _ = CHAPTERS[name]
     module = _importlib.import_module(module_name)
-    return module.run  # type: ignore[no-any-return]
+    run: _Callable[[TourContext], None] = module.run
+    return run
 
 
 def run_tour(stream: _TextIO, *, chapters: list[str] | None = None,
