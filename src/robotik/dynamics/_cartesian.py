@@ -3,14 +3,13 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
 from robotik.errors import SingularityError
-from robotik.kinematics import as_chain, jacobian, jacobian_derivative, raise_if_singular
+from robotik.kinematics import ChainLike, as_chain, jacobian, jacobian_derivative, raise_if_singular
 
 from ._batch import GRAVITY, check_states
 from ._forward import solve_spd
@@ -93,7 +92,7 @@ class CartesianDynamics:
         return tau
 
 
-def jacobian_derivative_times_velocity(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
+def jacobian_derivative_times_velocity(chain: ChainLike, q: ArrayLike, qd: ArrayLike) -> FloatArray:
     """``J_dot(q, qd) qd``: the TCP acceleration [a; alpha] (world-aligned) at ``qdd = 0``.
 
     Parameters
@@ -137,7 +136,7 @@ def jacobian_derivative_times_velocity(chain: Any, q: ArrayLike, qd: ArrayLike) 
     return acc
 
 
-def cartesian_dynamics(chain: Any, q: ArrayLike, qd: ArrayLike, *,
+def cartesian_dynamics(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
                        gravity: ArrayLike = GRAVITY) -> CartesianDynamics:
     """Equation of motion in Cartesian (TCP) coordinates: ``f = Lambda x_dd + mu + p``.
 

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik.kinematics import as_chain
+from robotik.kinematics import Chain, ChainLike, as_chain
 
 from ._batch import check_states
 from ._spatial import crf, crm, world_axes_and_inertias
@@ -17,7 +15,7 @@ __all__ = ["coriolis_matrix", "mass_matrix_derivatives"]
 FloatArray = NDArray[np.float64]
 
 
-def _derivatives(chain: Any, q: FloatArray) -> FloatArray:
+def _derivatives(chain: Chain, q: FloatArray) -> FloatArray:
     """``dM[..., k, i, j] = dM_ij / dq_k`` for validated q (..., n)."""
     n = chain.n_joints
     S, inertia, _ = world_axes_and_inertias(chain, q)
@@ -40,7 +38,7 @@ def _derivatives(chain: Any, q: FloatArray) -> FloatArray:
     return dM
 
 
-def mass_matrix_derivatives(chain: Any, q: ArrayLike) -> FloatArray:
+def mass_matrix_derivatives(chain: ChainLike, q: ArrayLike) -> FloatArray:
     """Partial derivatives of the mass matrix, ``dM[..., k, i, j] = dM_ij/dq_k``.
 
     Parameters
@@ -82,7 +80,7 @@ def mass_matrix_derivatives(chain: Any, q: ArrayLike) -> FloatArray:
     return _derivatives(chain, qa)
 
 
-def coriolis_matrix(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
+def coriolis_matrix(chain: ChainLike, q: ArrayLike, qd: ArrayLike) -> FloatArray:
     """The Coriolis matrix ``C(q, qd)`` built from the Christoffel symbols of ``M``.
 
     Parameters

@@ -9,14 +9,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from operator import sub
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import FLOAT, Column, Ops, run_batch, single
 from robotik._validation import check_array
-from robotik.kinematics import Chain, as_chain
+from robotik.kinematics import Chain, ChainLike, as_chain
 
 from ._batch import (
     GRAVITY,
@@ -127,7 +126,7 @@ def _accelerations(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Col
 
 
 def forward_dynamics(
-    chain: Any,
+    chain: ChainLike,
     q: ArrayLike,
     qd: ArrayLike,
     tau: ArrayLike,

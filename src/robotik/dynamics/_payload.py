@@ -2,13 +2,11 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar, check_vector
-from robotik.kinematics import Chain, as_chain
+from robotik.kinematics import Chain, ChainLike, as_chain
 
 __all__ = ["combine_inertias", "with_friction", "with_payload"]
 
@@ -63,7 +61,7 @@ def combine_inertias(m1: float, c1: FloatArray, I1: FloatArray, m2: float, c2: F
     return m, c, 0.5 * (out + out.T)
 
 
-def with_payload(chain: Any, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
+def with_payload(chain: ChainLike, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
                  inertia: ArrayLike | None = None) -> Chain:
     """A chain with a payload rigidly attached at the TCP (merged into the last link).
 
@@ -132,7 +130,7 @@ def with_payload(chain: Any, mass: float, com: ArrayLike = (0.0, 0.0, 0.0),
     return original.replace(masses=masses, coms=coms, inertias=inertias)
 
 
-def with_friction(chain: Any, viscous: ArrayLike, coulomb: ArrayLike) -> Chain:
+def with_friction(chain: ChainLike, viscous: ArrayLike, coulomb: ArrayLike) -> Chain:
     """A chain with other joint friction coefficients.
 
     Parameters

@@ -34,7 +34,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import FLOAT
 from robotik._validation import check_array, check_scalar, check_time_span, check_vector
-from robotik.kinematics import Chain, as_chain
+from robotik.kinematics import Chain, ChainLike, as_chain
 
 from ._batch import GRAVITY, base_gravity, check_states
 from ._kernels import (
@@ -92,7 +92,7 @@ class SimulationResult:
     dt: float
 
 
-def mechanical_energy(chain: Any, q: ArrayLike, qd: ArrayLike, *,
+def mechanical_energy(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
                       gravity: ArrayLike = GRAVITY) -> FloatArray:
     """Kinetic plus gravitational potential energy ``1/2 qd^T M qd - sum m_k g . c_k``.
 
@@ -221,7 +221,7 @@ def _torque_source(torque: Any, n: int, steps: int) -> Callable[[int, float, Any
 
 
 def simulate(
-    chain: Any,
+    chain: ChainLike,
     q0: ArrayLike,
     qd0: ArrayLike,
     torque: Any,

@@ -16,14 +16,13 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from operator import add
-from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import FLOAT, Column, Ops, run_batch, single
 from robotik._validation import check_array
-from robotik.kinematics import Chain, as_chain
+from robotik.kinematics import Chain, ChainLike, as_chain
 
 from ._batch import (
     GRAVITY,
@@ -64,7 +63,7 @@ def _torques(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Column] |
     return tau
 
 
-def _rnea(chain: Any, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike | None,
+def _rnea(chain: ChainLike, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike | None,
           f_tcp: ArrayLike | None, gravity: ArrayLike, with_friction: bool) -> FloatArray:
     """Torques for one state (on floats) or a batch (on columns)."""
     c = as_chain(chain)
@@ -89,7 +88,7 @@ def _rnea(chain: Any, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike | None,
         ops, c, cq, cqd, cqdd, g, cf, with_friction), [qb, qda, qdda, fb], batch, n)
 
 
-def friction_torques(chain: Any, qd: ArrayLike) -> FloatArray:
+def friction_torques(chain: ChainLike, qd: ArrayLike) -> FloatArray:
     """Joint friction torques ``F(qd) = f_v qd + f_c sign(qd)``.
 
     Parameters
@@ -140,7 +139,7 @@ def friction_torques(chain: Any, qd: ArrayLike) -> FloatArray:
 
 
 def inverse_dynamics(
-    chain: Any,
+    chain: ChainLike,
     q: ArrayLike,
     qd: ArrayLike,
     qdd: ArrayLike,
@@ -197,7 +196,7 @@ def inverse_dynamics(
     return _rnea(chain, q, qd, qdd, f_tcp, gravity, True)
 
 
-def gravity_torques(chain: Any, q: ArrayLike, *,
+def gravity_torques(chain: ChainLike, q: ArrayLike, *,
                     gravity: ArrayLike = GRAVITY) -> FloatArray:
     """The gravity torques ``G(q)``: what the drives must hold at rest.
 
@@ -238,7 +237,7 @@ def gravity_torques(chain: Any, q: ArrayLike, *,
     return _rnea(chain, q, None, None, None, gravity, False)
 
 
-def velocity_torques(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
+def velocity_torques(chain: ChainLike, q: ArrayLike, qd: ArrayLike) -> FloatArray:
     """The velocity-dependent torques ``V(q, qd) qd`` (Coriolis and centrifugal).
 
     Parameters
@@ -270,7 +269,7 @@ def velocity_torques(chain: Any, q: ArrayLike, qd: ArrayLike) -> FloatArray:
     return _rnea(chain, q, qd, None, None, NO_GRAVITY, False)
 
 
-def tcp_force_torques(chain: Any, q: ArrayLike, f_tcp: ArrayLike) -> FloatArray:
+def tcp_force_torques(chain: ChainLike, q: ArrayLike, f_tcp: ArrayLike) -> FloatArray:
     """Joint torques that balance a TCP wrench: ``J(q)^T f``.
 
     Parameters
@@ -316,7 +315,7 @@ def tcp_force_torques(chain: Any, q: ArrayLike, f_tcp: ArrayLike) -> FloatArray:
     return _rnea(chain, q, None, None, f_tcp, NO_GRAVITY, False)
 
 
-def mass_matrix(chain: Any, q: ArrayLike) -> FloatArray:
+def mass_matrix(chain: ChainLike, q: ArrayLike) -> FloatArray:
     """The joint-space mass matrix ``M(q)`` (composite-rigid-body algorithm).
 
     Parameters
