@@ -299,7 +299,8 @@ def columns(arr: FloatArray, item_ndim: int) -> list[Column]:
     """
     if arr.ndim == item_ndim:
         return list(arr.reshape(-1).tolist())
-    flat = arr.reshape(*arr.shape[: arr.ndim - item_ndim], -1)
+    batch = arr.shape[: arr.ndim - item_ndim]
+    flat = arr.reshape(*batch, math.prod(arr.shape[arr.ndim - item_ndim :]))  # (not -1: 0 items)
     return [flat[..., i] for i in range(flat.shape[-1])]
 
 
