@@ -67,4 +67,5 @@ def test_ex3_unreachable_goal(student: ModuleType, variant: dict[str, Any]) -> N
             raise AssertionError(
                 f"p = {np.round(p, 4).tolist()} m ({where}) is "
                 f"{'reachable' if expected else 'out of reach'}, but delta_reachable returned "
-                f"{got!r}: an arm reaches p iff |k| <= rho (a real arccos(k / rho))")
+                f"{got!r}: the effector hangs below the base (z < 0), and an arm reaches p "
+                f"iff |k| <= rho (a real arccos(k / rho))")

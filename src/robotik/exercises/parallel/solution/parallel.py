@@ -55,7 +55,11 @@ def delta_ik(robot: Any, p: ArrayLike) -> NDArray[np.float64]:
 
 
 def delta_reachable(robot: Any, p: ArrayLike) -> bool:
-    """Exercise 3: a solution exists for arm i iff |k_i| <= rho_i.
+    """Exercise 3: the effector hangs below the base (z < 0) and a solution exists for every
+    arm i, |k_i| <= rho_i.
+
+    The sheet's condition alone also accepts the mirror image of a reachable pose above the
+    base plane (k and rho do not change when z changes sign); no real Delta robot gets there.
 
     >>> from robotik.parallel import DeltaRobot
     >>> robot = DeltaRobot(0.2, 0.05, 0.3, 0.8)
@@ -63,4 +67,4 @@ def delta_reachable(robot: Any, p: ArrayLike) -> bool:
     (True, False)
     """
     _, _, k, rho = _arm_terms(robot, p)
-    return bool(np.all(np.abs(k) <= rho))
+    return bool(np.asarray(p, dtype=float)[2] < 0.0 and np.all(np.abs(k) <= rho))

@@ -43,5 +43,6 @@ def delta_ik(robot: Any, p: ArrayLike) -> NDArray[np.float64]:
 
 
 def delta_reachable(robot: Any, p: ArrayLike) -> bool:
-    """Exercise 3: whether all three arms can reach the effector position p."""
+    """Exercise 3: whether all three arms can reach the effector position p (which hangs
+    below the base plane, z < 0)."""
     raise NotImplementedError("your turn: exercise 3, delta_reachable")
