@@ -44,3 +44,22 @@ def test_scaling_exponent_fit() -> None:
 
     assert abs(fit_exponent((10, 100, 1000), [1.0, 10.0, 100.0]) - 1.0) < 1e-12
     assert abs(fit_exponent((10, 100, 1000), [1.0, 100.0, 1e4]) - 2.0) < 1e-12
+
+
+def test_compare_puts_before_and_after_side_by_side_and_flags_slower_rows(tmp_path: Path) -> None:
+    from benchmarks.compare import compare
+
+    head = ("| case | robotik | reference | ratio | target | per item | met |\n"
+            "|---|---|---|---|---|---|---|\n")
+    (tmp_path / "before.md").write_text(
+        "Measured day 1.\n\n" + head + "| fk | 10 us | 20 us (pin) | 2.00x | - | 10 us | yes |\n"
+        "| ik | 1 ms | - | - | - | 1 ms | yes |\n| old | 1 s | - | - | - | 1 s | yes |\n")
+    (tmp_path / "after.md").write_text(
+        "Measured day 2.\n\n" + head + "| fk | 12 us | 20 us (pin) | 1.67x | - | 12 us | yes |\n"
+        "| ik | 500 us | - | - | - | 500 us | yes |\n| new | 1 ms | - | - | - | 1 ms | yes |\n")
+    text = compare(tmp_path / "before.md", tmp_path / "after.md")
+    assert "| fk | 10 us | 12 us | 1.20 (slower) | 20 us (pin) | 1.67x | - | yes |" in text
+    assert "| ik | 1 ms | 500 us | 0.50 |" in text
+    assert "| new | - | 1 ms | new |" in text
+    assert "no longer has: old." in text
+    assert "Rows more than 10 % slower: 1 (fk)." in text
