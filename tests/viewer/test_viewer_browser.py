@@ -54,6 +54,26 @@ def is_dark(px):
     return (px[:, 3] > 200) & (px[:, :3].max(axis=1) < 150)
 
 
+def drawn_at(page, v, robot, q, timeout=30.0):
+    """The canvas once the arm is drawn at ``q``: orange at every link point FK gives.
+
+    A pose set from Python reaches the page over the websocket; on a loaded machine that can
+    take longer than a few frames, so the canvas is read until the pose shows (the caller's
+    assertions then run on that picture, or on the last one after ``timeout``).
+    """
+    import time
+
+    end = time.monotonic() + timeout
+    while True:
+        wait_for_frames(page)
+        img = canvas_pixels(page)
+        uvs = project(v, link_points(robot, q), img.shape[1::-1])
+        if all(is_orange(near(img, uv, 2)).mean() > 0.5 for uv in uvs) \
+                or time.monotonic() > end:
+            return img
+        time.sleep(0.1)
+
+
 def link_points(robot, q, shortest=0.08):
     """World points on the drawn links: the middle of each straight piece from a joint
     origin to the next (perpendicular to the next joint axis, then along it), for the
@@ -111,8 +131,7 @@ def test_moving_a_joint_changes_the_picture(arm) -> None:
     before = canvas_pixels(page)
     q = Q + np.deg2rad([40.0, 0, 0, 0, 0, 0])
     v.q = q
-    wait_for_frames(page)
-    after = canvas_pixels(page)
+    after = drawn_at(page, v, robot, q)
     changed = np.any(np.abs(after.astype(int) - before.astype(int)) > 40, axis=-1)
     assert changed.mean() > 0.002
     for uv in project(v, link_points(robot, q), after.shape[1::-1]):
@@ -130,8 +149,7 @@ def test_a_slider_typed_in_the_page_moves_the_python_side(arm) -> None:
     np.testing.assert_allclose(v.q, expected, atol=1e-12)
     np.testing.assert_allclose(v.link_poses, robot.link_frames(expected), atol=1e-12)
     assert "TCP" in v._readout.content
-    wait_for_frames(page)
-    img = canvas_pixels(page)
+    img = drawn_at(page, v, robot, expected)
     for uv in project(v, link_points(robot, expected), img.shape[1::-1]):
         assert is_orange(near(img, uv, 2)).mean() > 0.5, uv
     v.q = Q
@@ -144,8 +162,7 @@ def test_a_trajectory_plays_to_its_final_pose(arm) -> None:
     v.play(q, t)
     np.testing.assert_allclose(v.q, q[-1])
     np.testing.assert_allclose(v.link_poses, robot.link_frames(q[-1]), atol=1e-12)
-    wait_for_frames(page)
-    img = canvas_pixels(page)
+    img = drawn_at(page, v, robot, q[-1])
     for uv in project(v, link_points(robot, q[-1]), img.shape[1::-1]):
         assert is_orange(near(img, uv, 2)).mean() > 0.5, uv
     # the TCP trail was drawn through the samples
