@@ -324,19 +324,21 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
         if not abs(w * w + x * x + y * y + z * z - 1.0) <= 2.0 * atol:
             check_unit_quaternion(arr, atol=atol)  # raises with the message
         return np.array(_matrix_entries(w, x, y, z)).reshape(3, 3)
+    bounds: list[tuple[float, float]] = []  # max and min of |q|^2 per chunk
+
+    def kernel(cols: list[Any]) -> list[Any]:
+        w, x, y, z = cols
+        norm2 = w * w + x * x + y * y + z * z
+        bounds.append((float(norm2.max()), float(norm2.min())))
+        return _matrix_entries(w, x, y, z)
+
     with np.errstate(invalid="ignore", over="ignore"):  # inf input: raised below
-        out = run_items(_matrix_and_norm, arr, 1, 10)
-    norm2 = out[..., 9]
-    if norm2.size and not (float(norm2.max()) - 1.0 <= 2.0 * atol
-                           and 1.0 - float(norm2.min()) <= 2.0 * atol):  # NaN fails too
-        check_unit_quaternion(arr, atol=atol)  # raises with the message
-    return np.ascontiguousarray(out[..., :9]).reshape(*arr.shape[:-1], 3, 3)
-
-
-def _matrix_and_norm(cols: list[Any]) -> list[Any]:
-    """:func:`_matrix_entries` of quaternion columns, and ``|q|^2`` for the unit check."""
-    w, x, y, z = cols
-    return [*_matrix_entries(w, x, y, z), w * w + x * x + y * y + z * z]
+        out = run_items(kernel, arr, 1, 9)
+    if bounds:
+        high, low = max(b[0] for b in bounds), min(b[1] for b in bounds)
+        if not (high - 1.0 <= 2.0 * atol and 1.0 - low <= 2.0 * atol):  # NaN fails too
+            check_unit_quaternion(arr, atol=atol)  # raises with the message
+    return out.reshape(*arr.shape[:-1], 3, 3)
 
 
 def shepperd_kernel(r: list[Any], ops: Ops) -> list[Any]:
