@@ -335,7 +335,7 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     with np.errstate(invalid="ignore", over="ignore"):  # inf input: raised below
         out = run_items(kernel, arr, 1, 9)
     if bounds:
-        high, low = max(b[0] for b in bounds), min(b[1] for b in bounds)
+        high, low = np.max(bounds, axis=0)[0], np.min(bounds, axis=0)[1]  # NaN propagates
         if not (high - 1.0 <= 2.0 * atol and 1.0 - low <= 2.0 * atol):  # NaN fails too
             check_unit_quaternion(arr, atol=atol)  # raises with the message
     return out.reshape(*arr.shape[:-1], 3, 3)
