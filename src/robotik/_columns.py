@@ -239,6 +239,8 @@ ARRAY = cast(Ops, _ArrayOps())
 #: the CPU cache, which makes a kernel of ~30 column operations about twice as fast on 10^6
 #: items as whole 8 MB columns would.
 CHUNK = 8192
+#: The most bytes of one chunk's output block (see :func:`run_batch`).
+BLOCK_BYTES = 4 * 2**20
 
 
 # --------------------------------------------------------------------- single or batch
@@ -367,6 +369,9 @@ def run_batch(kernel: BatchKernel, arrays: Sequence[FloatArray | None],
     flat = [None if a is None else
             np.broadcast_to(a, (*batch, a.shape[-1])).reshape(size, a.shape[-1])
             for a in arrays]
+    # a wide result (link frames: 16 entries per frame) gets shorter chunks, so the block
+    # stays within BLOCK_BYTES and its transposing copy within the CPU cache
+    chunk = max(1, min(chunk, max(1024, BLOCK_BYTES // (8 * max(n_out, 1)))))
     block = np.empty((n_out, min(chunk, size)))
     for start in range(0, size, chunk):
         stop = min(start + chunk, size)
