@@ -7,8 +7,10 @@ Usage::
     python -m benchmarks.compare before.md after.md > table.md
 
 Both runs should be back to back on the same machine. The table gives robotik's time before
-and after, the change (after / before: below 1 is faster), and the after run's reference,
-ratio, target and verdict. Rows slower by more than 10 % are flagged.
+and after, the change (after / before: below 1 is faster), the after run's reference, the
+ratio to the reference in both runs (measured in one process, so it is less sensitive to the
+machine's state than the times), target and verdict. Rows slower by more than 10 % are
+flagged.
 """
 
 from __future__ import annotations
@@ -49,14 +51,15 @@ def compare(before: Path, after: Path) -> str:
     head_a, rows_a = read_table(after)
     lines = [f"Before: {head_b.removeprefix('Measured ')}", "",
              f"After: {head_a.removeprefix('Measured ')}", "",
-             "| case | before | after | after / before | reference (after) | ratio (after) "
-             "| target | met |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| case | before | after | after / before | reference (after) | ratio before "
+             "| ratio after | target | met |",
+             "|---|---|---|---|---|---|---|---|---|"]
     slower = []
     for name, cells in rows_a.items():
         _, t_after, ref, ratio, target, _, met = cells
         old = rows_b.get(name)
         t_before = old[1] if old else "-"
+        ratio_before = old[3] if old else "-"
         a, b = parse_time(t_after), parse_time(t_before)
         if a is not None and b is not None and b > 0:
             change = f"{a / b:.2f}"
@@ -65,8 +68,8 @@ def compare(before: Path, after: Path) -> str:
                 slower.append(name)
         else:
             change = "new" if old is None else "-"
-        lines.append(f"| {name} | {t_before} | {t_after} | {change} | {ref} | {ratio} | "
-                     f"{target} | {met} |")
+        lines.append(f"| {name} | {t_before} | {t_after} | {change} | {ref} | {ratio_before} "
+                     f"| {ratio} | {target} | {met} |")
     gone = [name for name in rows_b if name not in rows_a]
     if gone:
         lines += ["", "Rows of the before run that the after run no longer has: "

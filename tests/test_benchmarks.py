@@ -58,7 +58,7 @@ def test_compare_puts_before_and_after_side_by_side_and_flags_slower_rows(tmp_pa
         "Measured day 2.\n\n" + head + "| fk | 12 us | 20 us (pin) | 1.67x | - | 12 us | yes |\n"
         "| ik | 500 us | - | - | - | 500 us | yes |\n| new | 1 ms | - | - | - | 1 ms | yes |\n")
     text = compare(tmp_path / "before.md", tmp_path / "after.md")
-    assert "| fk | 10 us | 12 us | 1.20 (slower) | 20 us (pin) | 1.67x | - | yes |" in text
+    assert "| fk | 10 us | 12 us | 1.20 (slower) | 20 us (pin) | 2.00x | 1.67x | - | yes |" in text
     assert "| ik | 1 ms | 500 us | 0.50 |" in text
     assert "| new | - | 1 ms | new |" in text
     assert "no longer has: old." in text
