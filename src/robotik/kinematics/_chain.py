@@ -207,7 +207,7 @@ class Chain:
         for key, value in values.items():
             object.__setattr__(self, key, _readonly(value))
 
-    @property
+    @cached_property
     def n_joints(self) -> int:
         """Number of joints n."""
         return int(self.placements.shape[0])
