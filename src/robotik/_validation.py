@@ -6,6 +6,7 @@ argument, the expected and the actual shape or property). Nothing is repaired si
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from typing import Any
 
@@ -126,7 +127,7 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
     if arr is not None and arr.ndim != 0:
         raise ValueError(f"Expected {name} to be a scalar, got shape {arr.shape}")
     value = float(x)
-    if not np.isfinite(value):
+    if not math.isfinite(value):
         raise ValueError(f"Expected {name} to be finite, got {value}")
     if positive and not value > 0:
         raise ValueError(f"Expected {name} > 0, got {value}")

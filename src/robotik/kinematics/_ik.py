@@ -51,6 +51,8 @@ _NO_DUPLICATES = np.full(8, -1, dtype=np.int64)
 _NO_DUPLICATES.setflags(write=False)
 _ALL_OK = np.zeros(8, dtype=np.int64)
 _ALL_OK.setflags(write=False)
+_SLOTS = np.arange(8)
+_SLOTS.setflags(write=False)
 
 _SHOULDER = ("front", "back")
 _WRIST = ("no flip", "flip")
@@ -351,13 +353,16 @@ def _nearest_copies(raw: FloatArray, ref: FloatArray, lower: FloatArray, upper: 
     Returns the chosen values (..., m, n) and whether each joint value is in range.
     """
     if not limits:
-        cand = raw + _TWO_PI * np.round((ref - raw) / _TWO_PI)
+        cand = raw + _TWO_PI * np.rint((ref - raw) / _TWO_PI)
         return cand, np.ones(raw.shape, dtype=bool)
     # The copy nearest the reference clipped into the range is, if it lies in the range,
     # the in-range copy nearest the reference itself; otherwise its neighbour towards the
     # range is the only candidate.
     ref_c = np.clip(ref, lower, upper)
-    mid = raw + _TWO_PI * np.round((ref_c - raw) / _TWO_PI)
+    mid = raw + _TWO_PI * np.rint((ref_c - raw) / _TWO_PI)
+    inside = (mid >= lower) & (mid <= upper)
+    if inside.all():  # the common case: nothing to shift or clip
+        return mid, inside
     lo, hi = lower - LIMIT_TOL, upper + LIMIT_TOL
     alt = mid + _TWO_PI * ((mid < lo).astype(float) - (mid > hi))
     # a joint exactly at its limit comes back within rounding of it: clip that in
@@ -504,14 +509,14 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
     cols = pose_entries(T0)
     raw, info = solve(params, T0, hint, info=True, cols=cols)
     reach = ~np.isnan(raw[..., 0])
-    error = _branch_errors(chain, raw, np.broadcast_to(Ta, (*batch, 4, 4)))
+    error = _branch_errors(chain, raw, Ta if Ta.shape[:-2] == batch
+                           else np.broadcast_to(Ta, (*batch, 4, 4)))
     accurate = error <= tol
     lower, upper = chain.lower, chain.upper
     # singularity flags (only where a solution exists)
-    wrist = reach & (info["sin5"] < singular)
-    elbow = reach & (np.abs(info["sin_elbow"]) < singular)
-    shoulder = reach & (np.abs(info["r"]) < singular)
-    candidates = (wrist | elbow | shoulder).any(axis=-1)
+    flags = (np.abs(info["factors"]) < singular) & reach[..., None, :]
+    shoulder, elbow, wrist = flags[..., 0, :], flags[..., 1, :], flags[..., 2, :]
+    candidates = flags.any(axis=(-2, -1))
     dup = _merge(raw, reach, candidates)
     # reach status
     if reach.all():
@@ -523,9 +528,10 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
         code = np.where(reach, OK, np.where(code == OK, TOO_FAR, code))
     if candidates.any():
         code = np.where(dup >= 0, MERGED, code)
-    if not accurate[reach].all():
-        code = np.where(reach & ~accurate & (dup < 0), INACCURATE, code)
-    reach = reach & accurate
+    inaccurate = reach != accurate  # the error is NaN (not <= tol) where reach is False
+    if inaccurate.any():
+        code = np.where(inaccurate & (dup < 0), INACCURATE, code)
+    reach = accurate
     ref8 = ref[..., None, :]
     if all_turns:
         q, ok, K = _turn_combinations(raw, ref8, lower, upper)
@@ -536,16 +542,17 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
         cfx = np.repeat(np.arange(8), K)
     else:
         q, ok = _nearest_copies(raw, ref8, lower, upper, within_limits)
-        cfx = np.arange(8)
+        cfx = _SLOTS
+    single = reach & (dup < 0)
     if within_limits or all_turns:
         in_range = ok.all(axis=-1)
-        valid = reach & in_range & (dup < 0)
+        valid = inside = single & in_range
         if not in_range.all():
             code = np.where((code == OK) & ~in_range, LIMITS, code)
     else:
-        valid = reach & (dup < 0)
+        valid = single
         in_range = np.all((q >= lower - LIMIT_TOL) & (q <= upper + LIMIT_TOL), axis=-1)
-    inside = reach & (dup < 0) & in_range
+        inside = single & in_range
     if valid.all():
         confdata = _confdata(params, q, cfx)
     else:
@@ -582,25 +589,33 @@ def opw_geometry(chain: Chain, name: str, alternative: str) -> OPWGeometry:
 def _branch_errors(chain: Chain, raw: FloatArray, T: FloatArray) -> FloatArray:
     """How far the forward kinematics of each branch (..., 8, 6) is from the TCP poses
     ``T`` (..., 4, 4): ``max(|p - p*|, |R - R*|_F / sqrt 2)`` (m, and rad for small errors),
-    NaN where the branch does not exist."""
-    kernel = chain.kernels.pose_error
-    if raw.ndim == 2:  # one pose: the 8 branches on floats
+    NaN where the branch does not exist.
+
+    The two wrist branches of one arm solution (slots ``2 k`` and ``2 k + 1``) share
+    ``q1 .. q3``, so each pair is one call of the pair kernel, which walks the arm once.
+    """
+    kernel = chain.kernels.pose_error_pair(3)
+    if raw.ndim == 2:  # one pose: the 4 pairs on floats
         target = T[:3].ravel().tolist()
+        rows = raw.tolist()
         out = [math.nan] * 8
-        for k, row in enumerate(raw.tolist()):
-            if row[0] == row[0]:
-                position, rotation = kernel(row, math.sin, math.cos, target)
-                out[k] = math.sqrt(max(position, 0.5 * rotation))
+        for k in range(0, 8, 2):
+            a, b = rows[k], rows[k + 1]
+            if a[0] == a[0]:
+                pa, ra, pb, rb = kernel((*a, *b[3:]), math.sin, math.cos, target)
+                out[k] = math.sqrt(max(pa, 0.5 * ra))
+                out[k + 1] = math.sqrt(max(pb, 0.5 * rb))
         return np.array(out)
     batch = raw.shape[:-2]
+    pairs = np.concatenate((raw[..., 0::2, :], raw[..., 1::2, 3:]), axis=-1)  # (..., 4, 9)
     targets = T[..., None, :3, :].reshape(*T.shape[:-2], 1, 12)
 
     def columns(ops: Ops, q: list[Column], t: list[Column]) -> list[Column]:
-        position, rotation = kernel(q, ops.sin, ops.cos, t)
-        return [ops.sqrt(ops.maximum(position, 0.5 * rotation))]
+        pa, ra, pb, rb = kernel(q, ops.sin, ops.cos, t)
+        return [ops.sqrt(ops.maximum(pa, 0.5 * ra)), ops.sqrt(ops.maximum(pb, 0.5 * rb))]
 
     with np.errstate(invalid="ignore"):
-        return run_batch(columns, [raw, targets], (*batch, 8), 1)[..., 0]
+        return run_batch(columns, [pairs, targets], (*batch, 4), 2).reshape(*batch, 8)
 
 
 def _raise_unreachable(sols: IKSolutions, chain: Chain) -> None:

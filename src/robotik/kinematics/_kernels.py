@@ -414,22 +414,39 @@ class ChainKernels:
                 "residual", ("q", "t", *TRACED_OPS), em.lines, [*result, *rows])
         return fn
 
-    @property
-    def pose_error(self) -> GeneratedKernel:
-        """``pose_error(q, sin, cos, t)`` -> ``(|p - p*|^2, |R - R*|_F^2)`` of the TCP pose at
-        ``q`` against the 12 target entries ``t`` (row-major 3x4): the check that a joint
-        vector reproduces a pose."""
-        fn = self._built.get(("pose_error",))
+    def pose_error_pair(self, shared: int) -> GeneratedKernel:
+        """``pose_error_pair(q, sin, cos, t)`` -> ``(|p_a - p*|^2, |R_a - R*|_F^2, |p_b -
+        p*|^2, |R_b - R*|_F^2)``: the check that two joint vectors ``a`` and ``b`` reproduce a
+        pose, given by its 12 target entries ``t`` (row-major 3x4).
+
+        ``a`` and ``b`` share their first ``shared`` joints (the two wrist branches of one
+        arm solution share the arm joints), which are walked once: ``q`` holds those, then
+        the other joints of ``a``, then those of ``b`` (``2 n - shared`` entries).
+        """
+        key = ("pose_error_pair", shared)
+        fn = self._built.get(key)
         if fn is None:
-            walk = _Walk(self._chain, self._chain.n_joints)
+            chain, n = self._chain, self._chain.n_joints
+            can = chain.canonical
+            walk = _Walk(chain, shared)
             em = walk.em
             t = [em.new(f"t[{k}]") for k in range(12)]
-            d = [em.combine([(1.0, f, 1.0), (-1.0, g, 1.0)]) for f, g in zip(walk.tcp, t,
-                                                                             strict=True)]
-            position = em.combine([(1.0, d[k], d[k]) for k in (3, 7, 11)])
-            rotation = em.combine([(1.0, d[k], d[k]) for k in (0, 1, 2, 4, 5, 6, 8, 9, 10)])
-            fn = self._built[("pose_error",)] = compile_kernel(
-                "pose_error", (*_ARGS, "t"), em.lines, [position, rotation])
+            start = walk.after[-1] if walk.after else walk.base
+            result: list[Entry] = []
+            for branch in range(2):
+                T = start
+                for i in range(shared, n):
+                    B = _times_constant(em, T, can.placements[i])
+                    T = _joint_motion(em, B, i + branch * (n - shared),
+                                      float(chain.offsets[i]), bool(chain.prismatic[i]))
+                tcp = _times_constant(em, T, can.tail)
+                d = [em.combine([(1.0, f, 1.0), (-1.0, g, 1.0)])
+                     for f, g in zip(tcp, t, strict=True)]
+                result.append(em.combine([(1.0, d[k], d[k]) for k in (3, 7, 11)]))
+                result.append(em.combine([(1.0, d[k], d[k])
+                                          for k in (0, 1, 2, 4, 5, 6, 8, 9, 10)]))
+            fn = self._built[key] = compile_kernel("pose_error_pair", (*_ARGS, "t"),
+                                                   em.lines, result)
         return fn
 
     def damped_solve(self, m: int, corrected: bool = False) -> GeneratedKernel:

@@ -49,6 +49,7 @@ _SHOULDER_EXACT = 1e-13
 #: (m^2) c_x^2 + c_y^2 - b^2 down to -RHO2_TOL is rounding: the wrist centre is on the
 #: cylinder of radius b about axis 1 (shoulder singularity for b != 0), not inside it
 RHO2_TOL = 1e-14
+_UNIT_SIGNS = (1, 1, 1, 1, 1, 1)
 
 
 def sqrt_clip(ops: Ops, x: Column) -> Column:
@@ -196,7 +197,8 @@ def solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
            info: bool = False, cols: tuple[Any, ...] | None = None
            ) -> tuple[FloatArray, dict[str, Any]]:
     """Solve validated poses ``T`` (..., 4, 4): joint angles (..., 8, 6) and, with ``info``,
-    the per-slot factors of :func:`_solve_columns` as arrays of shape (..., 8)."""
+    the per-slot factors of :func:`_solve_columns` as arrays of shape (..., 8), and
+    ``factors``: ``r``, ``sin_elbow`` and ``sin5`` stacked, shape (..., 3, 8)."""
     offsets, signs = params.offsets, params.signs
     batch = T.shape[:-2]
     if cols is None:
@@ -211,13 +213,14 @@ def solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
     if not batch:
         res = _solve_columns(params, cols[:9], cols[9:], float(h1), float(h4), FLOAT)
         q = np.array(res["theta"]) + shift
-        if any(s != 1 for s in signs):
+        if signs != _UNIT_SIGNS:
             q *= np.array(signs, dtype=float)
         extra: dict[str, Any] = {}
         if info:
             keys = ("r", "sin_elbow", "sin5", "cos_elbow")
             arr = np.array([res[key] for key in keys])
             extra = dict(zip(keys, arr, strict=True))
+            extra["factors"] = arr[:3]
             extra["rho2"] = res["rho2"]
         return q, extra
     n = cols[0].shape[0]
@@ -231,13 +234,14 @@ def solve(params: OPWParameters, T: FloatArray, hint: FloatArray | None, *,
         for j, col in enumerate(columns):
             theta[slot, j] = col
     theta += shift[:, None]
-    if any(s != 1 for s in signs):
+    if signs != _UNIT_SIGNS:
         theta *= np.array(signs, dtype=float)[:, None]
     q = np.ascontiguousarray(np.moveaxis(theta, -1, 0)).reshape(*batch, 8, 6)
     extra = {}
     if info:
         for key in ("r", "sin_elbow", "sin5", "cos_elbow"):
             extra[key] = np.stack(np.broadcast_arrays(*res[key]), axis=-1).reshape(*batch, 8)
+        extra["factors"] = np.stack([extra[key] for key in ("r", "sin_elbow", "sin5")], axis=-2)
         extra["rho2"] = np.broadcast_to(res["rho2"], (n,)).reshape(batch)
     return q, extra
 
