@@ -13,7 +13,14 @@ from ._base import FilterBase, measurement_or_nan, new_history
 from ._checks import check_covariance, check_matrix, check_not_column, check_state
 from ._history import FilterRun, FilterStep
 from ._linalg import mv, sandwich_matrix, solve_spd, tr
-from ._linear import Correction, JosephForm, Prediction, correct_kernel, predict_kernel
+from ._linear import (
+    Correction,
+    JosephForm,
+    Prediction,
+    correct_kernel,
+    innovation_update,
+    predict_kernel,
+)
 
 __all__ = ["KalmanFilter", "SmoothedRun", "rts_smoother"]
 
@@ -258,8 +265,9 @@ class KalmanFilter(FilterBase):
             return result
         complete = self._complete_measurement(z)
         if complete is not None:  # the common case, kept lean: nothing is missing
-            result = correct_kernel(self._x, self._P, complete, self._H, self._R, self._Ht, False,
-                                    self._HH, self._joseph)
+            Hx = self._H.dot(self._x) if self._x.ndim == 1 else mv(self._H, self._x)
+            result = innovation_update(self._x, self._P, complete - Hx,
+                                       self._H, self._R, self._Ht, False, self._HH, self._joseph)
             self._x, self._P, self.K, self.y, self.S = result
             self.history.append(_tuple_new(FilterStep, ("correct", *result)))
             return result

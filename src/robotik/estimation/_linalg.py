@@ -155,11 +155,13 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
                 l21 = s21 / s11
                 d = s22 - l21 * s21
                 if d > 0:
-                    rows = []
+                    flat = []  # (a flat list converts quicker than a list of rows)
                     for b1, b2 in B.tolist():
                         x2 = (b2 - l21 * b1) / d
-                        rows.append(((b1 - s21 * x2) / s11, x2))
-                    return np.array(rows)
+                        flat.append((b1 - s21 * x2) / s11)
+                        flat.append(x2)
+                    out = np.array(flat).reshape(B.shape)
+                    return out
         else:  # LU of S scaled to a unit diagonal
             diag = S.diagonal()
             if min(diag.tolist()) > 0:  # (a Python min: numpy's reductions cost microseconds)

@@ -82,11 +82,10 @@ def predict_kernel(
     precomputations of a filter whose A does not change.
     """
     if A.ndim == 2 and P.ndim == 2 and At is not None:  # one filter: ndarray.dot
-        x = A.dot(x)
-        P = A.dot(P).dot(At)
-    else:
-        x = mv(A, x)
-        P = sandwich(A, P, At, AA)
+        x = A.dot(x) if Bu is None else A.dot(x) + Bu
+        return x, A.dot(P).dot(At) + Q
+    x = mv(A, x)
+    P = sandwich(A, P, At, AA)
     if Bu is not None:
         x = x + Bu
     return x, add_to(P, Q)
@@ -137,10 +136,16 @@ class JosephForm:
         if H is not self.H:
             self.G[..., :n] = H
             self.H = H
-        M = self.E - mm(K, self.G)
         self.P_block[...] = P
-        out = mm(mm(M, self.N), tr(M))
-        out = out + _T(out)
+        if K.ndim == 2 and self.N.ndim == 2:  # one filter: ndarray.dot, no dispatch
+            M = self.E - K.dot(self.G)
+            out = M.dot(self.N).dot(M.T)
+            # (a contiguous copy of the transpose adds several times quicker than the view)
+            out = out + out.T.copy()
+        else:
+            M = self.E - mm(K, self.G)
+            out = mm(mm(M, self.N), tr(M))
+            out = out + _T(out)
         out *= 0.5
         return out
 
@@ -170,7 +175,7 @@ def gain_update(
     which is positive semi-definite for any gain.
     """
     K = solve_right_spd(PHt, S)
-    x = x + mv(K, y)
+    x = x + (K.dot(y) if K.ndim == 2 else mv(K, y))
     if joseph is None or not joseph.fits(H, R, P):
         joseph = JosephForm(H, R, np.broadcast_shapes(P.shape[:-2], K.shape[:-2]))
     return K, x, joseph.covariance(K, H, P)
@@ -208,11 +213,15 @@ def innovation_update(
     ``HH`` are H transposed and its :func:`sandwich_matrix`, ``joseph`` the filter's
     :class:`JosephForm`, optional precomputations.
     """
-    PHt = mm(P, tr(H) if Ht is None else Ht)
-    if HH is None and H.ndim == 2 and P.ndim > 2:
-        HH = sandwich_matrix(H)
-    # S = H P H^T + R: for one H and a stack of P the Kronecker form, else H (P H^T)
-    S = add_to(sandwich(H, P, Ht, HH) if HH is not None else mm(H, PHt), R)
+    if P.ndim == 2 and H.ndim == 2:  # one filter: ndarray.dot, no dispatch
+        PHt = P.dot(H.T if Ht is None else Ht)
+        S = H.dot(PHt) + R
+    else:
+        PHt = mm(P, tr(H) if Ht is None else Ht)
+        if HH is None and H.ndim == 2:
+            HH = sandwich_matrix(H)
+        # S = H P H^T + R: for one H and a stack of P the Kronecker form, else H (P H^T)
+        S = add_to(sandwich(H, P, Ht, HH) if HH is not None else mm(H, PHt), R)
     if missing is None:
         missing = np.isnan(y)
     if missing is False or not np.any(missing):
