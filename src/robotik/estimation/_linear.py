@@ -137,6 +137,7 @@ class JosephForm:
             self.G[..., :n] = H
             self.H = H
         self.P_block[...] = P
+        out: FloatArray
         if K.ndim == 2 and self.N.ndim == 2:  # one filter: ndarray.dot, no dispatch
             M = self.E - K.dot(self.G)
             out = M.dot(self.N).dot(M.T)
