@@ -337,7 +337,7 @@ def _confdata(params: OPWParameters, q: FloatArray, cfx: IntArray | None) -> Int
     """``[cf1, cf4, cf6, cfx]`` of joint angles (..., 6); ``cfx`` computed from ``q`` when
     not given (the slots' labels)."""
     out = np.empty((*q.shape[:-1], 4), dtype=np.int64)
-    out[..., :3] = np.floor(q[..., (0, 3, 5)] * (2.0 / math.pi))
+    out[..., :3] = np.floor(q.take((0, 3, 5), axis=-1) * (2.0 / math.pi))
     if cfx is None:  # the signs of the three factors of det J
         r, s3, s5 = opw_singularity_factors(params, q)
         cfx = 4 * (r < 0) + 2 * (s3 < 0) + (s5 < 0)
