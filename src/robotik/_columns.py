@@ -44,6 +44,7 @@ array([[5.    , 0.9273],
 
 from __future__ import annotations
 
+import itertools
 import math
 import re
 from collections.abc import Callable, Sequence
@@ -68,6 +69,7 @@ __all__ = [
     "columns",
     "compile_kernel",
     "run_batch",
+    "run_batch_flagged",
     "run_items",
     "single",
 ]
@@ -362,10 +364,56 @@ def run_batch(kernel: BatchKernel, arrays: Sequence[FloatArray | None],
     ...           [np.zeros((3, 1)), np.array([2.0])], (3,), 2).shape
     (3, 2)
     """
+    return _run(kernel, arrays, batch, (n_out,), chunk)[0]
+
+
+def run_batch_flagged(kernel: BatchKernel, arrays: Sequence[FloatArray | None],
+                      batch: tuple[int, ...], n_out: int, n_flags: int, *, chunk: int = CHUNK
+                      ) -> tuple[FloatArray, FloatArray]:
+    """:func:`run_batch` for a kernel whose last ``n_flags`` entries are flags (validity).
+
+    Returns the values (*batch, n_out) and the flags (*batch, n_flags) as two C-contiguous
+    arrays, each written straight from the chunk block (no copy of a slice of one result).
+
+    Examples
+    --------
+    >>> values, flags = run_batch_flagged(lambda ops, a: [a[0], 2.0 * a[0], a[0] > 0.5],
+    ...                                   [np.array([[0.0], [1.0]])], (2,), 2, 1)
+    >>> values.tolist(), flags[..., 0].tolist()
+    ([[0.0, 0.0], [1.0, 2.0]], [0.0, 1.0])
+    """
+    values, flags = _run(kernel, arrays, batch, (n_out, n_flags), chunk)
+    return values, flags
+
+
+def _run(kernel: BatchKernel, arrays: Sequence[FloatArray | None], batch: tuple[int, ...],
+         widths: tuple[int, ...], chunk: int) -> list[FloatArray]:
+    """The chunk loop of :func:`run_batch`: the kernel's entries split into results of the
+    given widths."""
     size = math.prod(batch)
-    out = np.empty((size, n_out))
+    outs = [np.empty((size, w)) for w in widths]
     if size == 0:
-        return out.reshape(*batch, n_out)
+        return [o.reshape(*batch, w) for o, w in zip(outs, widths, strict=True)]
+    n_out = sum(widths)
+    flat = [None if a is None else
+            np.broadcast_to(a, (*batch, a.shape[-1])).reshape(size, a.shape[-1])
+            for a in arrays]
+    # a wide result (link frames: 16 entries per frame) gets shorter chunks, so the block
+    # stays within BLOCK_BYTES and its transposing copy within the CPU cache
+    chunk = max(1, min(chunk, max(1024, BLOCK_BYTES // (8 * max(n_out, 1)))))
+    block = np.empty((n_out, min(chunk, size)))
+    bounds = list(itertools.accumulate(widths, initial=0))
+    parts = list(zip(outs, bounds[:-1], bounds[1:], strict=True))
+    for start in range(0, size, chunk):
+        stop = min(start + chunk, size)
+        cols = [None if a is None else list(np.ascontiguousarray(a[start:stop].T))
+                for a in flat]
+        b = block[:, : stop - start]
+        for i, e in enumerate(kernel(ARRAY, *cols)):
+            b[i] = e
+        for out, lo, hi in parts:
+            out[start:stop] = b[lo:hi].T
+    return [o.reshape(*batch, w) for o, w in zip(outs, widths, strict=True)]
     flat = [None if a is None else
             np.broadcast_to(a, (*batch, a.shape[-1])).reshape(size, a.shape[-1])
             for a in arrays]

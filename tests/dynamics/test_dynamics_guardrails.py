@@ -172,3 +172,46 @@ def test_derived_robot_dynamics_equal_pinocchio_on_the_same_modified_model(rng) 
         np.testing.assert_allclose(derived.forward_dynamics(q[k], qd[k], expected + friction[k]),
                                    pin.aba(model, data, q[k], qd[k], expected), rtol=0,
                                    atol=1e-9)
+
+
+# ----------------------------------------------------------------- traced single call
+def test_single_forward_dynamics_is_the_traced_formulas(rng) -> None:
+    """One state runs the forward-dynamics formulas traced into straight-line code for the
+    chain. Same arithmetic as running the formulas on floats, except that the chain's
+    constants are folded (zeros and ones drop out, a 6e-17 from cos(pi/2) is a zero): equal
+    to rounding, for robots with and without friction and for any gravity."""
+    import example_robot_data as erd
+
+    from robotik._columns import FLOAT
+    from robotik.dynamics._batch import base_gravity
+    from robotik.dynamics._forward import _accelerations
+    from robotik.robots import SerialRobot
+
+    ur5 = SerialRobot.from_urdf(erd.load("ur5").urdf, tip_link="tool0")
+    for robot in (ROBOT, ur5, models.ur5().with_friction(np.full(6, 0.3), np.full(6, 0.8))):
+        n = robot.n_joints
+        for gravity in ((0.0, 0.0, -9.81), (1.0, -2.0, -9.0), (0.0, 0.0, 0.0)):
+            g = base_gravity(robot.chain, gravity)
+            for q, qd, tau in rng.uniform(-2, 2, (4, 3, n)):
+                one = robot.forward_dynamics(q, qd, tau, gravity=gravity)
+                direct = _accelerations(FLOAT, robot.chain, q.tolist(), qd.tolist(),
+                                        tau.tolist(), g, None)
+                np.testing.assert_allclose(one, direct, rtol=1e-13, atol=1e-11)
+
+
+def test_single_forward_dynamics_of_a_derived_robot_uses_its_own_inertials(rng) -> None:
+    """Derived robots share the geometry's kernels; the traced forward dynamics folds the
+    inertials and friction in, so each derived robot must get its own (no stale kernel)."""
+    robot = models.irb1100()
+    q, qd, tau = Q0, rng.uniform(-1, 1, N), rng.uniform(-5, 5, N)
+    plain = robot.forward_dynamics(q, qd, tau)
+    for derived in (robot.with_payload(3.0, [0, 0, 0.05]),
+                    robot.with_friction(np.full(N, 2.0), np.full(N, 1.0)),
+                    robot.with_payload(3.0, [0, 0, 0.05]).with_payload(1.0)):
+        assert derived.chain.kernels is robot.chain.kernels  # shared geometry code
+        one = derived.forward_dynamics(q, qd, tau)
+        np.testing.assert_allclose(one, derived.forward_dynamics(q[None], qd[None],
+                                                                 tau[None])[0],
+                                   rtol=1e-12, atol=1e-12)
+        assert np.abs(one - plain).max() > 1e-3
+    np.testing.assert_array_equal(robot.forward_dynamics(q, qd, tau), plain)

@@ -2,20 +2,39 @@
 
 One kernel for one state (Python floats) and a batch (numpy columns): the Newton-Euler bias,
 the composite-rigid-body mass matrix (sharing the joint transforms) and the Cholesky solve of
-:mod:`robotik.dynamics._kernels`.
+:mod:`robotik.dynamics._kernels`. For one state without a TCP wrench these formulas are
+traced once per chain (and gravity) into straight-line code with the chain's constants folded
+in (:func:`_traced_kernel`): the same arithmetic without the loops and calls (2.3x quicker on
+the UR5), equal to rounding (folding drops zero and unit factors). A batch runs the formulas
+themselves on columns: the straight-line code keeps every intermediate column alive until it
+returns, which on a chunk of columns costs more in memory traffic than it saves in calls
+(1.6x slower on 10^5 UR5 states).
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from operator import sub
+from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT, Column, Ops, run_batch, single
+from robotik._columns import (
+    FLOAT,
+    Column,
+    Emitter,
+    GeneratedKernel,
+    Ops,
+    compile_kernel,
+    run_batch,
+    single,
+)
 from robotik._validation import check_array
+from robotik.errors import SingularityError
 from robotik.kinematics import Chain, ChainLike, as_chain
+from robotik.kinematics._kernels import Traced, TracingOps
 
 from ._batch import (
     GRAVITY,
@@ -25,6 +44,7 @@ from ._batch import (
     tcp_wrench_in_last_frame,
 )
 from ._kernels import (
+    NOT_POSITIVE_DEFINITE,
     cholesky_factor,
     cholesky_substitute,
     composite_inertia_matrix,
@@ -125,6 +145,47 @@ def _accelerations(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Col
     return cholesky_substitute(L, rhs)
 
 
+class _ForwardTracer(TracingOps):
+    """:class:`TracingOps` for the forward-dynamics formulas. Their one branch on values,
+    the Cholesky pivot check ``any(d <= 0)`` right before ``sqrt(d)``, is emitted as
+    ``sqrt_pd(d)``, which raises :class:`SingularityError` itself."""
+
+    def any(self, cond: object) -> bool:
+        return False  # (the check is in sqrt_pd, which the next call emits)
+
+    def sqrt(self, x: object) -> Traced:
+        return self._call("sqrt_pd", x)
+
+    def sign(self, x: object) -> Traced:
+        return self._call("sign", x)
+
+
+def _sqrt_pd_float(x: float) -> float:
+    if x <= 0.0:
+        raise SingularityError(NOT_POSITIVE_DEFINITE)
+    return math.sqrt(x)
+
+
+def _traced_kernel(chain: Chain, gravity: tuple[float, float, float]) -> GeneratedKernel:
+    """:func:`_accelerations` without a wrench, traced for this chain and gravity:
+    ``kernel(q, qd, tau, sin, cos, sqrt_pd, sign)``, kept on the chain's kernels."""
+    inertials = chain.canonical_inertials
+    key = ("forward_dynamics", gravity, inertials.masses, inertials.first_moments,
+           inertials.inertias, inertials.viscous, inertials.coulomb)
+
+    def build() -> GeneratedKernel:
+        em = Emitter()
+        n = chain.n_joints
+        q, qd, tau = ([cast(Column, Traced(em, em.new(f"{name}[{i}]"))) for i in range(n)]
+                      for name in ("q", "qd", "tau"))
+        out = _accelerations(cast(Ops, _ForwardTracer(em)), chain, q, qd, tau, gravity, None)
+        return compile_kernel("forward_dynamics", ("q", "qd", "tau", "sin", "cos", "sqrt_pd",
+                                                   "sign"), em.lines,
+                              [Traced._of(x) for x in out])
+
+    return chain.kernels.cached(key, build)
+
+
 def forward_dynamics(
     chain: ChainLike,
     q: ArrayLike,
@@ -190,7 +251,8 @@ def forward_dynamics(
     if f_tcp is None:
         ql, qdl, tl = single(q, (n,)), single(qd, (n,)), single(tau, (n,))
         if ql is not None and qdl is not None and tl is not None:
-            return np.array(_accelerations(FLOAT, c, ql, qdl, tl, g, None))
+            return np.array(_traced_kernel(c, g)(ql, qdl, tl, math.sin, math.cos,
+                                                 _sqrt_pd_float, FLOAT.sign))
     ta = check_array(tau, "tau", (n,), what="joint torques")
     try:
         batch, a = check_states(n, q=q, qd=qd)

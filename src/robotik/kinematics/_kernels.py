@@ -323,6 +323,16 @@ class ChainKernels:
             fn = self._built[key] = build()
         return cast(Kernel, fn)
 
+    def cached(self, key: tuple[object, ...], build: Callable[[], GeneratedKernel]
+               ) -> GeneratedKernel:
+        """A kernel another module generates for this chain (e.g. the traced forward
+        dynamics), built by ``build()`` on first use of ``key`` and kept. The key must hold
+        everything beyond the geometry that the kernel folds in (inertials, gravity)."""
+        fn = self._built.get(key)
+        if fn is None:
+            fn = self._built[key] = build()
+        return fn
+
     def _compile(self, name: str, walk: _Walk, result: Sequence[Entry]) -> GeneratedKernel:
         return compile_kernel(name, _ARGS, walk.em.lines, result)
 

@@ -38,7 +38,15 @@ from typing import Literal, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT, BoolColumn, Column, Ops, run_batch, single
+from robotik._columns import (
+    FLOAT,
+    BoolColumn,
+    Column,
+    Ops,
+    run_batch,
+    run_batch_flagged,
+    single,
+)
 from robotik._validation import check_array, check_count, check_scalar, rng_from
 from robotik.errors import SingularityError, UnreachablePoseError
 
@@ -293,8 +301,8 @@ def _fk_error(g: _Geometry, theta: Sequence[float], where: str, tol: float
 
 
 def _masked(values: FloatArray, valid: FloatArray, strict: bool) -> FloatArray:
-    """``values`` (a contiguous copy), NaN in the rows that are not valid (a strict caller
-    has raised for those already)."""
+    """``values`` (C-contiguous, a copy if it is not), NaN in the rows that are not valid (a
+    strict caller has raised for those already)."""
     if strict:
         return np.ascontiguousarray(values)
     out: FloatArray = np.where((valid != 0.0)[..., None], values, np.nan)
@@ -725,13 +733,13 @@ class DeltaRobot:
         th = check_array(theta, "theta", (3,))
         both = bool(both)
         batch, n = th.shape[:-1], 6 if both else 3
-        arr = run_batch(lambda ops, c: _forward_kernel(ops, g, c, tol_abs, both), [th],
-                        batch, n + 1)
-        valid = arr[..., n]
+        arr, flags = run_batch_flagged(
+            lambda ops, c: _forward_kernel(ops, g, c, tol_abs, both), [th], batch, n, 1)
+        valid = flags[..., 0]
         bad = _first_invalid(valid) if strict else None
         if bad is not None:
             raise _fk_error(g, th[bad].tolist(), _where(batch, bad), tol_abs)
-        result = _masked(arr[..., :n], valid, strict)
+        result = _masked(arr, valid, strict)
         return result.reshape(*batch, 2, 3) if both else result
 
     # ---------------------------------------------------------------- velocities
