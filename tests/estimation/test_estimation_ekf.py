@@ -223,3 +223,38 @@ def test_residual_helpers_reject_wrong_shapes():
         bearing_mean(np.ones(2), [1.0])
     with pytest.raises(ValueError, match="Expected step > 0"):
         numerical_jacobian(lambda x: x, [1.0, 2.0], step=0.0)
+
+
+def test_a_jacobian_refilled_in_place_is_read_at_every_step() -> None:
+    """The filter keeps the Joseph form's work arrays between corrections; a user's
+    H_jacobian that refills one array in place must still be read anew at every step."""
+    from robotik.estimation import ExtendedKalmanFilter
+
+    def f(x, u):
+        return np.array([x[0] + 0.1 * np.cos(x[1]), x[1] + 0.05])
+
+    def h(x):
+        return np.array([np.hypot(x[0], 1.0), np.sin(x[1])])
+
+    buffer = np.empty((2, 2))
+
+    def H_fresh(x):
+        return np.array([[x[0] / np.hypot(x[0], 1.0), 0.0], [0.0, np.cos(x[1])]])
+
+    def H_refilled(x):
+        buffer[...] = H_fresh(x)
+        return buffer
+
+    def F(x, u):
+        return np.array([[1.0, -0.1 * np.sin(x[1])], [0.0, 1.0]])
+
+    runs = []
+    for Hj in (H_fresh, H_refilled):
+        ekf = ExtendedKalmanFilter(f, h, np.eye(2) * 1e-3, np.eye(2) * 1e-2, [0.5, 0.2],
+                                   np.eye(2) * 0.1, F_jacobian=F, H_jacobian=Hj)
+        for z in ([1.2, 0.3], [1.3, 0.35], [1.25, 0.5], [1.4, 0.45]):
+            ekf.predict(None)
+            ekf.correct(z)
+        runs.append((ekf.x.copy(), ekf.P.copy()))
+    np.testing.assert_array_equal(runs[0][0], runs[1][0])
+    np.testing.assert_array_equal(runs[0][1], runs[1][1])

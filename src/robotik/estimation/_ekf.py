@@ -13,7 +13,7 @@ from robotik._validation import check_scalar
 from ._base import FilterBase, measurement_or_nan
 from ._checks import check_covariance, check_model_output
 from ._linalg import mm, tr
-from ._linear import Correction, Prediction, innovation_update
+from ._linear import Correction, JosephForm, Prediction, innovation_update
 from ._residuals import numerical_jacobian
 
 __all__ = ["ExtendedKalmanFilter"]
@@ -126,6 +126,7 @@ class ExtendedKalmanFilter(FilterBase):
         self.F_jacobian, self.H_jacobian = F_jacobian, H_jacobian
         self.residual: Residual = _subtract if residual is None else residual
         self.fd_step = check_scalar(fd_step, "fd_step", positive=True)
+        self._joseph: JosephForm | None = None  # work arrays of the filter's own sensor
         z0 = np.asarray(h(self._x), dtype=np.float64)
         if z0.shape[-1:] != (self._m,):
             raise ValueError(f"Expected h(x) with shape (..., {self._m}) to match R, got shape "
@@ -218,6 +219,11 @@ class ExtendedKalmanFilter(FilterBase):
                              f"{z_pred.shape}")
         check_model_output(z_pred, "h(x)")  # NaN here would pass for a dropped sample
         y = np.asarray(self.residual(z_, z_pred), dtype=np.float64)
-        result = innovation_update(self._x, self._P, y, H, R_)
+        joseph = None
+        if R is None:  # the filter's own sensor: reuse the Joseph form's work arrays
+            joseph = self._joseph
+            if joseph is None or not joseph.fits(H, R_, self._P):
+                joseph = self._joseph = JosephForm(H, R_, self._P.shape[:-2], fixed_H=False)
+        result = innovation_update(self._x, self._P, y, H, R_, joseph=joseph)
         self._record_correction(result, z_)
         return result

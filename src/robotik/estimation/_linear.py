@@ -114,9 +114,14 @@ class JosephForm:
     left block at each update). A filter keeps one and reuses it while H and R stay.
     """
 
-    def __init__(self, H: FloatArray, R: FloatArray, batch: tuple[int, ...]) -> None:
+    def __init__(self, H: FloatArray, R: FloatArray, batch: tuple[int, ...], *,
+                 fixed_H: bool = True) -> None:
         m, n = H.shape[-2:]
         self.H, self.R, self.n = H, R, n
+        # fixed_H: H is the same array at every update (a linear filter's), so G is written
+        # only when another array comes; else (an EKF's Jacobian, possibly one array
+        # refilled by the user's function) G is written at every update
+        self.fixed_H = fixed_H
         self.E = np.eye(n, n + m)
         self.G = np.empty((*H.shape[:-2], m, n + m))
         self.G[..., n:] = -np.eye(m)
@@ -133,7 +138,7 @@ class JosephForm:
     def covariance(self, K: FloatArray, H: FloatArray, P: FloatArray) -> FloatArray:
         """The symmetrized Joseph form for gain K, measurement matrix H and prior P."""
         n = self.n
-        if H is not self.H:
+        if H is not self.H or not self.fixed_H:
             self.G[..., :n] = H
             self.H = H
         self.P_block[...] = P
