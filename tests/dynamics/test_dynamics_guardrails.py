@@ -215,3 +215,28 @@ def test_single_forward_dynamics_of_a_derived_robot_uses_its_own_inertials(rng) 
                                    rtol=1e-12, atol=1e-12)
         assert np.abs(one - plain).max() > 1e-3
     np.testing.assert_array_equal(robot.forward_dynamics(q, qd, tau), plain)
+
+
+def test_simulation_terms_are_the_traced_formulas(rng) -> None:
+    """The integrator's M and h (friction in a given slip direction) come from the formulas
+    traced per chain; they equal the formulas run on floats (to rounding) and follow a derived
+    robot's inertials and friction."""
+    from robotik._columns import FLOAT
+    from robotik.dynamics._simulate import _Dynamics, _terms
+
+    robot = models.irb1100()
+    for r in (robot, robot.with_payload(2.0, [0, 0, 0.1]),
+              robot.with_friction(np.full(N, 1.5), np.full(N, 0.7))):
+        dyn_ = _Dynamics(r.chain, (0.0, 0.0, -9.81))
+        for q, qd, d in rng.uniform(-2, 2, (3, 3, N)):
+            d = np.sign(d)
+            rows, h = dyn_.terms(q.tolist(), qd.tolist(), d.tolist())
+            direct = _terms(FLOAT, r.chain, q.tolist(), qd.tolist(), d.tolist(), dyn_.g)
+            k = N * (N + 1) // 2
+            np.testing.assert_allclose([x for row in rows for x in row], direct[:k],
+                                       rtol=1e-13, atol=1e-12)
+            np.testing.assert_allclose(h, direct[k:], rtol=1e-13, atol=1e-11)
+            np.testing.assert_allclose(h, dyn.inverse_dynamics(r, q, qd, np.zeros(N))
+                                       - r.chain.viscous * qd - r.chain.coulomb * np.sign(qd)
+                                       + r.chain.viscous * qd + r.chain.coulomb * d,
+                                       rtol=1e-10, atol=1e-10)

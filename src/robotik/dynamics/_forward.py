@@ -166,12 +166,20 @@ def _sqrt_pd_float(x: float) -> float:
     return math.sqrt(x)
 
 
+def kernel_key(name: str, chain: Chain, gravity: tuple[float, float, float]
+               ) -> tuple[object, ...]:
+    """The key of a traced dynamics kernel on :attr:`Chain.kernels`: its name, the gravity and
+    the inertials and friction it folds in (chains that share the geometry share the
+    kernels' store, so these must be part of the key)."""
+    inertials = chain.canonical_inertials
+    return (name, gravity, inertials.masses, inertials.first_moments, inertials.inertias,
+            inertials.viscous, inertials.coulomb)
+
+
 def _traced_kernel(chain: Chain, gravity: tuple[float, float, float]) -> GeneratedKernel:
     """:func:`_accelerations` without a wrench, traced for this chain and gravity:
     ``kernel(q, qd, tau, sin, cos, sqrt_pd, sign)``, kept on the chain's kernels."""
-    inertials = chain.canonical_inertials
-    key = ("forward_dynamics", gravity, inertials.masses, inertials.first_moments,
-           inertials.inertias, inertials.viscous, inertials.coulomb)
+    key = kernel_key("forward_dynamics", chain, gravity)
 
     def build() -> GeneratedKernel:
         em = Emitter()

@@ -27,16 +27,19 @@ from __future__ import annotations
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT
+from robotik._columns import FLOAT, Column, Emitter, GeneratedKernel, Ops, compile_kernel
 from robotik._validation import check_array, check_scalar, check_time_span, check_vector
 from robotik.kinematics import Chain, ChainLike, as_chain
+from robotik.kinematics._kernels import Traced, TracingOps
 
 from ._batch import GRAVITY, base_gravity, check_states
+from ._forward import kernel_key
 from ._kernels import (
     cholesky_factor,
     cholesky_substitute,
@@ -140,6 +143,17 @@ def mechanical_energy(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
     return energy
 
 
+def _terms(ops: Ops, chain: Chain, q: list[Column], qd: list[Column], direction: list[Column],
+           gravity: tuple[float, float, float]) -> list[Column]:
+    """The lower rows of the mass matrix (flat, row by row) and the bias torques ``h``
+    (Newton-Euler with zero acceleration, plus friction in the slip ``direction``)."""
+    joints = joint_transforms(ops, chain, q)
+    h = newton_euler(chain, joints, qd, None, gravity, None)
+    f = friction(ops, chain, qd, direction)
+    M = composite_inertia_matrix(chain, joints)
+    return [*(x for row in M for x in row), *(a + b for a, b in zip(h, f, strict=True))]
+
+
 class _Dynamics:
     """The integrator's single-state dynamics, on Python floats (the forward-dynamics kernels)."""
 
@@ -150,14 +164,29 @@ class _Dynamics:
 
     def terms(self, q: list[float], qd: list[float], direction: list[float]) -> tuple[
             list[list[float]], list[float]]:
-        """The lower rows of M and the bias h, as floats."""
-        chain = self.chain
-        joints = joint_transforms(FLOAT, chain, q)
-        h = newton_euler(chain, joints, qd, None, self.g, None)
-        f = friction(FLOAT, chain, qd, direction)
-        M = composite_inertia_matrix(chain, joints)
-        return (cast(list[list[float]], M),
-                cast(list[float], [a + b for a, b in zip(h, f, strict=True)]))
+        """The lower rows of M and the bias h (friction with the given slip direction), as
+        floats: :func:`_terms` traced for the chain and gravity (the integrator's hot path;
+        the same arithmetic without the loops and calls, constants folded)."""
+        n = self.n
+        flat = cast(tuple[float, ...], self.kernel(q, qd, direction, math.sin, math.cos))
+        rows = [list(flat[i * (i + 1) // 2:(i + 1) * (i + 2) // 2]) for i in range(n)]
+        return rows, list(flat[n * (n + 1) // 2:])
+
+    @cached_property
+    def kernel(self) -> GeneratedKernel:
+        """:func:`_terms` traced: ``kernel(q, qd, direction, sin, cos)`` -> the lower rows of
+        M (row by row), then h."""
+        chain, g = self.chain, self.g
+
+        def build() -> GeneratedKernel:
+            em = Emitter()
+            q, qd, d = ([cast(Column, Traced(em, em.new(f"{name}[{i}]"))) for i in range(self.n)]
+                        for name in ("q", "qd", "direction"))
+            out = _terms(cast(Ops, TracingOps(em)), chain, q, qd, d, g)
+            return compile_kernel("simulation_terms", ("q", "qd", "direction", "sin", "cos"),
+                                  em.lines, [Traced._of(x) for x in out])
+
+        return chain.kernels.cached(kernel_key("simulation_terms", chain, g), build)
 
     def accelerations(self, tau: list[float], q: list[float], qd: list[float],
                       direction: list[float], free: list[bool]) -> list[float]:
