@@ -63,3 +63,14 @@ def test_compare_puts_before_and_after_side_by_side_and_flags_slower_rows(tmp_pa
     assert "| new | - | 1 ms | new |" in text
     assert "no longer has: old." in text
     assert "Rows more than 10 % slower: 1 (fk)." in text
+
+
+def test_instruction_counts_run_a_case_and_read_callgrinds_report(capsys) -> None:
+    from benchmarks.instructions import collected, main
+
+    assert main(["--inside", str(ROOT), "bench_parallel", "Delta IK, one pose", "2"]) == 0
+    with pytest.raises(SystemExit, match="no case 'nope' in bench_parallel"):
+        main(["--inside", str(ROOT), "bench_parallel", "nope", "1"])
+    assert collected("==42== Events    : Ir\n==42== Collected : 123456789\n") == 123456789
+    with pytest.raises(RuntimeError, match="no instruction count"):
+        collected("valgrind: command not found")
