@@ -52,9 +52,13 @@ def count(root: Path, module: str, name: str, calls: int) -> float:
     env = {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": f"{root / 'src'}{os.pathsep}{root}"}
     totals = []
     for n in (0, calls):
+        # this file runs the case (the other tree need not have it); the case comes from
+        # the tree's own benchmarks package
         cmd = ["valgrind", "--tool=callgrind", "--callgrind-out-file=/dev/null", sys.executable,
-               "-m", "benchmarks.instructions", "--inside", str(root), module, name, str(n)]
-        out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True, cwd=root)
+               __file__, "--inside", str(root), module, name, str(n)]
+        out = subprocess.run(cmd, env=env, capture_output=True, text=True, cwd=root)
+        if out.returncode != 0:
+            raise RuntimeError(f"the case failed in {root}:\n{out.stderr[-3000:]}")
         totals.append(collected(out.stderr))
     return (totals[1] - totals[0]) / calls
 
