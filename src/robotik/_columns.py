@@ -414,22 +414,6 @@ def _run(kernel: BatchKernel, arrays: Sequence[FloatArray | None], batch: tuple[
         for out, lo, hi in parts:
             out[start:stop] = b[lo:hi].T
     return [o.reshape(*batch, w) for o, w in zip(outs, widths, strict=True)]
-    flat = [None if a is None else
-            np.broadcast_to(a, (*batch, a.shape[-1])).reshape(size, a.shape[-1])
-            for a in arrays]
-    # a wide result (link frames: 16 entries per frame) gets shorter chunks, so the block
-    # stays within BLOCK_BYTES and its transposing copy within the CPU cache
-    chunk = max(1, min(chunk, max(1024, BLOCK_BYTES // (8 * max(n_out, 1)))))
-    block = np.empty((n_out, min(chunk, size)))
-    for start in range(0, size, chunk):
-        stop = min(start + chunk, size)
-        cols = [None if a is None else list(np.ascontiguousarray(a[start:stop].T))
-                for a in flat]
-        b = block[:, : stop - start]
-        for i, e in enumerate(kernel(ARRAY, *cols)):
-            b[i] = e
-        out[start:stop] = b.T
-    return out.reshape(*batch, n_out)
 
 
 def run_items(kernel: Callable[[list[Column]], Sequence[Column]], arr: FloatArray,
