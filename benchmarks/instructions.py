@@ -12,13 +12,16 @@ Usage::
 
 Each tree is run twice under callgrind, with the case's setup and one warm-up call, then
 with ``--calls`` more calls; the difference divided by ``--calls`` is the count per call
-(setup, imports and compilation cancel). ``PYTHONHASHSEED=0`` keeps the counts reproducible
-to about 1 %.
+(setup, imports and compilation cancel). The garbage collector is off during the counted
+calls and ``PYTHONHASHSEED=0`` is set, so that the counts repeat to about 3 % (object
+addresses and the allocator still vary between runs): repeat a count before reading a
+difference of a few per cent.
 """
 
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import os
 import re
@@ -43,6 +46,10 @@ def _run_case(root: str, module: str, name: str, calls: int) -> None:
     if case.setup is not None:
         case.setup()
     case.robotik()
+    # the cyclic garbage collector's passes cost in proportion to everything the module's
+    # setup keeps alive, not to the case: they are left out
+    gc.collect()
+    gc.disable()
     for _ in range(calls):
         case.robotik()
 

@@ -240,6 +240,14 @@ class Chain:
         return JointRanges.of(self)
 
     @cached_property
+    def _zero_in_range(self) -> FloatArray:
+        """The joint values nearest zero within the limits (zero where it is in range), a
+        read-only (n,) array: the default reference of the analytic IK's ``2 pi`` copies."""
+        out = np.clip(np.zeros(self.n_joints), self.lower, self.upper)
+        out.setflags(write=False)
+        return out
+
+    @cached_property
     def radian_bounds(self) -> tuple[float, ...]:
         """Per joint, the magnitude above which a joint value looks like degrees.
 

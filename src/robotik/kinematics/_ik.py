@@ -53,6 +53,8 @@ _ALL_OK = np.zeros(8, dtype=np.int64)
 _ALL_OK.setflags(write=False)
 _SLOTS = np.arange(8)
 _SLOTS.setflags(write=False)
+_ZEROS = np.zeros(6)  # the default q_near of one pose
+_ZEROS.setflags(write=False)
 
 _SHOULDER = ("front", "back")
 _WRIST = ("no flip", "flip")
@@ -347,10 +349,12 @@ def _confdata(params: OPWParameters, q: FloatArray, cfx: IntArray | None) -> Int
 
 # ------------------------------------------------------------------ joint copies
 def _nearest_copies(raw: FloatArray, ref: FloatArray, lower: FloatArray, upper: FloatArray,
-                    limits: bool) -> tuple[FloatArray, NDArray[np.bool_]]:
+                    limits: bool, ref_c: FloatArray | None = None
+                    ) -> tuple[FloatArray, NDArray[np.bool_] | None]:
     """Per joint the ``raw + 2 pi j`` nearest ``ref`` (within the range when ``limits``).
 
-    Returns the chosen values (..., m, n) and whether each joint value is in range.
+    ``ref_c`` is ``ref`` clipped into the range, if known. Returns the chosen values
+    (..., m, n) and whether each joint value is in range (None: all are).
     """
     if not limits:
         cand = raw + _TWO_PI * np.rint((ref - raw) / _TWO_PI)
@@ -358,11 +362,11 @@ def _nearest_copies(raw: FloatArray, ref: FloatArray, lower: FloatArray, upper: 
     # The copy nearest the reference clipped into the range is, if it lies in the range,
     # the in-range copy nearest the reference itself; otherwise its neighbour towards the
     # range is the only candidate.
-    ref_c = np.clip(ref, lower, upper)
+    if ref_c is None:
+        ref_c = np.clip(ref, lower, upper)
     mid = raw + _TWO_PI * np.rint((ref_c - raw) / _TWO_PI)
-    inside = (mid >= lower) & (mid <= upper)
-    if inside.all():  # the common case: nothing to shift or clip
-        return mid, inside
+    if ((mid >= lower) & (mid <= upper)).all():  # the common case: nothing to shift or clip
+        return mid, None
     lo, hi = lower - LIMIT_TOL, upper + LIMIT_TOL
     alt = mid + _TWO_PI * ((mid < lo).astype(float) - (mid > hi))
     # a joint exactly at its limit comes back within rounding of it: clip that in
@@ -489,13 +493,16 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
     geometry = opw_geometry(chain, name, "robotik.kinematics.solve_ik(robot, T, q0) for a "
                             "numeric solution")
     params = geometry.parameters
-    singular = check_scalar(singular_tol, "singular_tol", positive=True)
-    tol = check_scalar(tol, "tol", positive=True)
+    # (a clean positive float, the default, needs no check)
+    singular = (singular_tol if type(singular_tol) is float and 0.0 < singular_tol < math.inf
+                else check_scalar(singular_tol, "singular_tol", positive=True))
+    tol = tol if type(tol) is float and 0.0 < tol < math.inf else check_scalar(
+        tol, "tol", positive=True)
     Ta = check_pose(T)
     n = 6
     if q_near is None:
         batch = Ta.shape[:-2]
-        ref = np.zeros((*batch, n))
+        ref = _ZEROS if not batch else np.zeros((*batch, n))
         hint = None
     else:
         ref = check_array(q_near, "q_near", (n,), what="joint values")
@@ -508,7 +515,8 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
         T0 = np.broadcast_to(T0, (*batch, 4, 4))
     cols = pose_entries(T0)
     raw, info = solve(params, T0, hint, info=True, cols=cols)
-    reach = ~np.isnan(raw[..., 0])
+    q1 = raw[..., 0]
+    reach = q1 == q1  # (not NaN: the branch exists)
     error = _branch_errors(chain, raw, Ta if Ta.shape[:-2] == batch
                            else np.broadcast_to(Ta, (*batch, 4, 4)))
     accurate = error <= tol
@@ -526,13 +534,14 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
         code = np.where(cos_e > 1.0, TOO_FAR, np.where(cos_e < -1.0, TOO_CLOSE, OK))
         code = np.where(np.asarray(info["rho2"])[..., None] < -RHO2_TOL, AXIS, code)
         code = np.where(reach, OK, np.where(code == OK, TOO_FAR, code))
-    if candidates.any():
+    if dup is not _NO_DUPLICATES and candidates.any():
         code = np.where(dup >= 0, MERGED, code)
     inaccurate = reach != accurate  # the error is NaN (not <= tol) where reach is False
     if inaccurate.any():
         code = np.where(inaccurate & (dup < 0), INACCURATE, code)
     reach = accurate
     ref8 = ref[..., None, :]
+    ok: NDArray[np.bool_] | None
     if all_turns:
         q, ok, K = _turn_combinations(raw, ref8, lower, upper)
         rep = (lambda a: np.repeat(a, K, axis=-1)) if K > 1 else (lambda a: a)
@@ -541,10 +550,13 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
         dup = np.where(dup >= 0, dup * K + np.tile(np.arange(K), 8), -1)
         cfx = np.repeat(np.arange(8), K)
     else:
-        q, ok = _nearest_copies(raw, ref8, lower, upper, within_limits)
+        q, ok = _nearest_copies(raw, ref8, lower, upper, within_limits,
+                                chain._zero_in_range if hint is None else None)
         cfx = _SLOTS
-    single = reach & (dup < 0)
-    if within_limits or all_turns:
+    single = reach if dup is _NO_DUPLICATES else reach & (dup < 0)
+    if ok is None:  # every joint value in range
+        valid = inside = single
+    elif within_limits or all_turns:
         in_range = ok.all(axis=-1)
         valid = inside = single & in_range
         if not in_range.all():
