@@ -27,6 +27,8 @@ from robotik._columns import (
     Emitter,
     GeneratedKernel,
     Ops,
+    Traced,
+    TracingOps,
     compile_kernel,
     run_batch,
     single,
@@ -34,7 +36,6 @@ from robotik._columns import (
 from robotik._validation import check_array
 from robotik.errors import SingularityError
 from robotik.kinematics import Chain, ChainLike, as_chain
-from robotik.kinematics._kernels import Traced, TracingOps
 
 from ._batch import (
     GRAVITY,

@@ -33,10 +33,18 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT, Column, Emitter, GeneratedKernel, Ops, compile_kernel
+from robotik._columns import (
+    FLOAT,
+    Column,
+    Emitter,
+    GeneratedKernel,
+    Ops,
+    Traced,
+    TracingOps,
+    compile_kernel,
+)
 from robotik._validation import check_array, check_scalar, check_time_span, check_vector
 from robotik.kinematics import Chain, ChainLike, as_chain
-from robotik.kinematics._kernels import Traced, TracingOps
 
 from ._batch import GRAVITY, base_gravity, check_states
 from ._forward import kernel_key

@@ -23,11 +23,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from robotik._columns import (
+    TRACED_OPS,
     Column,
     Emitter,
     Entry,
     GeneratedKernel,
     Ops,
+    Traced,
+    TracingOps,
     clean,
     compile_kernel,
     format_entry,
@@ -163,97 +166,6 @@ def _jacobian_rows(walk: _Walk, link: int | None, frame: str) -> list[Entry]:
     return [columns[j][r] for r in range(6) for j in range(walk.upto)]
 
 
-class Traced:
-    """A generated entry that records ``+ - *`` on it as emitted code (constants folded).
-
-    Running a column formula written with plain arithmetic on ``Traced`` entries instead of
-    floats writes it out as straight-line code (see :meth:`ChainKernels.jacobian_derivative`):
-    the formula exists once, and the generated kernel is its trace for one chain.
-    """
-
-    __slots__ = ("em", "entry")
-
-    def __init__(self, em: Emitter, entry: Entry) -> None:
-        self.em = em
-        self.entry = entry
-
-    @staticmethod
-    def _of(x: object) -> Entry:
-        return x.entry if isinstance(x, Traced) else float(cast(float, x))
-
-    def __add__(self, other: object) -> Traced:
-        return Traced(self.em, self.em.combine([(1.0, self.entry, 1.0),
-                                                (1.0, self._of(other), 1.0)]))
-
-    __radd__ = __add__
-
-    def __sub__(self, other: object) -> Traced:
-        return Traced(self.em, self.em.combine([(1.0, self.entry, 1.0),
-                                                (-1.0, self._of(other), 1.0)]))
-
-    def __rsub__(self, other: object) -> Traced:
-        return Traced(self.em, self.em.combine([(1.0, self._of(other), 1.0),
-                                                (-1.0, self.entry, 1.0)]))
-
-    def __mul__(self, other: object) -> Traced:
-        return Traced(self.em, self.em.combine([(1.0, self.entry, self._of(other))]))
-
-    __rmul__ = __mul__
-
-    def __neg__(self) -> Traced:
-        return Traced(self.em, self.em.combine([(-1.0, self.entry, 1.0)]))
-
-    def _raw(self, expr: str) -> Traced:
-        return Traced(self.em, self.em.new(expr))
-
-    def __truediv__(self, other: object) -> Traced:
-        return self._raw(f"{format_entry(self.entry)} / {format_entry(self._of(other))}")
-
-    def __rtruediv__(self, other: object) -> Traced:
-        return self._raw(f"{format_entry(self._of(other))} / {format_entry(self.entry)}")
-
-    def __lt__(self, other: object) -> Traced:
-        return self._raw(f"{format_entry(self.entry)} < {format_entry(self._of(other))}")
-
-    def __le__(self, other: object) -> Traced:
-        return self._raw(f"{format_entry(self.entry)} <= {format_entry(self._of(other))}")
-
-    def __gt__(self, other: object) -> Traced:
-        return self._raw(f"{format_entry(self.entry)} > {format_entry(self._of(other))}")
-
-
-class TracingOps:
-    """The :class:`robotik._columns.Ops` functions a traced formula calls, as emitted calls
-    of the kernel's arguments ``sin, cos, atan2, sqrt0, where`` (see :data:`TRACED_OPS`).
-
-    Formulas traced with it must not branch on their values (``any`` is not available).
-    """
-
-    def __init__(self, em: Emitter) -> None:
-        self.em = em
-
-    def _call(self, name: str, *args: object) -> Traced:
-        text = ", ".join(format_entry(Traced._of(a)) for a in args)
-        return Traced(self.em, self.em.new(f"{name}({text})"))
-
-    def sin(self, x: object) -> Traced:
-        return self._call("sin", x)
-
-    def cos(self, x: object) -> Traced:
-        return self._call("cos", x)
-
-    def atan2(self, y: object, x: object) -> Traced:
-        return self._call("atan2", y, x)
-
-    def sqrt0(self, x: object) -> Traced:
-        return self._call("sqrt0", x)
-
-    def where(self, cond: object, a: object, b: object) -> Traced:
-        return self._call("where", cond, a, b)
-
-
-#: The argument names of a kernel traced with :class:`TracingOps`, after its data.
-TRACED_OPS = ("sin", "cos", "atan2", "sqrt0", "where")
 
 
 def damped_solve_kernel(m: int, n: int, corrected: bool = False) -> GeneratedKernel:
