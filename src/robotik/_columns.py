@@ -75,6 +75,7 @@ __all__ = [
     "run_batch_flagged",
     "run_items",
     "single",
+    "trace_kernel",
 ]
 
 FloatArray: TypeAlias = NDArray[np.float64]
@@ -739,3 +740,26 @@ class TracingOps:
 
 #: The argument names of a kernel traced with :class:`TracingOps`, after its data.
 TRACED_OPS = ("sin", "cos", "atan2", "sqrt0", "where")
+
+
+def trace_kernel(name: str, inputs: Sequence[str], n: int,
+                 formula: Callable[..., Sequence[Column]], ops_args: Sequence[str],
+                 tracer: Callable[[Emitter], object] = TracingOps) -> GeneratedKernel:
+    """A column formula traced into a generated kernel ``name(*inputs, *ops_args)``.
+
+    ``formula(ops, *columns)`` gets the ``tracer``'s ops and, per name in ``inputs``, the
+    list of its ``n`` entries as :class:`Traced` (``q[0]``, ``q[1]``, ...); the entries it
+    returns are the kernel's results. ``ops_args`` names the functions the traced calls use
+    (``sin``, ``cos``, ...), passed after the inputs.
+
+    Examples
+    --------
+    >>> k = trace_kernel("affine", ["x"], 2, lambda ops, x: [2.0 * x[0] + x[1], ops.sin(x[1])],
+    ...                  ["sin"])
+    >>> k([1.0, 0.0], math.sin)
+    (2.0, 0.0)
+    """
+    em = Emitter()
+    columns = [[Traced(em, em.new(f"{arg}[{i}]")) for i in range(n)] for arg in inputs]
+    out = formula(tracer(em), *columns)
+    return compile_kernel(name, (*inputs, *ops_args), em.lines, [Traced._of(x) for x in out])

@@ -118,6 +118,19 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
     ...
     ValueError: Expected mass to be a number, got 'a'
     """
+    if type(x) is float and -math.inf < x < math.inf:  # a finite Python float: no conversion
+        value = x
+    else:
+        value = _as_scalar(x, name)
+    if positive and not value > 0:
+        raise ValueError(f"Expected {name} > 0, got {value}")
+    if nonnegative and not value >= 0:
+        raise ValueError(f"Expected {name} >= 0, got {value}")
+    return value
+
+
+def _as_scalar(x: Any, name: str) -> float:
+    """``x`` as a finite Python float, or a ValueError naming ``name``."""
     if isinstance(x, (bool, np.bool_)):
         raise ValueError(f"Expected {name} to be a number, got {x!r}")
     try:
@@ -129,10 +142,6 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
     value = float(x)
     if not math.isfinite(value):
         raise ValueError(f"Expected {name} to be finite, got {value}")
-    if positive and not value > 0:
-        raise ValueError(f"Expected {name} > 0, got {value}")
-    if nonnegative and not value >= 0:
-        raise ValueError(f"Expected {name} >= 0, got {value}")
     return value
 
 

@@ -16,7 +16,6 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from operator import sub
-from typing import cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -24,14 +23,13 @@ from numpy.typing import ArrayLike, NDArray
 from robotik._columns import (
     FLOAT,
     Column,
-    Emitter,
     GeneratedKernel,
     Ops,
     Traced,
     TracingOps,
-    compile_kernel,
     run_batch,
     single,
+    trace_kernel,
 )
 from robotik._validation import check_array
 from robotik.errors import SingularityError
@@ -183,14 +181,10 @@ def _traced_kernel(chain: Chain, gravity: tuple[float, float, float]) -> Generat
     key = kernel_key("forward_dynamics", chain, gravity)
 
     def build() -> GeneratedKernel:
-        em = Emitter()
-        n = chain.n_joints
-        q, qd, tau = ([cast(Column, Traced(em, em.new(f"{name}[{i}]"))) for i in range(n)]
-                      for name in ("q", "qd", "tau"))
-        out = _accelerations(cast(Ops, _ForwardTracer(em)), chain, q, qd, tau, gravity, None)
-        return compile_kernel("forward_dynamics", ("q", "qd", "tau", "sin", "cos", "sqrt_pd",
-                                                   "sign"), em.lines,
-                              [Traced._of(x) for x in out])
+        return trace_kernel("forward_dynamics", ("q", "qd", "tau"), chain.n_joints,
+                            lambda ops, q, qd, tau: _accelerations(ops, chain, q, qd, tau,
+                                                                   gravity, None),
+                            ("sin", "cos", "sqrt_pd", "sign"), _ForwardTracer)
 
     return chain.kernels.cached(key, build)
 

@@ -33,16 +33,7 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import (
-    FLOAT,
-    Column,
-    Emitter,
-    GeneratedKernel,
-    Ops,
-    Traced,
-    TracingOps,
-    compile_kernel,
-)
+from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, trace_kernel
 from robotik._validation import check_array, check_scalar, check_time_span, check_vector
 from robotik.kinematics import Chain, ChainLike, as_chain
 
@@ -187,12 +178,9 @@ class _Dynamics:
         chain, g = self.chain, self.g
 
         def build() -> GeneratedKernel:
-            em = Emitter()
-            q, qd, d = ([cast(Column, Traced(em, em.new(f"{name}[{i}]"))) for i in range(self.n)]
-                        for name in ("q", "qd", "direction"))
-            out = _terms(cast(Ops, TracingOps(em)), chain, q, qd, d, g)
-            return compile_kernel("simulation_terms", ("q", "qd", "direction", "sin", "cos"),
-                                  em.lines, [Traced._of(x) for x in out])
+            return trace_kernel("simulation_terms", ("q", "qd", "direction"), self.n,
+                                lambda ops, q, qd, d: _terms(ops, chain, q, qd, d, g),
+                                ("sin", "cos"))
 
         return chain.kernels.cached(kernel_key("simulation_terms", chain, g), build)
 

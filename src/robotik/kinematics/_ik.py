@@ -493,11 +493,8 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
     geometry = opw_geometry(chain, name, "robotik.kinematics.solve_ik(robot, T, q0) for a "
                             "numeric solution")
     params = geometry.parameters
-    # (a clean positive float, the default, needs no check)
-    singular = (singular_tol if type(singular_tol) is float and 0.0 < singular_tol < math.inf
-                else check_scalar(singular_tol, "singular_tol", positive=True))
-    tol = tol if type(tol) is float and 0.0 < tol < math.inf else check_scalar(
-        tol, "tol", positive=True)
+    singular = check_scalar(singular_tol, "singular_tol", positive=True)
+    tol = check_scalar(tol, "tol", positive=True)
     Ta = check_pose(T)
     n = 6
     if q_near is None:

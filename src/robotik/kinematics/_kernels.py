@@ -230,10 +230,7 @@ class ChainKernels:
         self._built: dict[tuple[object, ...], GeneratedKernel] = {}
 
     def _get(self, key: tuple[object, ...], build: Callable[[], GeneratedKernel]) -> Kernel:
-        fn = self._built.get(key)
-        if fn is None:
-            fn = self._built[key] = build()
-        return cast(Kernel, fn)
+        return cast(Kernel, self.cached(key, build))
 
     def cached(self, key: tuple[object, ...], build: Callable[[], GeneratedKernel]
                ) -> GeneratedKernel:
