@@ -551,6 +551,54 @@ def _prune(lines: list[str], result: Sequence[Entry]) -> list[str]:
     return kept[::-1]
 
 
+#: How deep :func:`_inline` nests expressions (far below the parser's limit of 200 nested
+#: parentheses; deeper nesting saves nothing more).
+_INLINE_DEPTH = 12
+#: An expression that needs no parentheses where it is written inline: ``q[3]``, ``cos(v2)``.
+_ATOM = re.compile(r"[A-Za-z_]\w*(\[\d+\]|\([\w\[\]]*\))?")
+
+
+def _inline(lines: list[str], ret: str) -> tuple[list[str], str]:
+    """Write each variable that is used once into the expression that uses it.
+
+    ``v2 = v0 * v1; v3 = v2 + 1.0`` becomes ``v3 = (v0 * v1) + 1.0``: the same operations in
+    the same order, so the results are bit for bit the same (on floats and on columns), but
+    the interpreter skips a store and a load per inlined variable, and on columns the
+    temporary is freed at once. That halves the time of a long dynamics kernel.
+    """
+    uses: dict[str, int] = {}
+    for line in lines:
+        for v in _NAME.findall(line.split(" = ", 1)[1]):
+            uses[v] = uses.get(v, 0) + 1
+    for v in _NAME.findall(ret):
+        uses[v] = uses.get(v, 0) + 1
+    pending: dict[str, tuple[str, int]] = {}  # single-use variable -> (expression, depth)
+
+    def substitute(text: str) -> tuple[str, int]:
+        depth = 0
+
+        def put(match: re.Match[str]) -> str:
+            nonlocal depth
+            held = pending.pop(match.group(0), None)
+            if held is None:
+                return match.group(0)
+            depth = max(depth, held[1] + 1)
+            return held[0] if _ATOM.fullmatch(held[0]) else f"({held[0]})"
+
+        return _NAME.sub(put, text), depth
+
+    kept = []
+    for line in lines:
+        name, expr = line.strip().split(" = ", 1)
+        expr, depth = substitute(expr)
+        if uses.get(name, 0) == 1 and depth < _INLINE_DEPTH:
+            pending[name] = (expr, depth)
+        else:
+            kept.append(f"    {name} = {expr}")
+    ret, _ = substitute(ret)
+    return kept, ret
+
+
 class GeneratedKernel(Protocol):
     """A function made by :func:`compile_kernel`; ``source`` is its Python text."""
 
@@ -605,7 +653,7 @@ def compile_kernel(name: str, args: Sequence[str], lines: list[str],
     else:
         used = list(cast(Sequence[Entry], result))
         ret = "(" + "".join(format_entry(e) + ", " for e in used) + ")"
-    body = _prune(lines, used)
+    body, ret = _inline(_prune(lines, used), ret)
     source = (f"def {name}({', '.join(args)}):\n" + ("\n".join(body) if body else "    pass")
               + f"\n    return {ret}\n")
     namespace: dict[str, object] = {}

@@ -70,3 +70,69 @@ def test_tour_chapter_prints_the_singularity_check(tmp_path: Path) -> None:
     assert "peak: exact" in text
     assert [p.name for p in ctx.saved] == ["jacobians_stretched.png"]
     assert (tmp_path / "jacobians_stretched.png").stat().st_size > 10_000
+
+
+
+def test_single_use_values_are_written_inline_with_the_same_results(rng) -> None:
+    """compile_kernel writes a variable used once into the expression that uses it: the same
+    operations in the same order, so floats and columns give the step-by-step results."""
+    from robotik._columns import Emitter, compile_kernel
+
+    em = Emitter()
+    x = [em.new(f"x[{i}]") for i in range(3)]
+    a = em.new(f"{x[0]} * {x[1]}")      # used once
+    b = em.new(f"{a} + {x[2]}")         # used twice
+    c = em.new(f"sin({b}) - {b}")       # used once, by the result
+    kernel = compile_kernel("k", ("x", "sin"), em.lines, [c, f"-{b}"])
+    assert f"{a} =" not in kernel.source and f"{c} =" not in kernel.source
+    assert f"{b} = (x[0] * x[1]) + x[2]" in kernel.source
+    x0, x1, x2 = rng.uniform(-2, 2, 3).tolist()
+    b_ref = x0 * x1 + x2
+    assert kernel([x0, x1, x2], math.sin) == (math.sin(b_ref) - b_ref, -b_ref)
+    cols = [rng.uniform(-2, 2, 5) for _ in range(3)]
+    b_col = cols[0] * cols[1] + cols[2]
+    out = kernel(cols, np.sin)
+    np.testing.assert_array_equal(out[0], np.sin(b_col) - b_col)
+    np.testing.assert_array_equal(out[1], -b_col)
+
+
+def test_a_long_chain_of_single_use_values_still_compiles() -> None:
+    """Inlining stops at a fixed depth, far below the parser's limit on nested parentheses."""
+    from robotik._columns import _INLINE_DEPTH, Emitter, compile_kernel
+
+    em = Emitter()
+    v = em.new("x[0]")
+    for _ in range(2000):
+        v = em.new(f"{v} * 1.0001 + 0.5")
+    kernel = compile_kernel("chain", ("x",), em.lines, [v])
+    expected = 0.25
+    for _ in range(2000):
+        expected = expected * 1.0001 + 0.5
+    assert kernel([0.25]) == (expected,)
+    # (the return line adds its own tuple parenthesis)
+    assert max(line.count("(") for line in kernel.source.splitlines()[1:]) <= _INLINE_DEPTH + 1
+    assert kernel.source.count("\n") < 2000 // _INLINE_DEPTH + 5
+
+
+def test_generated_kernels_equal_the_step_by_step_code_bit_for_bit(rng, monkeypatch) -> None:
+    """Real kernels (the UR5's Jacobian and its traced forward dynamics) give exactly the
+    results of the same lines without inlining, on floats and on columns."""
+    import robotik._columns as columns
+    from robotik.dynamics import forward_dynamics
+
+    inlined = ur5().chain
+    monkeypatch.setattr(columns, "_INLINE_DEPTH", 0)  # nothing is inlined
+    plain = ur5().chain
+    J_plain = plain.kernels.jacobian("world", None)
+    q, qd, tau = rng.uniform(-2, 2, (3, 6))
+    fd_plain = forward_dynamics(plain, q, qd, tau)
+    monkeypatch.undo()
+    J_inlined = inlined.kernels.jacobian("world", None)
+    assert J_inlined.source.count("\n") < J_plain.source.count("\n")
+    ql = q.tolist()
+    assert J_inlined(ql, math.sin, math.cos) == J_plain(ql, math.sin, math.cos)
+    cols = [rng.uniform(-3, 3, 7) for _ in range(6)]
+    for a, b in zip(J_inlined(cols, np.sin, np.cos), J_plain(cols, np.sin, np.cos),
+                    strict=True):
+        np.testing.assert_array_equal(a, b)
+    np.testing.assert_array_equal(forward_dynamics(inlined, q, qd, tau), fd_plain)

@@ -397,7 +397,8 @@ def kernel_source(chain: ChainLike, frame: str = "world", link: int | None = Non
     -------
     str
         ``def jacobian(q, sin, cos): ...``: straight-line code with the chain's constant
-        placements folded in; it returns the 6 x k entries row by row (k = n for the TCP,
+        placements folded in (a value used once is written into the expression that uses
+        it); it returns the 6 x k entries row by row (k = n for the TCP,
         k = link for a joint frame).
 
     Raises
@@ -416,13 +417,9 @@ def kernel_source(chain: ChainLike, frame: str = "world", link: int | None = Non
         v3 = q[1]
         v4 = cos(v3)
         v5 = sin(v3)
-        v6 = v1 * v4 - v2 * v5
-        v8 = v2 * v4 + v1 * v5
-        v10 = 0.5 * v6 + v1
-        v11 = 0.5 * v8 + v2
-        v12 = v10 - v1
-        v13 = v11 - v2
-        return (-v11, -v13, v10, v12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, )
+        v10 = 0.5 * (v1 * v4 - v2 * v5) + v1
+        v11 = 0.5 * (v2 * v4 + v1 * v5) + v2
+        return (-v11, -(v11 - v2), v10, (v10 - v1), 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 1.0, )
     <BLANKLINE>
     """
     from ._chain import as_chain
