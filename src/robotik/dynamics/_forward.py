@@ -13,26 +13,14 @@ returns, which on a chunk of columns costs more in memory traffic than it saves 
 
 from __future__ import annotations
 
-import math
 from collections.abc import Sequence
 from operator import sub
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import (
-    FLOAT,
-    Column,
-    GeneratedKernel,
-    Ops,
-    Traced,
-    TracingOps,
-    run_batch,
-    single,
-    trace_kernel,
-)
+from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, run_batch, single
 from robotik._validation import check_array
-from robotik.errors import SingularityError
 from robotik.kinematics import Chain, ChainLike, as_chain
 
 from ._batch import (
@@ -43,13 +31,14 @@ from ._batch import (
     tcp_wrench_in_last_frame,
 )
 from ._kernels import (
-    NOT_POSITIVE_DEFINITE,
     cholesky_factor,
     cholesky_substitute,
     composite_inertia_matrix,
     friction,
     joint_transforms,
     newton_euler,
+    run_traced,
+    traced_dynamics,
 )
 
 __all__ = ["cholesky_solve", "forward_dynamics", "solve_spd"]
@@ -133,60 +122,28 @@ def solve_spd(M: FloatArray, B: FloatArray, batch: tuple[int, ...] | None = None
 
 def _accelerations(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Column],
                    tau: Sequence[Column], gravity: tuple[float, float, float],
-                   wrench: Sequence[Column] | None) -> list[Column]:
-    """The forward-dynamics kernel: ``M(q)^-1 (tau - h(q, qd))`` by a Cholesky solve."""
+                   wrench: Sequence[Column] | None,
+                   direction: Sequence[Column] | None = None) -> list[Column]:
+    """The forward-dynamics kernel: ``M(q)^-1 (tau - h(q, qd))`` by a Cholesky solve.
+
+    Coulomb friction acts against ``sign(qd)``, or against the slip ``direction`` that
+    :func:`~robotik.dynamics.simulate` keeps fixed over a step.
+    """
     joints = joint_transforms(ops, chain, q)
     bias = newton_euler(chain, joints, qd, None, gravity, wrench)
     rhs = list(map(sub, tau, bias))
     if chain.canonical_inertials.has_friction:
-        rhs = list(map(sub, rhs, friction(ops, chain, qd)))
+        rhs = list(map(sub, rhs, friction(ops, chain, qd, direction)))
     L = cholesky_factor(ops, composite_inertia_matrix(chain, joints))
     return cholesky_substitute(L, rhs)
 
 
-class _ForwardTracer(TracingOps):
-    """:class:`TracingOps` for the forward-dynamics formulas. Their one branch on values,
-    the Cholesky pivot check ``any(d <= 0)`` right before ``sqrt(d)``, is emitted as
-    ``sqrt_pd(d)``, which raises :class:`SingularityError` itself."""
-
-    def any(self, cond: object) -> bool:
-        return False  # (the check is in sqrt_pd, which the next call emits)
-
-    def sqrt(self, x: object) -> Traced:
-        return self._call("sqrt_pd", x)
-
-    def sign(self, x: object) -> Traced:
-        return self._call("sign", x)
-
-
-def _sqrt_pd_float(x: float) -> float:
-    if x <= 0.0:
-        raise SingularityError(NOT_POSITIVE_DEFINITE)
-    return math.sqrt(x)
-
-
-def kernel_key(name: str, chain: Chain, gravity: tuple[float, float, float]
-               ) -> tuple[object, ...]:
-    """The key of a traced dynamics kernel on :attr:`Chain.kernels`: its name, the gravity and
-    the inertials and friction it folds in (chains that share the geometry share the
-    kernels' store, so these must be part of the key)."""
-    inertials = chain.canonical_inertials
-    return (name, gravity, inertials.masses, inertials.first_moments, inertials.inertias,
-            inertials.viscous, inertials.coulomb)
-
-
 def _traced_kernel(chain: Chain, gravity: tuple[float, float, float]) -> GeneratedKernel:
     """:func:`_accelerations` without a wrench, traced for this chain and gravity:
-    ``kernel(q, qd, tau, sin, cos, sqrt_pd, sign)``, kept on the chain's kernels."""
-    key = kernel_key("forward_dynamics", chain, gravity)
-
-    def build() -> GeneratedKernel:
-        return trace_kernel("forward_dynamics", ("q", "qd", "tau"), chain.n_joints,
-                            lambda ops, q, qd, tau: _accelerations(ops, chain, q, qd, tau,
-                                                                   gravity, None),
-                            ("sin", "cos", "sqrt_pd", "sign"), _ForwardTracer)
-
-    return chain.kernels.cached(key, build)
+    ``kernel(q, qd, tau, ...)`` (run by :func:`run_traced`), kept on the chain's kernels."""
+    return traced_dynamics("forward_dynamics", chain, gravity, ("q", "qd", "tau"),
+                           lambda ops, q, qd, tau: _accelerations(ops, chain, q, qd, tau,
+                                                                  gravity, None))
 
 
 def forward_dynamics(
@@ -254,8 +211,7 @@ def forward_dynamics(
     if f_tcp is None:
         ql, qdl, tl = single(q, (n,)), single(qd, (n,)), single(tau, (n,))
         if ql is not None and qdl is not None and tl is not None:
-            return np.array(_traced_kernel(c, g)(ql, qdl, tl, math.sin, math.cos,
-                                                 _sqrt_pd_float, FLOAT.sign))
+            return np.array(run_traced(_traced_kernel(c, g), ql, qdl, tl))
     ta = check_array(tau, "tau", (n,), what="joint torques")
     try:
         batch, a = check_states(n, q=q, qd=qd)

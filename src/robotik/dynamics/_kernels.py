@@ -21,11 +21,12 @@ and the backward pass accumulates ``f_i = F_i + R f_{i+1}``,
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Sequence
 from operator import mul
-from typing import TypeAlias
+from typing import TypeAlias, cast
 
-from robotik._columns import Column, Ops
+from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, Traced, TracingOps, trace_kernel
 from robotik.errors import SingularityError
 from robotik.kinematics import Chain
 
@@ -38,6 +39,8 @@ __all__ = [
     "full_matrix",
     "joint_transforms",
     "newton_euler",
+    "run_traced",
+    "traced_dynamics",
 ]
 
 #: ``(x, y, z) -> R v`` with a constant rotation folded in (``Chain.canonical.rotate``).
@@ -344,3 +347,51 @@ def friction(ops: Ops, chain: Chain, qd: Sequence[Column],
         direction = [ops.sign(v) for v in qd]
     return [fv * v + fc * d for fv, fc, v, d in zip(  # noqa: B905 (hot: see cholesky_substitute)
         inertials.viscous, inertials.coulomb, qd, direction)]
+
+
+# ------------------------------------------------------------------ traced single-state kernels
+class _DynamicsTracer(TracingOps):
+    """:class:`TracingOps` for the dynamics formulas. Their one branch on values, the Cholesky
+    pivot check ``any(d <= 0)`` right before ``sqrt(d)``, is emitted as ``sqrt_pd(d)``, which
+    raises :class:`SingularityError` itself; ``sign`` (Coulomb friction) is a call."""
+
+    def any(self, cond: object) -> bool:
+        return False  # (the check is in sqrt_pd, which the next call emits)
+
+    def sqrt(self, x: object) -> Traced:
+        return self._call("sqrt_pd", x)
+
+    def sign(self, x: object) -> Traced:
+        return self._call("sign", x)
+
+
+def _sqrt_pd(x: float) -> float:
+    if x <= 0.0:
+        raise SingularityError(NOT_POSITIVE_DEFINITE)
+    return math.sqrt(x)
+
+
+def traced_dynamics(name: str, chain: Chain, gravity: tuple[float, float, float],
+                    inputs: Sequence[str], formula: Callable[..., Sequence[Column]],
+                    variant: tuple[object, ...] = ()) -> GeneratedKernel:
+    """A dynamics formula traced for one chain and gravity into straight-line code (the
+    chain's constants folded in), kept on :attr:`Chain.kernels`; run it with
+    :func:`run_traced`.
+
+    ``formula(ops, *inputs)`` gets n entries per input name. The key of the kept kernel holds
+    the name, ``variant`` (what else selects the formula), the gravity and the inertials and
+    friction the trace folds in: chains that share the geometry share the kernels' store, so
+    a derived robot (another payload or friction) gets its own kernel, never a stale one.
+    """
+    key = (name, variant, gravity, chain.canonical_inertials.key)
+
+    def build() -> GeneratedKernel:
+        return trace_kernel(name, inputs, chain.n_joints, formula,
+                            ("sin", "cos", "sqrt_pd", "sign"), _DynamicsTracer)
+
+    return chain.kernels.cached(key, build)
+
+
+def run_traced(kernel: GeneratedKernel, *inputs: Sequence[float]) -> tuple[float, ...]:
+    """Run a kernel of :func:`traced_dynamics` on one state (lists of floats)."""
+    return cast(tuple[float, ...], kernel(*inputs, math.sin, math.cos, _sqrt_pd, FLOAT.sign))

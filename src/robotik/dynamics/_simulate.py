@@ -33,12 +33,12 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, trace_kernel
+from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, single
 from robotik._validation import check_array, check_scalar, check_time_span, check_vector
 from robotik.kinematics import Chain, ChainLike, as_chain
 
 from ._batch import GRAVITY, base_gravity, check_states
-from ._forward import kernel_key
+from ._forward import _accelerations
 from ._kernels import (
     cholesky_factor,
     cholesky_substitute,
@@ -47,6 +47,8 @@ from ._kernels import (
     full_matrix,
     joint_transforms,
     newton_euler,
+    run_traced,
+    traced_dynamics,
 )
 from ._spatial import world_axes_and_inertias
 from ._terms import mass_matrix
@@ -164,29 +166,34 @@ class _Dynamics:
     def terms(self, q: list[float], qd: list[float], direction: list[float]) -> tuple[
             list[list[float]], list[float]]:
         """The lower rows of M and the bias h (friction with the given slip direction), as
-        floats: :func:`_terms` traced for the chain and gravity (the integrator's hot path;
-        the same arithmetic without the loops and calls, constants folded)."""
+        floats: :func:`_terms` traced for the chain and gravity (the same arithmetic without
+        the loops and calls, constants folded)."""
         n = self.n
-        flat = cast(tuple[float, ...], self.kernel(q, qd, direction, math.sin, math.cos))
+        flat = run_traced(self._terms_kernel, q, qd, direction)
         rows = [list(flat[i * (i + 1) // 2:(i + 1) * (i + 2) // 2]) for i in range(n)]
         return rows, list(flat[n * (n + 1) // 2:])
 
     @cached_property
-    def kernel(self) -> GeneratedKernel:
-        """:func:`_terms` traced: ``kernel(q, qd, direction, sin, cos)`` -> the lower rows of
-        M (row by row), then h."""
+    def _terms_kernel(self) -> GeneratedKernel:
         chain, g = self.chain, self.g
+        return traced_dynamics("simulation_terms", chain, g, ("q", "qd", "direction"),
+                               lambda ops, q, qd, d: _terms(ops, chain, q, qd, d, g))
 
-        def build() -> GeneratedKernel:
-            return trace_kernel("simulation_terms", ("q", "qd", "direction"), self.n,
-                                lambda ops, q, qd, d: _terms(ops, chain, q, qd, d, g),
-                                ("sin", "cos"))
-
-        return chain.kernels.cached(kernel_key("simulation_terms", chain, g), build)
+    @cached_property
+    def _accelerations_kernel(self) -> GeneratedKernel:
+        chain, g = self.chain, self.g
+        return traced_dynamics("simulation_accelerations", chain, g,
+                               ("q", "qd", "tau", "direction"),
+                               lambda ops, q, qd, tau, d: _accelerations(ops, chain, q, qd, tau,
+                                                                         g, None, d))
 
     def accelerations(self, tau: list[float], q: list[float], qd: list[float],
                       direction: list[float], free: list[bool]) -> list[float]:
-        """``qdd`` with the non-free joints locked, for drive torques ``tau``."""
+        """``qdd`` with the non-free joints locked, for drive torques ``tau``. With every
+        joint free (the integrator's hot path) this is the forward-dynamics kernel traced for
+        the chain, friction in the slip ``direction``."""
+        if all(free):
+            return list(run_traced(self._accelerations_kernel, q, qd, tau, direction))
         M, h = self.terms(q, qd, direction)
         return self.solve(M, [t - b for t, b in zip(tau, h, strict=True)], free)
 
@@ -226,23 +233,28 @@ class _Dynamics:
 
 
 def _torque_source(torque: Any, n: int, steps: int) -> Callable[[int, float, Any, Any],
-                                                                   FloatArray]:
+                                                                   list[float]]:
+    """``source(k, t, q, qd)``: the drive torques at step k (time t) as n floats."""
     if callable(torque):
-        def from_function(k: int, t: float, q: Any, qd: Any) -> FloatArray:
-            value = check_array(torque(t, q, qd), "torque(t, q, qd)", (n,), batch=False)
-            return value
+        def from_function(k: int, t: float, q: Any, qd: Any) -> list[float]:
+            value = torque(t, q, qd)
+            floats = single(value, (n,))  # a clean (n,) array, as controllers return
+            if floats is None:
+                floats = check_array(value, "torque(t, q, qd)", (n,), batch=False).tolist()
+            return floats
         return from_function
     arr = check_array(torque, "torque", (), what="torques")
     if arr.ndim <= 1:
-        const = np.broadcast_to(arr, (n,)) if arr.ndim == 0 or arr.shape == (n,) else None
-        if const is None:
+        if arr.ndim == 1 and arr.shape != (n,):
             raise ValueError(f"Expected torque with shape (), ({n},) or ({steps + 1}, {n}), "
                              f"got shape {arr.shape}")
+        const = np.broadcast_to(arr, (n,)).tolist()
         return lambda k, t, q, qd: const
     if arr.shape != (steps + 1, n):
         raise ValueError(f"Expected torque with shape (), ({n},) or ({steps + 1}, {n}), "
                          f"got shape {arr.shape}")
-    return lambda k, t, q, qd: arr[k]
+    rows = arr.tolist()
+    return lambda k, t, q, qd: rows[k]
 
 
 def simulate(
@@ -338,6 +350,7 @@ def simulate(
     steps = max(1, round((t1 - t0) / h))
     h = (t1 - t0) / steps
     source = _torque_source(torque, n, steps)
+    all_free = [True] * n
     coulomb = np.array(chain.coulomb)
     sticky = coulomb > 0
 
@@ -353,10 +366,11 @@ def simulate(
         direction = [math.copysign(1.0, v) if v != 0.0 and sticky[i] else 0.0
                      for i, v in enumerate(qd)]
         stuck = np.array([sticky[i] and qd[i] == 0.0 for i in range(n)])
-        tau = np.asarray(source(k, t, np.array(q), np.array(qd)), dtype=float)
+        torques = source(k, t, np.array(q), np.array(qd))
         if not stuck.any():
-            qdd = np.array(dyn.accelerations(tau.tolist(), q, qd, direction, [True] * n))
-            return direction, stuck, tau, qdd
+            qdd = np.array(dyn.accelerations(torques, q, qd, direction, all_free))
+            return direction, stuck, torques, qdd
+        tau = np.array(torques)
         lower, h = dyn.terms(q, qd, direction)
         M, bias = np.array(full_matrix(lower)).reshape(n, n), np.array(h)
         while True:
@@ -379,8 +393,8 @@ def simulate(
 
     def accel(t: float, k: int, q: list[float], qd: list[float], direction: list[float],
               free: list[bool]) -> FloatArray:
-        tau = np.asarray(source(k, t, np.array(q), np.array(qd)), dtype=float)
-        return np.array(dyn.accelerations(tau.tolist(), q, qd, direction, free))
+        return np.array(dyn.accelerations(source(k, t, np.array(q), np.array(qd)), q, qd,
+                                          direction, free))
 
     for k in range(steps + 1):
         t = float(T[k])

@@ -20,7 +20,7 @@ from operator import add
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import FLOAT, Column, Ops, run_batch, single
+from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, run_batch, single
 from robotik._validation import check_array
 from robotik.kinematics import Chain, ChainLike, as_chain
 
@@ -38,6 +38,8 @@ from ._kernels import (
     full_matrix,
     joint_transforms,
     newton_euler,
+    run_traced,
+    traced_dynamics,
 )
 
 __all__ = [
@@ -63,6 +65,22 @@ def _torques(ops: Ops, chain: Chain, q: Sequence[Column], qd: Sequence[Column] |
     return tau
 
 
+def _traced_torques(chain: Chain, gravity: tuple[float, float, float], has_qd: bool,
+                    has_qdd: bool, with_friction: bool) -> GeneratedKernel:
+    """:func:`_torques` without a wrench traced for this chain and gravity (one kernel per
+    choice of the given inputs): ``kernel(q[, qd][, qdd], ...)`` for :func:`run_traced`."""
+    inputs = ("q", *(("qd",) if has_qd else ()), *(("qdd",) if has_qdd else ()))
+
+    def formula(ops: Ops, q: list[Column], *rest: list[Column]) -> list[Column]:
+        given = iter(rest)
+        qd = next(given) if has_qd else None
+        qdd = next(given) if has_qdd else None
+        return _torques(ops, chain, q, qd, qdd, gravity, None, with_friction)
+
+    return traced_dynamics("inverse_dynamics", chain, gravity, inputs, formula,
+                           (has_qd, has_qdd, with_friction))
+
+
 def _rnea(chain: ChainLike, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike | None,
           f_tcp: ArrayLike | None, gravity: ArrayLike, with_friction: bool) -> FloatArray:
     """Torques for one state (on floats) or a batch (on columns)."""
@@ -75,7 +93,9 @@ def _rnea(chain: ChainLike, q: ArrayLike, qd: ArrayLike | None, qdd: ArrayLike |
         qddl = None if qdd is None else single(qdd, (n,))
         if ql is not None and (qdl is not None or qd is None) and (
                 qddl is not None or qdd is None):
-            return np.array(_torques(FLOAT, c, ql, qdl, qddl, g, None, with_friction))
+            given = [x for x in (ql, qdl, qddl) if x is not None]
+            return np.array(run_traced(_traced_torques(c, g, qd is not None, qdd is not None,
+                                                       with_friction), *given))
     batch, a = check_states(n, q=q, qd=qd, qdd=qdd)
     qa, qda, qdda = a["q"], a.get("qd"), a.get("qdd")
     if f_tcp is None:

@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cached_property
 from typing import TYPE_CHECKING, cast
 
 import numpy as np
@@ -126,6 +127,31 @@ class CanonicalInertials:
     viscous: tuple[float, ...]
     coulomb: tuple[float, ...]
     has_friction: bool
+
+    @cached_property
+    def key(self) -> InertialsKey:
+        """All the values as one dictionary key whose hash is computed once (the key of the
+        dynamics kernels traced with these inertials folded in)."""
+        return InertialsKey((self.masses, self.first_moments, self.inertias, self.viscous,
+                             self.coulomb))
+
+
+class InertialsKey:
+    """A tuple of values as a dictionary key: hashed once, compared by value (quickly when
+    it is the same object, the usual case of a chain looking up its own kernels)."""
+
+    __slots__ = ("_hash", "values")
+
+    def __init__(self, values: tuple[object, ...]) -> None:
+        self.values = values
+        self._hash = hash(values)
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __eq__(self, other: object) -> bool:
+        return self is other or (isinstance(other, InertialsKey) and self._hash == other._hash
+                                 and self.values == other.values)
 
 
 def canonical_frames(chain: Chain) -> CanonicalFrames:
