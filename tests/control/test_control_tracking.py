@@ -105,3 +105,29 @@ def test_controller_arguments_are_checked() -> None:
     with pytest.raises(ValueError, match="only a controller with a reference"):
         simulate(ROBOT, np.zeros(6), np.zeros(6), 0.0)
     assert "computed torque: 6 joints" in repr(computed_torque(ROBOT, REF, 1.0, 1.0))
+
+
+def test_full_and_diagonal_gains_give_the_law_and_a_new_gain_takes_effect() -> None:
+    """Diagonal gains act entry by entry, full ones as matrices: both are K e (the same
+    numbers for a diagonal K); gains are read-only arrays, and assigning one is used."""
+    rng = np.random.default_rng(3)
+    q, qd = rng.uniform(-0.5, 0.5, (2, 6))
+    t = 0.2
+    q_ref, qd_ref, _ = REF.sample(t)
+    full = rng.uniform(-1.0, 1.0, (6, 6)) + np.diag(np.full(6, 50.0))
+    diag = np.diag(np.arange(1.0, 7.0))
+    for kp, kd in ((full, 2.0 * full), (diag, 3.0 * diag)):
+        ctrl = pd(REF, kp, kd)
+        np.testing.assert_allclose(ctrl(t, q, qd), kp @ (q_ref - q) + kd @ (qd_ref - qd),
+                                   rtol=1e-14, atol=1e-12)
+    ctrl = pd(REF, diag, diag)
+    np.testing.assert_array_equal(ctrl(t, q, qd), diag @ (q_ref - q) + diag @ (qd_ref - qd))
+    with pytest.raises(ValueError, match="read-only"):
+        ctrl.kp[0, 0] = 1.0
+    ctrl.kp = full  # a full matrix now: the matrix product
+    np.testing.assert_allclose(ctrl(t, q, qd), full @ (q_ref - q) + diag @ (qd_ref - qd),
+                               rtol=1e-14, atol=1e-12)
+    ctrl.kd = 0.0
+    np.testing.assert_allclose(ctrl(t, q, qd), full @ (q_ref - q), rtol=1e-14, atol=1e-12)
+    with pytest.raises(ValueError, match=r"kd as a scalar, shape \(6,\)"):
+        ctrl.kd = np.ones(4)

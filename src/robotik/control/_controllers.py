@@ -81,7 +81,8 @@ class Controller:
     model : SerialRobot or None
         The dynamics model the controller compensates with (None for plain PD).
     kp, ki, kd : ndarray, shape (n, n)
-        The gains (``ki`` zero except for PID).
+        The gains (``ki`` zero except for PID). ``kp`` and ``kd`` are read-only arrays:
+        assign a new gain (a scalar, shape (n,) or (n, n)) to change one.
     tau_max : ndarray, shape (n,), or None
         Actuator saturation: the torque is clipped to ``[-tau_max, tau_max]``.
     """
@@ -91,8 +92,7 @@ class Controller:
                  tau_max: FloatArray | None = None) -> None:
         self.law = law
         self.trajectory = trajectory
-        self.kp = kp
-        self.kd = kd
+        self._set_gains(kp, kd)
         n = trajectory.n_joints
         self.ki = np.zeros((n, n)) if ki is None else ki
         self.model = model
@@ -102,6 +102,35 @@ class Controller:
         chain = getattr(model, "chain", None)
         coulomb = getattr(model, "coulomb", 0.0) if chain is None else chain.coulomb
         self._coulomb = np.broadcast_to(np.asarray(coulomb, dtype=np.float64), (n,))
+
+    def _set_gains(self, kp: FloatArray, kd: FloatArray) -> None:
+        kp, kd = np.array(kp, dtype=np.float64), np.array(kd, dtype=np.float64)
+        kp.setflags(write=False)  # (read-only: a new gain goes through the setter)
+        kd.setflags(write=False)
+        self._kp, self._kd = kp, kd
+        # diagonal gains (the usual case) act entry by entry: the same values as K @ e
+        # (the off-diagonal zeros add nothing), without a matrix product per call
+        diagonal = not (np.any(kp - np.diag(np.diag(kp))) or np.any(kd - np.diag(np.diag(kd))))
+        self._kp_diag = np.diag(kp).copy() if diagonal else None
+        self._kd_diag = np.diag(kd).copy() if diagonal else None
+
+    @property
+    def kp(self) -> FloatArray:
+        """Proportional gain, shape (n, n) (read-only; assign a new matrix to change it)."""
+        return self._kp
+
+    @kp.setter
+    def kp(self, value: ArrayLike) -> None:
+        self._set_gains(_gain(value, "kp", self.n_joints), self._kd)
+
+    @property
+    def kd(self) -> FloatArray:
+        """Derivative gain, shape (n, n) (read-only; assign a new matrix to change it)."""
+        return self._kd
+
+    @kd.setter
+    def kd(self, value: ArrayLike) -> None:
+        self._set_gains(self._kp, _gain(value, "kd", self.n_joints))
 
     @property
     def n_joints(self) -> int:
@@ -126,14 +155,20 @@ class Controller:
         q_ref, qd_ref, qdd_ref = self.trajectory.sample(float(t))
         e = q_ref - qa
         ed = qd_ref - va
+        kp_diag, kd_diag = self._kp_diag, self._kd_diag
+        if kp_diag is None or kd_diag is None:
+            feedback = self._kp @ e + self._kd @ ed
+        else:
+            feedback = kp_diag * e + kd_diag * ed
         law = self.law
         if law == "computed_torque":
-            tau = self.model.inverse_dynamics(qa, va, qdd_ref + self.kp @ e + self.kd @ ed)
-            resting = (va == 0.0) & (qd_ref != 0.0)
-            if resting.any():  # break away: Coulomb friction in the reference's direction
+            tau = self.model.inverse_dynamics(qa, va, qdd_ref + feedback)
+            if 0.0 in va.tolist():  # (a list: quicker than the array test on n entries)
+                resting = (va == 0.0) & (qd_ref != 0.0)
+                # break away: Coulomb friction in the reference's direction
                 tau = tau + np.where(resting, self._coulomb * np.sign(qd_ref), 0.0)
         else:
-            tau = self.kp @ e + self.kd @ ed
+            tau = feedback
             if law == "pd_gravity":
                 tau = tau + self.model.gravity_torques(qa)
             elif law == "pid_feedforward":

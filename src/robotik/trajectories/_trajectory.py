@@ -304,17 +304,26 @@ class JointTrajectory:
         else:
             i = min(bisect.bisect_right(breaks, t) - 1, k - 1)
             tau = t - breaks[i]
-        d = self.degree
-        p = np.empty(d + 1)
-        p[0] = 1.0
-        for r in range(1, d + 1):
-            p[r] = p[r - 1] * tau
-        c0, c1, c2 = self._derivatives[0], self._derivatives[1], self._derivatives[2]
-        q = p @ c0[i]
+        powers = [1.0]
+        for _ in range(self.degree):
+            powers.append(powers[-1] * tau)
+        n = self.n_joints
         if outside:
-            zero = np.zeros(self.n_joints)
-            return q, zero, zero.copy()
-        return q, p[:d] @ c1[i], p[: max(d - 1, 0)] @ c2[i]
+            return np.array(powers) @ self._derivatives[0][i], np.zeros(n), np.zeros(n)
+        # q, qd and qdd in one product: (d + 1) powers times the segment's stacked
+        # coefficients [c0 | c1 | c2] (the derivatives' missing top powers are zero rows)
+        out = np.array(powers) @ self._stacked[i]
+        return out[:n], out[n:2 * n], out[2 * n:]
+
+    @cached_property
+    def _stacked(self) -> FloatArray:
+        """Per segment the coefficients of q, qd and qdd side by side: (k, d + 1, 3 n)."""
+        k, rows, n = self.coefficients.shape
+        out = np.zeros((k, rows, 3 * n))
+        for r in range(3):
+            c = self._derivatives[r]
+            out[:, :c.shape[1], r * n:(r + 1) * n] = c
+        return out
 
     def _evaluate(self, t: FloatArray, orders: int) -> list[FloatArray]:
         """Derivatives 0..orders at the times t (1-D), each of shape (m, n)."""
