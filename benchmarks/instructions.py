@@ -13,9 +13,10 @@ Usage::
 Each tree is run twice under callgrind, with the case's setup and one warm-up call, then
 with ``--calls`` more calls; the difference divided by ``--calls`` is the count per call
 (setup, imports and compilation cancel). The garbage collector is off during the counted
-calls and ``PYTHONHASHSEED=0`` is set, so that the counts repeat to about 3 % (object
-addresses and the allocator still vary between runs): repeat a count before reading a
-difference of a few per cent.
+calls, ``PYTHONHASHSEED=0`` is set and OpenBLAS runs on the calling thread only (its idle
+worker threads spin and would be counted too, up to 40 % of a small call), so that the
+counts repeat to a few per cent (object addresses and the allocator still vary between
+runs): repeat a count before reading a difference of a few per cent.
 """
 
 from __future__ import annotations
@@ -56,7 +57,8 @@ def _run_case(root: str, module: str, name: str, calls: int) -> None:
 
 def count(root: Path, module: str, name: str, calls: int) -> float:
     """Instructions per call of the case in the source tree ``root``."""
-    env = {**os.environ, "PYTHONHASHSEED": "0", "PYTHONPATH": f"{root / 'src'}{os.pathsep}{root}"}
+    env = {**os.environ, "PYTHONHASHSEED": "0", "OPENBLAS_NUM_THREADS": "1",
+           "OMP_NUM_THREADS": "1", "PYTHONPATH": f"{root / 'src'}{os.pathsep}{root}"}
     totals = []
     for n in (0, calls):
         # this file runs the case (the other tree need not have it); the case comes from
