@@ -107,11 +107,17 @@ def launch_chromium(*, executable: str | None = None) -> Iterator[Any]:
 
 
 def open_page(browser: Any, viewer: Any, *, width: int = 900, height: int = 650,
-              timeout: float = 60.0) -> Any:
+              timeout: float = 60.0, pixel_ratio: float | None = 1.0) -> Any:
     """Open the viewer in a new page; return once the scene and the GUI are there.
 
     Waits for the WebGL canvas, the websocket connection (the viewer sees the client) and
     the first slider, and closes viser's "software rendering" notice.
+
+    ``pixel_ratio`` fixes the canvas resolution (viser's ``fixedDpr``); by default 1, one
+    canvas pixel per page pixel, so that screenshots and pixel positions stay the same
+    during a test. With None the client adapts it to the frame rate, and with a slow
+    software renderer it then shrinks the canvas in the middle of a run (seen: 800 to 700
+    pixels wide).
     """
     blank = [p for p in browser.pages if p.url == "about:blank"]
     page = blank[0] if blank else browser.new_page()
@@ -119,7 +125,8 @@ def open_page(browser: Any, viewer: Any, *, width: int = 900, height: int = 650,
     page.set_default_timeout(timeout * 1000)
     page.set_viewport_size({"width": width, "height": height})
     page.add_init_script(_INIT_SCRIPT)
-    page.goto(viewer.url, timeout=timeout * 1000)
+    url = viewer.url if pixel_ratio is None else f"{viewer.url}?fixedDpr={pixel_ratio:g}"
+    page.goto(url, timeout=timeout * 1000)
     page.wait_for_function("() => [...document.querySelectorAll('canvas')].some("
                            "(c) => c.width > 0 && c.height > 0)", timeout=timeout * 1000)
     page.wait_for_selector("[role=slider]", state="attached", timeout=timeout * 1000)
