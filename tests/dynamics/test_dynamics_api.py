@@ -96,6 +96,8 @@ def test_singular_mass_matrix_raises() -> None:
     massless = _one_link(masses=[0.0], inertias=[np.zeros((3, 3))])
     with pytest.raises(SingularityError, match="positive definite"):
         dyn.forward_dynamics(massless, [0.0], [0.0], [1.0])
+    with pytest.raises(SingularityError, match="positive definite"):  # a batch as well
+        dyn.forward_dynamics(massless, np.zeros((3, 1)), np.zeros((3, 1)), np.ones((3, 1)))
 
 
 def test_robot_methods_delegate(rng) -> None:

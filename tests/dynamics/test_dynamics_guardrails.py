@@ -199,6 +199,26 @@ def test_single_forward_dynamics_is_the_traced_formulas(rng) -> None:
                 np.testing.assert_allclose(one, direct, rtol=1e-13, atol=1e-11)
 
 
+def test_batched_forward_dynamics_is_the_traced_formulas_on_columns(rng) -> None:
+    """A batch runs the same traced kernel on the columns of each chunk: it equals the
+    formulas run on columns to rounding, across chunk boundaries, with friction and
+    broadcast torques."""
+    from robotik._columns import run_batch
+    from robotik.dynamics._batch import base_gravity
+    from robotik.dynamics._forward import _accelerations
+
+    robot = models.ur5().with_friction(np.full(6, 0.3), np.full(6, 0.8))
+    g = base_gravity(robot.chain, (0.0, 0.0, -9.81))
+    q, qd = rng.uniform(-2, 2, (2, 20000, 6))
+    tau = rng.uniform(-5, 5, 6)
+    batch = robot.forward_dynamics(q, qd, tau)
+    direct = run_batch(lambda ops, a, b, c: _accelerations(ops, robot.chain, a, b, c, g, None),
+                       [q, qd, tau], (20000,), 6)
+    np.testing.assert_allclose(batch, direct, rtol=1e-12, atol=1e-10)
+    np.testing.assert_allclose(batch[12345], robot.forward_dynamics(q[12345], qd[12345], tau),
+                               rtol=1e-13, atol=1e-11)
+
+
 def test_single_forward_dynamics_of_a_derived_robot_uses_its_own_inertials(rng) -> None:
     """Derived robots share the geometry's kernels; the traced forward dynamics folds the
     inertials and friction in, so each derived robot must get its own (no stale kernel)."""

@@ -2,14 +2,13 @@
 
 One kernel for one state (Python floats) and a batch (numpy columns): the Newton-Euler bias,
 the composite-rigid-body mass matrix (sharing the joint transforms) and the Cholesky solve of
-:mod:`robotik.dynamics._kernels`. For one state without a TCP wrench these formulas are
-traced once per chain (and gravity) into straight-line code with the chain's constants folded
-in (:func:`_traced_kernel`): the same arithmetic without the loops and calls (2.3x quicker on
-the UR5), equal to rounding (folding drops zero and unit factors). A batch runs the formulas
-themselves on columns: the straight-line code keeps every intermediate column alive until it
-returns, which on a chunk of columns costs more in memory traffic than it saves in calls
-(1.6x slower on 10^5 UR5 states).
-"""
+:mod:`robotik.dynamics._kernels`. Without a TCP wrench these formulas are traced once per
+chain (and gravity) into straight-line code with the chain's constants folded in and each
+value used once written into its user (:func:`_traced_kernel`): the same arithmetic without
+the loops and calls, equal to rounding (folding drops zero and unit factors). It runs on
+floats for one state (about 6x quicker than the formulas on floats) and on the columns of a
+chunk for a batch (about 1.3x quicker than the formulas on columns, 10^5 UR5 states). With a
+TCP wrench the formulas themselves run."""
 
 from __future__ import annotations
 
@@ -38,6 +37,7 @@ from ._kernels import (
     joint_transforms,
     newton_euler,
     run_traced,
+    run_traced_columns,
     traced_dynamics,
 )
 
@@ -224,7 +224,8 @@ def forward_dynamics(
         raise ValueError(f"Expected tau with a batch shape that broadcasts against q's and "
                          f"qd's {batch}, got shape {ta.shape}") from None
     if f_tcp is None:
-        return run_batch(lambda ops, cq, cqd, ct: _accelerations(ops, c, cq, cqd, ct, g, None),
+        kernel = _traced_kernel(c, g)
+        return run_batch(lambda ops, cq, cqd, ct: run_traced_columns(kernel, cq, cqd, ct),
                          [a["q"], a["qd"], ta], batch, n)
     batch, f = check_wrench(f_tcp, batch)
     qb = np.broadcast_to(a["q"], (*batch, n))

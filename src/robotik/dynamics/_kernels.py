@@ -26,6 +26,8 @@ from collections.abc import Callable, Sequence
 from operator import mul
 from typing import TypeAlias, cast
 
+import numpy as np
+
 from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, Traced, TracingOps, trace_kernel
 from robotik.errors import SingularityError
 from robotik.kinematics import Chain
@@ -40,6 +42,7 @@ __all__ = [
     "joint_transforms",
     "newton_euler",
     "run_traced",
+    "run_traced_columns",
     "traced_dynamics",
 ]
 
@@ -392,6 +395,17 @@ def traced_dynamics(name: str, chain: Chain, gravity: tuple[float, float, float]
     return chain.kernels.cached(key, build)
 
 
+def _sqrt_pd_columns(x: Column) -> Column:
+    if np.any(x <= 0.0):
+        raise SingularityError(NOT_POSITIVE_DEFINITE)
+    return np.sqrt(x)
+
+
 def run_traced(kernel: GeneratedKernel, *inputs: Sequence[float]) -> tuple[float, ...]:
     """Run a kernel of :func:`traced_dynamics` on one state (lists of floats)."""
     return cast(tuple[float, ...], kernel(*inputs, math.sin, math.cos, _sqrt_pd, FLOAT.sign))
+
+
+def run_traced_columns(kernel: GeneratedKernel, *inputs: Sequence[Column]) -> list[Column]:
+    """Run a kernel of :func:`traced_dynamics` on numpy columns (a chunk of a batch)."""
+    return list(kernel(*inputs, np.sin, np.cos, _sqrt_pd_columns, np.sign))
