@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._columns import ARRAY, FLOAT, Ops, assemble, columns, run_items
+from robotik._columns import ARRAY, FLOAT, Ops, assemble, columns, run_batch_flagged, run_items
 from robotik.rotations._axis_angle import DEFAULT_AXIS, axis_and_angle
 from robotik.rotations._checks import ATOL, as_float_array, check_flag, check_rotation_matrix
 
@@ -324,18 +324,18 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
         if not abs(w * w + x * x + y * y + z * z - 1.0) <= 2.0 * atol:
             check_unit_quaternion(arr, atol=atol)  # raises with the message
         return np.array(_matrix_entries(w, x, y, z)).reshape(3, 3)
-    bounds: list[tuple[float, float]] = []  # max and min of |q|^2 per chunk
-
-    def kernel(cols: list[Any]) -> list[Any]:
+    def kernel(ops: Any, cols: list[Any]) -> list[Any]:
         w, x, y, z = cols
-        norm2 = w * w + x * x + y * y + z * z
-        bounds.append((float(norm2.max()), float(norm2.min())))
-        return _matrix_entries(w, x, y, z)
+        entries = _matrix_entries(w, x, y, z)
+        # |q|^2 from the diagonal: trace R = 3 - 4 (x^2 + y^2 + z^2) for these entries
+        entries.append(w * w + (3.0 - (entries[0] + entries[4] + entries[8])) * 0.25)
+        return entries
 
+    batch = arr.shape[:-1]
     with np.errstate(invalid="ignore", over="ignore"):  # inf input: raised below
-        out = run_items(kernel, arr, 1, 9)
-    if bounds:
-        high, low = np.max(bounds, axis=0)[0], np.min(bounds, axis=0)[1]  # NaN propagates
+        out, norm2 = run_batch_flagged(kernel, [arr], batch, 9, 1)
+    if norm2.size:
+        high, low = float(norm2.max()), float(norm2.min())  # NaN propagates
         if not (high - 1.0 <= 2.0 * atol and 1.0 - low <= 2.0 * atol):  # NaN fails too
             check_unit_quaternion(arr, atol=atol)  # raises with the message
     return out.reshape(*arr.shape[:-1], 3, 3)
