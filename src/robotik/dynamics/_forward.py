@@ -8,7 +8,8 @@ value used once written into its user (:func:`_traced_kernel`): the same arithme
 the loops and calls, equal to rounding (folding drops zero and unit factors). It runs on
 floats for one state (about 6x quicker than the formulas on floats) and on the columns of a
 chunk for a batch (about 1.3x quicker than the formulas on columns, 10^5 UR5 states). With a
-TCP wrench the formulas themselves run."""
+TCP wrench the formulas themselves run.
+"""
 
 from __future__ import annotations
 

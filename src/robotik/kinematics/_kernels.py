@@ -166,8 +166,6 @@ def _jacobian_rows(walk: _Walk, link: int | None, frame: str) -> list[Entry]:
     return [columns[j][r] for r in range(6) for j in range(walk.upto)]
 
 
-
-
 def damped_solve_kernel(m: int, n: int, corrected: bool = False) -> GeneratedKernel:
     """``solve(J, e, lam)`` -> the n entries of ``dq = (J^T J + lam I)^-1 J^T e`` and the
     decrease of ``|e|^2`` the linear model predicts for the step, ``dq^T (J^T e + lam dq)``.
@@ -285,17 +283,16 @@ class ChainKernels:
                                               list[Column]]) -> GeneratedKernel:
         """``kernel(q, qd, sin, cos)`` -> the 6 x n entries of ``J_dot``: ``formula(g, qd)``
         (on the entries ``g`` of :meth:`geometry`) traced into straight-line code."""
-        fn = self._built.get(("jacobian_derivative", frame, link))
-        if fn is None:
+        def build() -> GeneratedKernel:
             walk = _Walk(self._chain, self._chain.n_joints if link is None else link)
             em = walk.em
             g = [Traced(em, e) for e in self._geometry_entries(walk, link)]
             qd = [Traced(em, em.new(f"qd[{i}]")) for i in range(self._chain.n_joints)]
             out = formula(cast(list[Column], g), cast(list[Column], qd))
-            result = [Traced._of(e) for e in out]
-            fn = self._built[("jacobian_derivative", frame, link)] = compile_kernel(
-                "jacobian_derivative", ("q", "qd", "sin", "cos"), em.lines, result)
-        return fn
+            return compile_kernel("jacobian_derivative", ("q", "qd", "sin", "cos"), em.lines,
+                                  [Traced._of(e) for e in out])
+
+        return self.cached(("jacobian_derivative", frame, link), build)
 
     @staticmethod
     def _geometry_entries(walk: _Walk, link: int | None) -> list[Entry]:
@@ -313,9 +310,7 @@ class ChainKernels:
         entries); unless ``position_only`` the rotation error ``E = R* R^T`` (9 entries,
         row-major) and ``rotation(ops, E)`` traced; then the world Jacobian (6 x n, or its
         3 x n position rows). One straight-line function sharing the frames."""
-        key = ("residual", position_only)
-        fn = self._built.get(key)
-        if fn is None:
+        def build() -> GeneratedKernel:
             walk = _Walk(self._chain, self._chain.n_joints)
             em, tcp = walk.em, walk.tcp
             t = [em.new(f"t[{k}]") for k in range(12)]
@@ -329,9 +324,10 @@ class ChainKernels:
                 traced = rotation(cast(Ops, TracingOps(em)),
                                   cast(list[Column], [Traced(em, e) for e in E]))
                 result += [*E, *(Traced._of(x) for x in traced)]
-            fn = self._built[key] = compile_kernel(
-                "residual", ("q", "t", *TRACED_OPS), em.lines, [*result, *rows])
-        return fn
+            return compile_kernel("residual", ("q", "t", *TRACED_OPS), em.lines,
+                                  [*result, *rows])
+
+        return self.cached(("residual", position_only), build)
 
     def pose_error_pair(self, shared: int) -> GeneratedKernel:
         """``pose_error_pair(q, sin, cos, t)`` -> ``(|p_a - p*|^2, |R_a - R*|_F^2, |p_b -
@@ -342,9 +338,7 @@ class ChainKernels:
         arm solution share the arm joints), which are walked once: ``q`` holds those, then
         the other joints of ``a``, then those of ``b`` (``2 n - shared`` entries).
         """
-        key = ("pose_error_pair", shared)
-        fn = self._built.get(key)
-        if fn is None:
+        def build() -> GeneratedKernel:
             chain, n = self._chain, self._chain.n_joints
             can = chain.canonical
             walk = _Walk(chain, shared)
@@ -364,17 +358,14 @@ class ChainKernels:
                 result.append(em.combine([(1.0, d[k], d[k]) for k in (3, 7, 11)]))
                 result.append(em.combine([(1.0, d[k], d[k])
                                           for k in (0, 1, 2, 4, 5, 6, 8, 9, 10)]))
-            fn = self._built[key] = compile_kernel("pose_error_pair", (*_ARGS, "t"),
-                                                   em.lines, result)
-        return fn
+            return compile_kernel("pose_error_pair", (*_ARGS, "t"), em.lines, result)
+
+        return self.cached(("pose_error_pair", shared), build)
 
     def damped_solve(self, m: int, corrected: bool = False) -> GeneratedKernel:
         """:func:`damped_solve_kernel` for m residual rows and this chain's n joints."""
-        key = ("damped_solve", m, corrected)
-        fn = self._built.get(key)
-        if fn is None:
-            fn = self._built[key] = damped_solve_kernel(m, self._chain.n_joints, corrected)
-        return fn
+        return self.cached(("damped_solve", m, corrected),
+                           lambda: damped_solve_kernel(m, self._chain.n_joints, corrected))
 
     def source(self, kernel: Kernel) -> str:
         """The Python source of one of these kernels."""

@@ -324,6 +324,7 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
         if not abs(w * w + x * x + y * y + z * z - 1.0) <= 2.0 * atol:
             check_unit_quaternion(arr, atol=atol)  # raises with the message
         return np.array(_matrix_entries(w, x, y, z)).reshape(3, 3)
+
     def kernel(ops: Any, cols: list[Any]) -> list[Any]:
         w, x, y, z = cols
         entries = _matrix_entries(w, x, y, z)
@@ -331,9 +332,8 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
         entries.append(w * w + (3.0 - (entries[0] + entries[4] + entries[8])) * 0.25)
         return entries
 
-    batch = arr.shape[:-1]
     with np.errstate(invalid="ignore", over="ignore"):  # inf input: raised below
-        out, norm2 = run_batch_flagged(kernel, [arr], batch, 9, 1)
+        out, norm2 = run_batch_flagged(kernel, [arr], arr.shape[:-1], 9, 1)
     if norm2.size:
         high, low = float(norm2.max()), float(norm2.min())  # NaN propagates
         if not (high - 1.0 <= 2.0 * atol and 1.0 - low <= 2.0 * atol):  # NaN fails too
