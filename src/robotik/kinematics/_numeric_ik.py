@@ -32,9 +32,12 @@ __all__ = ["IKResult", "solve_ik"]
 FloatArray = NDArray[np.float64]
 Method = Literal["lm", "dls"]
 
-#: LM: the bounds and the initial value of the damping, and the strongest decrease per
-#: accepted step (Nielsen's update, see _iterate)
-_LM_MIN, _LM_MAX, _LM_START, _LM_SHRINK = 1e-12, 1e6, 1e-2, 0.01
+#: LM: the bounds and the initial value of the damping factor mu (the damping of a step is
+#: mu |e|, see _step), and its strongest decrease per accepted step (Nielsen's update, see
+#: _iterate); the damping itself never drops below _LM_FLOOR (a singular J^T J stays
+#: solvable)
+_LM_MIN, _LM_MAX, _LM_START, _LM_SHRINK = 1e-12, 1e6, 0.1, 0.01
+_LM_FLOOR = 1e-12
 #: a batch iterates on numpy columns while more than this many targets are left, then on
 #: floats target by target: one iteration costs about 40 float iterations as columns of any
 #: short length (the numpy call overhead), measured on the UR5
@@ -203,7 +206,7 @@ class _Settings:
 
 
 def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Column]
-              ) -> tuple[list[Column], Column, list[Column], list[Column]]:
+              ) -> tuple[list[Column], Column, Sequence[Column], Sequence[Column]]:
     """Error ``e``, cost ``|e|^2``, the world Jacobian and the rotation-row correction at q.
 
     ``e = [p* - p; log(R* R^T)^vee]`` (or ``p* - p``) with ``target`` the 12 entries of the
@@ -216,16 +219,16 @@ def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Colu
     out = s.residual(q, target, ops.sin, ops.cos, ops.atan2, ops.sqrt0, ops.where)
     dx, dy, dz = out[0], out[1], out[2]
     if s.position_only:
-        return [dx, dy, dz], dx * dx + dy * dy + dz * dz, list(out[3:]), []
+        return [dx, dy, dz], dx * dx + dy * dy + dz * dz, out[3:], []
     px, py, pz, theta, c = out[12:17]
-    M = list(out[17:26])
+    M: Sequence[Column] = out[17:26]
     far = c < _FAR
     if ops.any(far):  # near pi the skew part of R* R^T loses the axis
         robust = _robust_rotation_vector(ops, out[3:12])
         px, py, pz = (ops.where(far, a, b) for a, b in zip(robust, (px, py, pz), strict=True))
         M = _correction(ops, px, py, pz, theta)
     cost = dx * dx + dy * dy + dz * dz + px * px + py * py + pz * pz
-    return [dx, dy, dz, px, py, pz], cost, list(out[26:]), M
+    return [dx, dy, dz, px, py, pz], cost, out[26:], M
 
 
 # ------------------------------------------------------------------ the iteration
@@ -237,14 +240,14 @@ class _Targets:
     target: list[Column]
     e: list[Column]
     cost: Column
-    J: list[Column]
-    M: list[Column]
+    J: Sequence[Column]
+    M: Sequence[Column]
     lam: Column
     nu: Column
 
     def take(self, keep: NDArray[np.bool_]) -> _Targets:
         """The targets where ``keep`` holds (columns only)."""
-        def pick(cols: list[Column]) -> list[Column]:
+        def pick(cols: Sequence[Column]) -> list[Column]:
             # constant entries (a zero Jacobian column) stay floats
             return [c[keep] if isinstance(c, np.ndarray) else c for c in cols]
         cost, lam, nu = pick([self.cost, self.lam, self.nu])
@@ -253,7 +256,7 @@ class _Targets:
 
     def item(self, j: int) -> _Targets:
         """Target ``j`` of a batch as floats."""
-        def pick(cols: list[Column]) -> list[Column]:
+        def pick(cols: Sequence[Column]) -> list[Column]:
             return [float(c[j]) if isinstance(c, np.ndarray) else c for c in cols]
         cost, lam, nu = pick([self.cost, self.lam, self.nu])
         return _Targets(q=pick(self.q), target=pick(self.target), e=pick(self.e), cost=cost,
@@ -263,22 +266,23 @@ class _Targets:
 class _Finished:
     """Where the targets of an attempt end up as they finish: q, cost and iterations.
 
-    One target (floats) finishes once; a batch drops finished targets from the columns it
-    iterates on (so later iterations only work on the rest) and writes them here.
+    One target (floats) finishes once, into :attr:`one` (its q as a list of floats, the
+    cost and the iterations); a batch drops finished targets from the columns it iterates
+    on (so later iterations only work on the rest) and writes them into the arrays.
     """
 
     def __init__(self, n: int, size: int | None) -> None:
+        self.one: tuple[list[float], float, int] = ([], 0.0, 0)
         self.index = None if size is None else np.arange(size)
-        self.q = np.empty((n, 1 if size is None else size))
-        self.cost = np.empty(1 if size is None else size)
-        self.iterations = np.zeros(1 if size is None else size, dtype=np.int64)
+        if size is not None:
+            self.q = np.empty((n, size))
+            self.cost = np.empty(size)
+            self.iterations = np.zeros(size, dtype=np.int64)
 
     def retire(self, s: _Targets, done: Any, iterations: int) -> _Targets | None:
         """Store the targets where ``done`` holds; the remaining ones (None if none)."""
         if self.index is None:  # one target, and it is done
-            self.q[:, 0] = s.q
-            self.cost[0] = s.cost
-            self.iterations[0] = iterations
+            self.one = ([float(v) for v in s.q], float(s.cost), iterations)
             return None
         idx = self.index[done]
         for j, col in enumerate(s.q):
@@ -292,24 +296,37 @@ class _Finished:
         return s.take(keep)
 
 
-def _choose(ops: Ops, cond: Any, a: list[Column], b: list[Column]) -> list[Column]:
+def _choose(ops: Ops, cond: Any, a: Sequence[Column], b: Sequence[Column]) -> list[Column]:
     """``a`` where ``cond`` holds, else ``b``, entry by entry (columns)."""
     where = ops.where
     return [where(cond, x, y) for x, y in zip(a, b, strict=True)]
 
 
+def _wrapped(v: Column, lo: float) -> Column:
+    """``v`` wrapped into ``[lo, lo + 2 pi)``."""
+    return lo + (v - lo) % _TWO_PI
+
+
 def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
     """Clip into the limits; joints whose range spans a full turn are wrapped instead."""
     lower, upper, any_ = s.lower, s.upper, ops.any
+    if ops is FLOAT:  # the same tests on floats, as chained comparisons (every iteration)
+        for i in s.wrap:
+            if not lower[i] <= q[i] <= upper[i]:
+                q[i] = _wrapped(q[i], lower[i])
+        for i in s.clip:
+            if not lower[i] <= q[i] <= upper[i]:
+                q[i] = min(max(q[i], lower[i]), upper[i])
+        return q
     for i in s.wrap:
         v, lo = q[i], lower[i]
         outside = (v < lo) | (v > upper[i])
-        if outside is not False and any_(outside):  # (a float's test is a plain bool)
-            q[i] = ops.where(outside, lo + (v - lo) % _TWO_PI, v)
+        if any_(outside):
+            q[i] = ops.where(outside, _wrapped(v, lo), v)
     for i in s.clip:
         v = q[i]
         outside = (v < lower[i]) | (v > upper[i])
-        if outside is not False and any_(outside):
+        if any_(outside):
             q[i] = ops.minimum(ops.maximum(v, lower[i]), upper[i])
     return q
 
@@ -317,10 +334,21 @@ def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
 def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
     """The damped least-squares step ``(J'^T J' + lam I)^-1 J'^T e`` (n entries) and the
     decrease of the cost it predicts (the last entry); joints at a limit that the step
-    pushes outwards are held (their Jacobian columns zeroed: projected LM)."""
-    J = state.J
-    out = (s.solve(J, state.e, state.lam) if s.position_only
-           else s.solve(J, state.M, state.e, state.lam))
+    pushes outwards are held (their Jacobian columns zeroed: projected LM).
+
+    DLS damps with its fixed ``lam``. LM damps with ``mu |e|`` (``state.lam`` holds the
+    adaptive factor mu): the damping vanishes with the error, so the steps become
+    Gauss-Newton steps near the target and converge quadratically even where the Jacobian
+    is (nearly) singular at the solution, e.g. a wrist at q5 = 0 (J. Fan and Y. Yuan,
+    Computing 74, 2005; N. Yamashita and M. Fukushima, 2001). A damping that only adapts
+    to the gain ratio shrinks too slowly there: 55 iterations instead of 14 on one target
+    of the benchmark's UR5 workload (``docs/benchmarks.md``).
+    """
+    J, lam = state.J, state.lam
+    if s.method == "lm":
+        lam = ops.maximum(lam * ops.sqrt0(state.cost), _LM_FLOOR)
+    out = (s.solve(J, state.e, lam) if s.position_only
+           else s.solve(J, state.M, state.e, lam))
     if not s.clip:
         return out
     held: dict[int, Any] = {}
@@ -333,8 +361,8 @@ def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
         return out
     n = s.n
     J = [ops.where(held[k % n], 0.0, x) if k % n in held else x for k, x in enumerate(J)]
-    return (s.solve(J, state.e, state.lam) if s.position_only
-            else s.solve(J, state.M, state.e, state.lam))
+    return (s.solve(J, state.e, lam) if s.position_only
+            else s.solve(J, state.M, state.e, lam))
 
 
 def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
@@ -353,7 +381,7 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
     it = start
     while current is not None:
         done = current.cost < tol2
-        if lm:  # stuck: the damping at its maximum, no descent left
+        if lm:  # stuck: the damping factor at its maximum, no descent left
             done = done | (current.lam >= _LM_MAX)
         if it == s.max_iterations:
             done = True if out.index is None else np.ones(out.index.size, dtype=bool)
@@ -363,10 +391,10 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
                 break
         if out.index is not None and out.index.size <= _FEW:
             for j, target in enumerate(out.index.tolist()):
-                one = _iterate(FLOAT, s, current.item(j), None, it)
-                out.q[:, target] = one.q[:, 0]
-                out.cost[target] = one.cost[0]
-                out.iterations[target] = one.iterations[0]
+                q1, cost1, it1 = _iterate(FLOAT, s, current.item(j), None, it).one
+                out.q[:, target] = q1
+                out.cost[target] = cost1
+                out.iterations[target] = it1
             break
         step = _step(ops, s, current)
         predicted = step[-1]
@@ -376,7 +404,7 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
         accept: Any = cost_new < current.cost if lm else True
         if lm:
             # Nielsen's update from the gain ratio rho (actual / predicted decrease): the
-            # damping shrinks by max(0.01, 1 - (2 rho - 1)^3) after an accepted step (a
+            # damping factor mu shrinks by max(0.01, 1 - (2 rho - 1)^3) after an accepted step (a
             # good linear prediction allows a near Gauss-Newton step) and grows by nu, which
             # doubles, after each rejected one (H. B. Nielsen, IMM-REP-1999-05)
             where = ops.where
@@ -420,10 +448,11 @@ def _run(s: _Settings, T: FloatArray, q: FloatArray, *, on_floats: bool
     """
     k = T.shape[0]
     if on_floats:
-        out = _attempt(FLOAT, s, T[0, :3].ravel().tolist(), q[0].tolist(), None)
-    else:
-        out = _attempt(ARRAY, s, list(np.ascontiguousarray(T[:, :3].reshape(k, 12).T)),
-                       list(np.ascontiguousarray(q.T)), k)
+        q1, cost1, it1 = _attempt(FLOAT, s, T[0, :3].ravel().tolist(), q[0].tolist(), None).one
+        return (np.array([q1]), np.array([math.sqrt(cost1)]),
+                np.array([it1], dtype=np.int64))
+    out = _attempt(ARRAY, s, list(np.ascontiguousarray(T[:, :3].reshape(k, 12).T)),
+                   list(np.ascontiguousarray(q.T)), k)
     return out.q.T, np.sqrt(out.cost), out.iterations
 
 
@@ -477,9 +506,11 @@ def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Me
     q0 : array_like, shape (..., n)
         Start configurations (broadcast against the targets); projected into the limits.
     method : {"lm", "dls"}
-        ``"lm"``: Levenberg-Marquardt, damped least squares whose damping adapts per target
-        (decreased after a step that lowers the error, the more the better the linear model
-        predicted the decrease; increased and the step rejected otherwise). ``"dls"``:
+        ``"lm"``: Levenberg-Marquardt, damped least squares with the damping
+        ``mu * |e|``: it vanishes with the error (Gauss-Newton steps near the target, also
+        at a singular solution), and its factor ``mu`` adapts per target (decreased after a
+        step that lowers the error, the more the better the linear model predicted the
+        decrease; increased and the step rejected otherwise). ``"dls"``:
         damped least squares with the fixed damping ``damping``.
     position_only : bool
         Match only the TCP position (3 equations), e.g. for planar or redundant arms.
@@ -558,7 +589,8 @@ def solve_ik(robot: ChainLike, T_target: ArrayLike, q0: ArrayLike, *, method: Me
     if values is not None:  # one target: on floats, and done if the first attempt is
         warn_if_degrees(chain, values, "q0")
         one = _attempt(FLOAT, settings, T[:3].ravel().tolist(), list[Column](values), None)
-        q1, res1, it1 = one.q[:, 0].tolist(), math.sqrt(one.cost[0]), int(one.iterations[0])
+        q1, cost1, it1 = one.one
+        res1 = math.sqrt(cost1)
         if res1 < tol or not restarts:
             return _single_result(settings, free, q1, res1, it1, 1)
         batch: tuple[int, ...] = ()
