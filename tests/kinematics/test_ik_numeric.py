@@ -215,3 +215,31 @@ def test_single_target_path_equals_the_batch_path(rng: np.random.Generator) -> N
         one = solve_ik(planar_arm, Tp[i], np.zeros(3), position_only=True)
         assert one.iterations == batch.iterations[i]
         np.testing.assert_allclose(one.q, batch.q[i], atol=1e-9)
+
+
+def test_nearly_singular_solution_converges_quadratically(ur5: SerialRobot) -> None:
+    # target 34 of the benchmark's UR5 workload: its solution has q5 = -1.7e-4 (the wrist
+    # almost stretched, smallest singular value of J about 1e-5). A damping that only adapts
+    # to the gain ratio stalled at |e| ~ 7e-7 and crept to 1e-10 in 55 iterations; damping
+    # with mu |e| lets the steps become Gauss-Newton steps: 10 iterations
+    rng = np.random.default_rng(0)
+    q_true = rng.uniform(-np.pi, np.pi, (50, 6))
+    q_start = q_true + rng.uniform(-0.3, 0.3, (50, 6))
+    T = ur5.forward_kinematics(q_true[34])
+    res = solve_ik(ur5, T, q_start[34], tol=1e-10)
+    assert res.success and res.iterations <= 15
+    assert abs(res.q[4]) < 1e-3  # the nearly singular solution itself
+    assert max(_errors(ur5, res.q, T)) < 1e-10
+    batch = solve_ik(ur5, ur5.forward_kinematics(q_true), q_start, tol=1e-10)
+    assert batch.success.all() and batch.iterations.max() <= 15
+
+
+def test_result_fields_of_the_fast_constructor_equal_the_dataclass() -> None:
+    fields = dict(q=np.array([0.1, 0.2]), success=True, iterations=4, residual=1e-12,
+                  message="converged", attempts=1, within_limits=True)
+    fast, slow = IKResult._of(**fields), IKResult(**fields)
+    assert repr(fast) == repr(slow)
+    for name in fields:
+        assert getattr(fast, name) is getattr(slow, name)
+    with pytest.raises(AttributeError):
+        fast.q = np.zeros(2)  # type: ignore[misc]

@@ -98,6 +98,15 @@ class IKResult:
     def __bool__(self) -> bool:
         return bool(np.all(self.success))
 
+    @classmethod
+    def _of(cls, **fields: Any) -> IKResult:
+        """The result from all of its fields, set without the frozen dataclass's
+        ``object.__setattr__`` per field (0.6 instead of 2.8 us: ``solve_ik`` of one target
+        makes one per call)."""
+        result = cls.__new__(cls)
+        result.__dict__.update(fields)
+        return result
+
     def __repr__(self) -> str:
         success = np.asarray(self.success)
         inside = np.broadcast_to(np.asarray(self.within_limits), success.shape)
@@ -469,8 +478,8 @@ def _single_result(s: _Settings, free: tuple[int, ...], q: list[float], residual
         msg = (f"did not converge: residual {residual:.2e} after {iterations} iterations in "
                f"{attempts} attempt(s); the target may be unreachable or outside the joint "
                "limits")
-    return IKResult(q=np.array(q), success=ok, iterations=iterations, residual=residual,
-                    message=msg, attempts=attempts, within_limits=inside)
+    return IKResult._of(q=np.array(q), success=ok, iterations=iterations, residual=residual,
+                        message=msg, attempts=attempts, within_limits=inside)
 
 
 def _restart_points(chain: Chain, T: FloatArray, rng: np.random.Generator,
