@@ -39,9 +39,29 @@ def format_shape(tail: Sequence[int | None], batch: bool = True) -> str:
     return "(" + ", ".join(parts) + ")"
 
 
+def all_finite(x: FloatArray) -> bool:
+    """Whether every entry of the float array ``x`` is finite (no NaN, no inf).
+
+    The test is one sum: a sum of finite entries is finite unless it overflows, and only a
+    non-finite sum is followed by the element-wise test (which keeps an overflowing sum of
+    finite entries from counting as non-finite). Small arrays are summed as Python floats,
+    which costs less than numpy's reduction machinery: about 0.5 us for a few entries
+    instead of 3 us for ``np.isfinite(x).all()``.
+
+    Examples
+    --------
+    >>> all_finite(np.array([1.0, 2.0])), all_finite(np.array([1.0, np.nan]))
+    (True, False)
+    >>> all_finite(np.full(3, 1e308))  # the sum overflows, the entries are finite
+    True
+    """
+    total = sum(x.ravel().tolist()) if x.size <= 32 else x.sum()
+    return math.isfinite(total) or bool(np.isfinite(x).all())
+
+
 def check_finite(x: FloatArray, name: str) -> FloatArray:
-    """Raise ``ValueError`` if ``x`` has NaN or inf entries."""
-    if not np.all(np.isfinite(x)):
+    """Raise ``ValueError`` if ``x`` has NaN or inf entries (tested by :func:`all_finite`)."""
+    if not all_finite(x):
         bad = "NaN" if np.any(np.isnan(x)) else "inf"
         raise ValueError(f"Expected {name} with finite entries, got {bad}")
     return x
@@ -89,7 +109,7 @@ def check_array(
     tail = tuple(tail)
     k = len(tail)
     ok = arr.ndim >= k if batch else arr.ndim == k
-    if ok and k:
+    if ok and k and arr.shape[arr.ndim - k :] != tail:  # (None in tail: any length)
         ok = all(t is None or s == t for s, t in zip(arr.shape[arr.ndim - k :], tail, strict=True))
     if not ok:
         label = f"{name} ({what})" if what else name

@@ -8,6 +8,8 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._validation import all_finite
+
 from ._checks import (
     check_covariance,
     check_measurement,
@@ -53,7 +55,7 @@ def measurement_or_nan(z: ArrayLike | None, m: int, batch: tuple[int, ...]) -> F
         return check_measurement(z, m)  # raises, naming z
     if z_.ndim == 0 and m == 1:
         z_ = z_[None]
-    if z_.ndim == 0 or z_.shape[-1] != m or np.isinf(z_).any():
+    if z_.ndim == 0 or z_.shape[-1] != m or (not all_finite(z_) and np.isinf(z_).any()):
         check_measurement(z_, m)
     return z_
 
@@ -206,7 +208,8 @@ class FilterBase:
 
     def _record_correction(self, result: Correction, z: FloatArray) -> None:
         self._x, self._P, self.K, self.y, self.S = result
-        kind = "skip" if np.isnan(z).all() else "correct"
+        kind = ("correct" if z.size and all_finite(z)  # (the usual case, one sum)
+                else "skip" if np.isnan(z).all() else "correct")
         self.history.append(FilterStep(kind, self._x, self._P, self.K, self.y, self.S))
 
     def run(

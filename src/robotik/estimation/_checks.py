@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array
+from robotik._validation import all_finite, check_array
 
 FloatArray = NDArray[np.float64]
 
@@ -65,7 +65,7 @@ def check_matrix(M: ArrayLike, name: str, rows: int | None, cols: int | None) ->
 def check_model_output(out: FloatArray, name: str) -> FloatArray:
     """The value of a user model (f, h, a Jacobian, Q(x, u)) must be finite: NaN would
     spread silently through x and P (or, from h, pass for a dropped sample)."""
-    if not np.isfinite(out).all():
+    if not all_finite(out):
         raise ValueError(f"Expected {name} to return finite values, got NaN or inf")
     return out
 

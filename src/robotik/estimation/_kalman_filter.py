@@ -8,6 +8,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import single
+from robotik._validation import all_finite
 
 from ._base import FilterBase, measurement_or_nan, new_history
 from ._checks import check_covariance, check_matrix, check_not_column, check_state
@@ -184,7 +185,7 @@ class KalmanFilter(FilterBase):
         if self._B is None:
             raise ValueError("Expected no control input u: the filter was built without B")
         u_ = np.asarray(u, dtype=np.float64)
-        if u_.ndim == 0 or u_.shape[-1] != self._p or not np.isfinite(u_).all():
+        if u_.ndim == 0 or u_.shape[-1] != self._p or not all_finite(u_):
             check_state(u_, "u", self._p)  # raises the standard message
         return mv(self._B, u_)
 
@@ -285,7 +286,7 @@ class KalmanFilter(FilterBase):
                 zf = np.asarray(z, dtype=np.float64)
             except (TypeError, ValueError):
                 return None
-            return zf if zf.shape == self._zshape and np.isfinite(zf).all() else None
+            return zf if zf.shape == self._zshape and all_finite(zf) else None
         values = single(z, self._zshape)
         if values is None:
             return None

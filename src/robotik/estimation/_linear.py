@@ -7,6 +7,8 @@ from typing import NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._validation import all_finite
+
 from ._checks import (
     check_covariance,
     check_matrix,
@@ -229,7 +231,7 @@ def innovation_update(
         # S = H P H^T + R: for one H and a stack of P the Kronecker form, else H (P H^T)
         S = add_to(sandwich(H, P, Ht, HH) if HH is not None else mm(H, PHt), R)
     if missing is None:
-        missing = np.isnan(y)
+        missing = False if all_finite(y) else np.isnan(y)
     if missing is False or not np.any(missing):
         K, x_new, P_new = gain_update(x, P, y, H, PHt, S, R, joseph)
     else:

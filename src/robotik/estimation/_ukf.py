@@ -8,7 +8,7 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_scalar
+from robotik._validation import all_finite, check_scalar
 
 from ._base import FilterBase, measurement_or_nan
 from ._checks import check_covariance, check_model_output, check_state
@@ -351,9 +351,9 @@ class UnscentedKalmanFilter(FilterBase):
         S = _weighted_cov(dZ, dZ, self.Wc) + R_
         Pxz = _weighted_cov(dX, dZ, self.Wc)
         y = z_ - z_hat if res is None else np.asarray(res(z_, z_hat), dtype=np.float64)
-        missing = np.isnan(y)
         Sm, ym, Pxzm = S, y, Pxz
-        if missing.any():
+        missing = None if all_finite(y) else np.isnan(y)  # (one sum in the usual case)
+        if missing is not None and missing.any():
             no_H = np.zeros((m, self._n))  # the UKF has no H; only y, S, Pxz are masked
             _, ym, Sm, _, Pxzm = mask_missing(missing, no_H, y, S, R_, Pxz)
         K = solve_spd(Sm, np.ascontiguousarray(Pxzm.swapaxes(-1, -2))).swapaxes(-1, -2)

@@ -2,10 +2,17 @@
 
 from __future__ import annotations
 
+import math
+from typing import Any
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._validation import all_finite
+
 __all__ = ["wrap_angle"]
+
+_TWO_PI = 2.0 * math.pi
 
 
 def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
@@ -42,6 +49,13 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
     array([ 0.    , -1.5708,  3.1416,  3.1416,  0.7168])
     """
     a = np.asarray(angle, dtype=np.float64)
-    if np.isinf(a).any():
+    if not all_finite(a) and np.isinf(a).any():
         raise ValueError("Expected finite angles (or NaN for missing ones), got inf")
-    return np.pi - np.mod(np.pi - a, 2.0 * np.pi)
+    return wrapped(a)  # type: ignore[no-any-return]
+
+
+def wrapped(a: Any) -> Any:
+    """``pi - ((pi - a) mod 2 pi)``: :func:`wrap_angle` without the checks, on a float or an
+    array (the same formula for both: Python's ``%`` and ``np.mod`` take the sign of the
+    divisor)."""
+    return math.pi - (math.pi - a) % _TWO_PI

@@ -2,32 +2,76 @@
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array
+from robotik._columns import ARRAY, FLOAT, Column, Ops
+from robotik._validation import all_finite, check_array
 
-from ._angles import wrap_angle
+from ._angles import wrapped
 
 __all__ = ["range_bearing", "range_bearing_jacobian"]
 
 FloatArray = NDArray[np.float64]
 
 
-def _deltas(state: ArrayLike, landmarks: ArrayLike) -> tuple[FloatArray, FloatArray, FloatArray]:
+_AT_SENSOR = "Expected landmarks away from the sensor position, got range 0"
+
+#: up to this many (pose, landmark) pairs of one pose and several landmarks (or one
+#: landmark and several poses), the kernels run on Python floats pair by pair: an EKF's
+#: measurement of a few landmarks costs a few microseconds instead of a few numpy calls each
+_FEW = 16
+
+
+def _range_bearing(ops: Ops, x: Column, y: Column, theta: Column, mx: Column, my: Column
+                   ) -> list[Column]:
+    """``[r, phi]`` of a landmark ``(mx, my)`` seen from the pose ``(x, y, theta)``."""
+    dx, dy = mx - x, my - y
+    return [ops.hypot(dx, dy), wrapped(ops.atan2(dy, dx) - theta)]
+
+
+def _jacobian(ops: Ops, x: Column, y: Column, theta: Column, mx: Column, my: Column
+              ) -> list[Column]:
+    """The 6 entries (row-major) of ``d (r, phi) / d (x, y, theta)``; ``ops`` unused (the
+    same signature as :func:`_range_bearing`)."""
+    dx, dy = mx - x, my - y
+    q = dx * dx + dy * dy
+    r = q**0.5
+    return [-dx / r, -dy / r, 0.0, dy / q, -dx / q, -1.0]
+
+
+def _measure(kernel: Callable[..., list[Column]], state: ArrayLike, landmarks: ArrayLike,
+             n_out: int) -> tuple[FloatArray, tuple[int, ...]]:
+    """Run ``kernel`` on every (pose, landmark) pair: entries (*batch, n_out) and batch."""
     x = check_array(state, "state", (3,))
     m = check_array(landmarks, "landmarks", (2,))
     try:
-        np.broadcast_shapes(x.shape[:-1], m.shape[:-1])
+        if x.size == 3 and x.ndim <= m.ndim and m.size <= 2 * _FEW:  # one pose, few marks
+            pose = x.ravel().tolist()
+            rows = [kernel(FLOAT, *pose, *mark) for mark in m.reshape(-1, 2).tolist()]
+            return np.array(rows, dtype=np.float64).reshape(-1, n_out), m.shape[:-1]
+        if m.size == 2 and m.ndim <= x.ndim and x.size <= 3 * _FEW:  # one mark, few poses
+            mark = m.ravel().tolist()
+            rows = [kernel(FLOAT, *pose, *mark) for pose in x.reshape(-1, 3).tolist()]
+            return np.array(rows, dtype=np.float64).reshape(-1, n_out), x.shape[:-1]
+    except ZeroDivisionError:  # (the Jacobian at range 0, on floats)
+        raise ValueError(_AT_SENSOR) from None
+    try:
+        batch = np.broadcast_shapes(x.shape[:-1], m.shape[:-1])
     except ValueError:
         raise ValueError(
             f"Expected state (..., 3) and landmarks (..., 2) with broadcastable batch shapes, "
             f"got {x.shape} and {m.shape}; for a batch of states and m landmarks pass "
             f"state[..., None, :]"
         ) from None
-    dx = m[..., 0] - x[..., 0]
-    dy = m[..., 1] - x[..., 1]
-    return dx, dy, x[..., 2]
+    with np.errstate(divide="ignore", invalid="ignore"):  # (range 0: the caller raises)
+        entries = kernel(ARRAY, x[..., 0], x[..., 1], x[..., 2], m[..., 0], m[..., 1])
+    out = np.empty((*batch, n_out))
+    for i, e in enumerate(entries):
+        out[..., i] = e
+    return out, batch
 
 
 def range_bearing(state: ArrayLike, landmarks: ArrayLike) -> FloatArray:
@@ -69,12 +113,10 @@ def range_bearing(state: ArrayLike, landmarks: ArrayLike) -> FloatArray:
     array([[ 5.    , -0.6435],
            [ 2.    ,  0.    ]])
     """
-    dx, dy, theta = _deltas(state, landmarks)
-    r = np.hypot(dx, dy)
-    if not (r > 0.0).all():
-        raise ValueError("Expected landmarks away from the sensor position, got range 0")
-    phi = wrap_angle(np.arctan2(dy, dx) - theta)
-    return np.stack(np.broadcast_arrays(r, phi), axis=-1)
+    z, batch = _measure(_range_bearing, state, landmarks, 2)
+    if not (z[..., 0] > 0.0).all():
+        raise ValueError(_AT_SENSOR)
+    return z.reshape(*batch, 2)
 
 
 def range_bearing_jacobian(state: ArrayLike, landmarks: ArrayLike) -> FloatArray:
@@ -111,16 +153,8 @@ def range_bearing_jacobian(state: ArrayLike, landmarks: ArrayLike) -> FloatArray
     array([[-1. , -0. ,  0. ],
            [ 0. , -0.5, -1. ]])
     """
-    dx, dy, _ = _deltas(state, landmarks)
-    q = dx * dx + dy * dy
-    if (q == 0.0).any():
-        raise ValueError("Expected landmarks away from the sensor position, got range 0")
-    r = np.sqrt(q)
-    zero = np.zeros_like(r)
-    return np.stack(
-        [
-            np.stack([-dx / r, -dy / r, zero], axis=-1),
-            np.stack([dy / q, -dx / q, zero - 1.0], axis=-1),
-        ],
-        axis=-2,
-    )
+    H, batch = _measure(_jacobian, state, landmarks, 6)
+    # (inputs are finite: a non-finite entry means q = 0, a landmark at the sensor position)
+    if not all_finite(H):
+        raise ValueError(_AT_SENSOR)
+    return H.reshape(*batch, 2, 3)
