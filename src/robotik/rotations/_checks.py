@@ -16,7 +16,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import ARRAY, FLOAT, Ops, columns, run_items
-from robotik._validation import all_finite, check_array, check_finite
+from robotik._validation import check_array, check_finite
 
 __all__ = [
     "ATOL",
@@ -74,8 +74,10 @@ def as_float_array(
             return check_array(x, name, tail, what=what)
     k = len(tail)
     if x.ndim >= k and x.shape[x.ndim - k :] == tuple(tail):
-        if finite and not all_finite(x):
-            check_finite(x, name)  # raises, naming NaN or inf
+        if finite:  # (all_finite written out: the call costs 5-10 % of a single rotation)
+            total = sum(x.ravel().tolist()) if x.size <= 32 else x.sum()
+            if not math.isfinite(total):
+                check_finite(x, name)
         return x
     return check_array(x, name, tail, what=what)  # raises, naming the shapes
 
