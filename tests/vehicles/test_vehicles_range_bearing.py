@@ -79,3 +79,24 @@ def test_zero_range_is_rejected():
         range_bearing([1.0, 2.0, 0.0], [[3.0, 2.0], [1.0, 2.0]])
     with pytest.raises(ValueError, match=r"landmarks with shape \(\.\.\., 2\)"):
         range_bearing([0.0, 0.0, 0.0], [1.0, 2.0, 3.0])
+
+
+def test_float_path_equals_the_array_path(rng):
+    # one pose and up to 16 landmarks run on Python floats, more landmarks on arrays: the
+    # same kernel, equal to rounding (math.atan2 and np.arctan2 may differ in the last bit)
+    for _ in range(20):
+        x = np.concatenate([rng.normal(size=2) * 3, rng.uniform(-4, 4, 1)])
+        m = rng.normal(size=(40, 2)) * 5
+        z, H = range_bearing(x, m), range_bearing_jacobian(x, m)  # arrays
+        z_f = np.array([range_bearing(x, mi) for mi in m])  # floats, one landmark each
+        H_f = np.array([range_bearing_jacobian(x, mi) for mi in m])
+        np.testing.assert_allclose(z_f[:, 0], z[:, 0], rtol=3e-16, atol=0)
+        np.testing.assert_allclose(z_f[:, 1], z[:, 1], rtol=0, atol=4e-15)
+        np.testing.assert_allclose(H_f, H, rtol=1e-15, atol=1e-15)
+        np.testing.assert_allclose(range_bearing(x, m[:16]), z[:16], rtol=3e-16, atol=4e-15)
+    # a batch of few poses against one landmark takes the float path too
+    xs = np.concatenate([rng.normal(size=(5, 2)), rng.uniform(-3, 3, (5, 1))], -1)
+    np.testing.assert_allclose(range_bearing(xs, [2.0, 1.0]),
+                               [range_bearing(p, [2.0, 1.0]) for p in xs], rtol=0, atol=0)
+    with pytest.raises(ValueError, match="range 0"):  # on floats: a division by zero
+        range_bearing_jacobian(xs[:2], xs[1, :2])
