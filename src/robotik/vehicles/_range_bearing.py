@@ -44,7 +44,8 @@ def _jacobian(ops: Ops, x: Column, y: Column, theta: Column, mx: Column, my: Col
 
 def _measure(kernel: Callable[..., list[Column]], state: ArrayLike, landmarks: ArrayLike,
              n_out: int) -> tuple[FloatArray, tuple[int, ...]]:
-    """Run ``kernel`` on every (pose, landmark) pair: entries (*batch, n_out) and batch."""
+    """Run ``kernel`` on every (pose, landmark) pair: its entries, one row per pair (to be
+    reshaped to ``batch + item`` by the caller), and the broadcast batch shape."""
     x = check_array(state, "state", (3,))
     m = check_array(landmarks, "landmarks", (2,))
     try:
