@@ -350,8 +350,8 @@ def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
     Gauss-Newton steps near the target and converge quadratically even where the Jacobian
     is (nearly) singular at the solution, e.g. a wrist at q5 = 0 (J. Fan and Y. Yuan,
     Computing 74, 2005; N. Yamashita and M. Fukushima, 2001). A damping that only adapts
-    to the gain ratio shrinks too slowly there: 55 iterations instead of 14 on one target
-    of the benchmark's UR5 workload (``docs/benchmarks.md``).
+    to the gain ratio shrinks too slowly there: one target of the benchmark's UR5 workload
+    took 55 iterations, now 10 (``docs/benchmarks.md``).
     """
     J, lam = state.J, state.lam
     if s.method == "lm":
