@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import bisect
 from typing import Any
 
 import numpy as np
@@ -55,11 +56,15 @@ def _check_reference(trajectory: Any) -> JointTrajectory:
 
 
 def _check_model(robot: Any, model: Any, n: int) -> Any:
-    used = robot if model is None else model
-    if getattr(used, "n_joints", None) != n or not hasattr(used, "inverse_dynamics"):
-        raise ValueError(f"Expected a robot model with {n} joints (like the trajectory), got "
-                         f"{type(used).__name__} with {getattr(used, 'n_joints', '?')} joints")
-    return used
+    """The model to compensate with (``model``, else ``robot``); both checked if given."""
+    for name, used in (("robot", robot), ("model", model)):
+        if used is None and name == "model":
+            continue
+        if getattr(used, "n_joints", None) != n or not hasattr(used, "inverse_dynamics"):
+            raise ValueError(f"Expected a robot model with {n} joints (like the trajectory) "
+                             f"as {name}, got {type(used).__name__} with "
+                             f"{getattr(used, 'n_joints', '?')} joints")
+    return robot if model is None else model
 
 
 class Controller:
@@ -99,6 +104,8 @@ class Controller:
         self.tau_max = tau_max
         self._integral = np.zeros(n)
         self._t_last: float | None = None
+        self._history_t: list[float] = []  # call times and the integral after each call
+        self._history_i: list[FloatArray] = []
         chain = getattr(model, "chain", None)
         coulomb = getattr(model, "coulomb", 0.0) if chain is None else chain.coulomb
         self._coulomb = np.broadcast_to(np.asarray(coulomb, dtype=np.float64), (n,))
@@ -138,9 +145,16 @@ class Controller:
         return self.trajectory.n_joints
 
     def reset(self) -> None:
-        """Clear the integrator (done by itself when time runs backwards: a new run)."""
+        """Clear the integrator (done by itself when a call comes before every earlier one).
+
+        A call at an earlier time than the last one rewinds the integral to that time (an
+        adaptive integrator retrying a step, an event search); a call before the first one since
+        the reset starts from zero: a new run from the same start time.
+        """
         self._integral = np.zeros(self.n_joints)
         self._t_last = None
+        self._history_t = []
+        self._history_i = []
 
     def __call__(self, t: float, q: ArrayLike, qd: ArrayLike) -> FloatArray:
         n = self.n_joints
@@ -178,19 +192,38 @@ class Controller:
         if self.tau_max is not None:
             clipped = np.clip(tau, -self.tau_max, self.tau_max)
             if law == "pid_feedforward" and np.any(clipped != tau):
-                self._integral -= step  # no wind-up while saturated
+                self._integral = self._integral - step  # no wind-up while saturated
+                self._history_i[-1] = self._integral
             tau = clipped
         out = np.asarray(tau, dtype=np.float64)
         return out.reshape(()) if scalar else out
 
     def _integrate(self, t: float, e: FloatArray) -> FloatArray:
-        """Add ``e * (t - t_last)`` to the error integral; returns the increment."""
-        if self._t_last is None or t < self._t_last:
-            self.reset()
+        """Add ``e * (t - t_last)`` to the error integral; returns the increment.
+
+        A call earlier than the last one first rewinds the integral to the latest earlier
+        call at or before ``t``, so a retried step of an adaptive integrator
+        (``LinearDrive.simulate``) does not count its rejected trial, and the drive's
+        output evaluated afterwards on its time grid rebuilds the same integral. A call
+        before the first one starts from zero: a new run.
+        """
+        if self._t_last is not None and t < self._t_last:
+            k = bisect.bisect_right(self._history_t, t)
+            if k == 0:
+                self.reset()
+            else:
+                del self._history_t[k:], self._history_i[k:]
+                self._t_last, self._integral = self._history_t[-1], self._history_i[-1]
+        if self._t_last is None:
             self._t_last = t
         step = e * (t - self._t_last)
         self._integral = self._integral + step
         self._t_last = t
+        if self._history_t and self._history_t[-1] == t:  # (a repeated stage time)
+            self._history_i[-1] = self._integral
+        else:
+            self._history_t.append(t)
+            self._history_i.append(self._integral)
         return step
 
     def __repr__(self) -> str:
@@ -315,9 +348,13 @@ def pid_feedforward(robot: Any, trajectory: JointTrajectory, kp: ArrayLike, ki: 
     Returns
     -------
     Controller
-        Keeps the error integral between calls (rectangle rule over the call times); it
-        starts from zero again when time runs backwards (a new simulation) or on
-        ``reset()``.
+        Keeps the error integral between calls (rectangle rule over the call times). A call
+        at an earlier time than the last one rewinds the integral to that time (a step an
+        adaptive integrator such as :meth:`LinearDrive.simulate
+        <robotik.drives.LinearDrive.simulate>` retries, an event search); a call at or before the
+        first call's time starts from zero again (a new simulation from the same start),
+        as does ``reset()``. A new run that starts later than the last call
+        continues the integral: call ``reset()`` first (:func:`tracking_study` does).
 
     Raises
     ------

@@ -80,13 +80,16 @@ class Motor:
             object.__setattr__(self, "torque_constant", check_scalar(
                 self.torque_constant, "torque_constant", positive=True))
         if self.envelope is not None:
-            if len(self.envelope) != 2:
-                raise ValueError("Expected envelope = (speeds, torques)")
+            if (isinstance(self.envelope, (str, bytes)) or not hasattr(self.envelope, "__len__")
+                    or len(self.envelope) != 2):
+                raise ValueError(f"Expected envelope = (speeds, torques), got {self.envelope!r}")
             w = check_array(self.envelope[0], "envelope speeds", (None,), batch=False)
             m = check_array(self.envelope[1], "envelope torques", (w.size,), batch=False)
-            if w.size < 2 or w[0] != 0 or np.any(np.diff(w) <= 0) or np.any(m < 0):
-                raise ValueError("Expected envelope speeds increasing from 0 (at least two) "
-                                 "and torques >= 0")
+            if w.size < 2 or w[0] != 0 or np.any(np.diff(w) <= 0):
+                raise ValueError("Expected envelope speeds increasing from 0 (at least two), "
+                                 f"got {w.tolist()}")
+            if np.any(m < 0):
+                raise ValueError(f"Expected envelope torques >= 0, got {m.tolist()}")
             w.setflags(write=False)
             m.setflags(write=False)
             object.__setattr__(self, "envelope", (w, m))
@@ -259,10 +262,17 @@ class DriveReport:
 def _as_drives(drives: Any, n: int) -> tuple[Drive, ...]:
     if isinstance(drives, Drive):
         return (drives,) * n
+    if isinstance(drives, (str, bytes)) or not hasattr(drives, "__iter__"):
+        raise TypeError(f"Expected drives as one Drive or a sequence of {n} Drives, got "
+                        f"{type(drives).__name__}")
     out = tuple(drives)
-    if len(out) != n or not all(isinstance(d, Drive) for d in out):
+    if len(out) != n:
         raise ValueError(f"Expected drives as one Drive or a sequence of {n} Drives, got "
                          f"{len(out)} items")
+    for j, d in enumerate(out):
+        if not isinstance(d, Drive):
+            raise ValueError(f"Expected drives as one Drive or a sequence of {n} Drives, got "
+                             f"{type(d).__name__} at drives[{j}]")
     return out
 
 
@@ -272,11 +282,25 @@ def _motion(trajectory: Any, n: int) -> tuple[FloatArray, FloatArray, FloatArray
     if t is None or q is None or qd is None or qdd is None:
         raise TypeError("Expected trajectory with t, q, qd, qdd (a JointTrajectory or a "
                         f"simulation result), got {type(trajectory).__name__}")
-    q = np.asarray(q, dtype=float).reshape(len(t), -1)
-    if q.shape[1] != n:
-        raise ValueError(f"Expected a trajectory with {n} joints, got {q.shape[1]}")
-    return (np.asarray(t, dtype=float), q, np.asarray(qd, dtype=float).reshape(q.shape),
-            np.asarray(qdd, dtype=float).reshape(q.shape))
+    ts = check_array(t, "trajectory.t", (None,), batch=False)
+    if ts.size == 0:
+        raise ValueError("Expected a trajectory with at least one sample, got none")
+    if np.any(np.diff(ts) < 0):
+        raise ValueError("Expected trajectory.t non-decreasing, got a step of "
+                         f"{float(np.diff(ts).min())} s")
+    N = ts.size
+    out = []
+    for k, value in (("q", q), ("qd", qd), ("qdd", qdd)):
+        a = check_array(value, f"trajectory.{k}")
+        if a.ndim == 1 and a.shape == (N,):
+            a = a.reshape(N, 1)
+        if a.ndim != 2 or a.shape[0] != N:
+            raise ValueError(f"Expected trajectory.{k} with shape ({N}, {n}) (one row per "
+                             f"sample of t), got shape {a.shape}")
+        if a.shape[1] != n:
+            raise ValueError(f"Expected a trajectory with {n} joints, got {a.shape[1]}")
+        out.append(a)
+    return ts, out[0], out[1], out[2]
 
 
 def joint_torques(system: Any, trajectory: Any, payload: Any = None,
@@ -293,10 +317,10 @@ def joint_torques(system: Any, trajectory: Any, payload: Any = None,
                         f"{type(system).__name__}")
     robot = system
     if payload is not None:
-        if isinstance(payload, (int, float)):
-            robot = robot.with_payload(float(payload))
-        else:
+        if isinstance(payload, (tuple, list)):
             robot = robot.with_payload(*payload)
+        else:  # a mass: any real scalar (a numpy float too), not a bool
+            robot = robot.with_payload(check_scalar(payload, "payload"))
     t, q, qd, qdd = _motion(trajectory, n)
     tau: FloatArray = robot.inverse_dynamics(q, qd, qdd)
     return t, qd, qdd, tau, tuple(robot.joint_names)
@@ -401,6 +425,15 @@ def size_drives(robot_or_linear_drive: Any, trajectory: Any, drives: Any, *,
     return _evaluate(t, qd, qdd, tau, _as_drives(drives, tau.shape[1]), names)
 
 
+def _per_joint(value: ArrayLike, name: str, n: int) -> FloatArray:
+    """A scalar or shape (n,) gear value as shape (n,)."""
+    arr = check_array(value, name)
+    if arr.shape not in ((), (1,), (n,)):
+        raise ValueError(f"Expected {name} as a scalar or with shape ({n},), got shape "
+                         f"{arr.shape}")
+    return np.broadcast_to(arr.reshape(-1), (n,))
+
+
 def choose_motors(robot_or_linear_drive: Any, trajectory: Any, catalogue: Sequence[Motor], *,
                   gear_ratio: ArrayLike, efficiency: ArrayLike = 1.0,
                   payload: Any = None) -> DriveReport:
@@ -441,13 +474,22 @@ def choose_motors(robot_or_linear_drive: Any, trajectory: Any, catalogue: Sequen
     >>> report.drives[0].motor.name, round(float(report.rms_torque[0]), 3)
     ('M', 0.266)
     """
-    motors = sorted(catalogue, key=lambda m: (m.rated_torque, m.peak_torque, m.rotor_inertia))
-    if not motors or not all(isinstance(m, Motor) for m in motors):
+    if isinstance(catalogue, Motor) or not hasattr(catalogue, "__iter__"):
+        raise TypeError("Expected catalogue as a sequence of Motor, got "
+                        f"{type(catalogue).__name__}")
+    candidates = list(catalogue)
+    if not candidates:
         raise ValueError("Expected a non-empty catalogue of Motor")
+    for k, m in enumerate(candidates):
+        if not isinstance(m, Motor):
+            raise ValueError(f"Expected a non-empty catalogue of Motor, got "
+                             f"{type(m).__name__} at catalogue[{k}]")
+    motors = sorted(candidates, key=lambda m: (m.rated_torque, m.peak_torque,
+                                               m.rotor_inertia))
     t, qd, qdd, tau, names = joint_torques(robot_or_linear_drive, trajectory, payload)
     n = tau.shape[1]
-    ratios = np.broadcast_to(check_array(gear_ratio, "gear_ratio"), (n,))
-    etas = np.broadcast_to(check_array(efficiency, "efficiency"), (n,))
+    ratios, etas = (_per_joint(value, name, n) for value, name in
+                    ((gear_ratio, "gear_ratio"), (efficiency, "efficiency")))
     chosen = []
     for j in range(n):
         pick = None
