@@ -295,3 +295,13 @@ class TestHalfTurnHint:
     def test_plain_non_unit_quaternion_still_suggests_normalising(self) -> None:
         with pytest.raises(AssertionError, match=r"normalize it, and remember the order"):
             rt.assert_quaternion_close([2.0, 0.0, 0.0, 0.0], [1.0, 0.0, 0.0, 0.0])
+
+
+def test_joint_angles_against_a_nan_reference_is_an_error_not_a_pass() -> None:
+    # NaN differences compare False against the tolerance: any answer used to pass
+    with pytest.raises(ValueError, match=r"q_expected with finite entries.*nan"):
+        rt.assert_joint_angles_close([0.1, 0.2], [np.nan, 0.2])
+    with pytest.raises(AssertionError, match="q is None"):
+        rt.assert_joint_angles_close(None, [0.1, 0.2])
+    with pytest.raises(AssertionError, match="q is not a numeric array"):
+        rt.assert_joint_angles_close("0.1, 0.2", [0.1, 0.2])

@@ -24,12 +24,38 @@ __all__ = [
 FloatArray = NDArray[np.float64]
 
 
+def answer_array(answer: Any, name: str, shape: str | None = None) -> FloatArray:
+    """A student's answer as a float array; an AssertionError (not a crash inside numpy)
+    for None or anything that is not numbers. NaN and inf pass: the callers decide.
+
+    ``shape`` (text, e.g. ``"(3,)"``) goes into the message. The helpers below and the
+    exercises' graders convert answers with it.
+
+    Examples
+    --------
+    >>> answer_array([1, 2], "the answer of f", "(2,)")
+    array([1., 2.])
+    >>> answer_array(None, "the answer of f", "(2,)")
+    Traceback (most recent call last):
+    ...
+    AssertionError: the answer of f is None (a missing return?); expected an array of shape (2,)
+    >>> answer_array("1 m", "x")
+    Traceback (most recent call last):
+    ...
+    AssertionError: x is not a numeric array: '1 m'
+    """
+    want = "" if shape is None else f" of shape {shape}"
+    if answer is None:
+        raise AssertionError(f"{name} is None (a missing return?); expected an array{want}")
+    try:
+        return np.asarray(answer, dtype=np.float64)
+    except (TypeError, ValueError) as exc:
+        raise AssertionError(f"{name} is not a numeric array{want}: {answer!r}") from exc
+
+
 def _as_array(x: ArrayLike, name: str, tail: tuple[int, ...]) -> FloatArray:
     """Convert a student's answer, failing as an assertion (not a crash) when it is off."""
-    try:
-        arr = np.asarray(x, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise AssertionError(f"{name} is not a numeric array: {x!r}") from exc
+    arr = answer_array(x, name, "(..., " + ", ".join(map(str, tail)) + ")")
     if arr.shape[arr.ndim - len(tail):] != tail or arr.ndim < len(tail):
         want = "(..., " + ", ".join(map(str, tail)) + ")"
         raise AssertionError(f"{name} should have shape {want}, got shape {arr.shape}"
@@ -235,10 +261,7 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
     AssertionError: q is not a unit quaternion: |q| = 4e+08; the expected rotation is 180 deg,
     ...normalising does not help; compute the largest of E0, E1, E2, E3 first...
     """
-    try:
-        qa = np.asarray(q, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise AssertionError(f"q is not a numeric array: {q!r}") from exc
+    qa = answer_array(q, "q", "(..., 4)")
     qe = _as_array(q_expected, "q_expected", (4,))
     qe = qe / np.linalg.norm(qe, axis=-1, keepdims=True)
     # the expected rotation angle, to tell a 180 deg breakdown from a plain non-unit q
@@ -404,9 +427,19 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
     Traceback (most recent call last):
     ...
     AssertionError: joint 2 differs by 5.73 deg (0.1 rad), allowed 5.73e-07 deg
+
+    Raises
+    ------
+    AssertionError
+        ``q`` is not numbers, has another number of joints, NaN or inf, or differs.
+    ValueError
+        ``q_expected`` has NaN or inf (a reference without a solution).
     """
-    qa = np.atleast_1d(np.asarray(q, dtype=np.float64))
+    qa = np.atleast_1d(answer_array(q, "q", "(..., n)"))
     qe = np.atleast_1d(np.asarray(q_expected, dtype=np.float64))
+    if not np.all(np.isfinite(qe)):  # NaN compares as "close" to anything below
+        raise ValueError(f"Expected q_expected with finite entries (nothing to compare with "
+                         f"otherwise), got {qe.tolist()}")
     if qa.shape[-1] != qe.shape[-1]:
         raise AssertionError(f"q has {qa.shape[-1]} joints, expected {qe.shape[-1]}")
     if not np.all(np.isfinite(qa)):
@@ -552,10 +585,7 @@ def assert_array_close(x: ArrayLike, x_expected: ArrayLike, *, name: str = "x",
     friction term
     """
     want = np.asarray(x_expected, dtype=np.float64)
-    try:
-        got = np.asarray(x, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise AssertionError(f"{name} is not a numeric array: {x!r}") from exc
+    got = answer_array(x, name, str(want.shape))
     if got.shape != want.shape:
         hint = _shape_hint(got.shape, want.shape) if want.ndim in (1, 2) else ""
         raise AssertionError(f"{name} should have shape {want.shape}, got shape {got.shape}"

@@ -65,7 +65,9 @@ def test_ex3_tool_pose(student: ModuleType, variant: dict[str, Any]) -> None:
     rows, q = np.asarray(variant["dh_rows"]), np.asarray(variant["q"])
     T_base = tf.trans_x(0.0) @ tf.transform_from(tf.rot_z(variant["base_yaw"])[:3, :3],
                                                  variant["base_translation"])
-    T_tool = tf.trans_z(variant["tool_translation"][2]) @ tf.rot_x(np.pi)
+    # a tool tilted by 90 deg about y: not its own inverse (trans_z(d) @ rot_x(pi) is), so
+    # T_flange_tool and T_tool_flange give different answers
+    T_tool = tf.trans_z(variant["tool_translation"][2]) @ tf.rot_y(np.pi / 2)
     robot = _robot(variant)
     T_0_n = robot.forward_kinematics(q)
     expected = robot.with_base(T_base).with_tool(T_tool).forward_kinematics(q)
@@ -74,4 +76,6 @@ def test_ex3_tool_pose(student: ModuleType, variant: dict[str, Any]) -> None:
         mistakes={"the tool transform multiplied on the left (it belongs at the flange end)":
                   T_base @ T_tool @ T_0_n,
                   "the base transform is missing": T_0_n @ T_tool,
+                  "the inverse of the tool transform (T_tool_flange instead of T_flange_tool)":
+                  T_base @ T_0_n @ tf.invert_transform(T_tool),
                   "the tool transform is missing": T_base @ T_0_n})

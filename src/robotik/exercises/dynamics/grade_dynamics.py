@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from robotik._testing import answer_array
 from robotik.drives import LinearDrive
 from robotik.models import planar
 from robotik.testing import assert_array_close
@@ -15,6 +16,16 @@ from robotik.testing import assert_array_close
 def _drive(variant: dict[str, Any]) -> LinearDrive:
     return LinearDrive(mass=variant["mass"], viscous=variant["viscous"],
                        coulomb=variant["coulomb"], weight=variant["weight"])
+
+
+def _scalar(answer: Any, name: str) -> float:
+    """The student's scalar answer as a float; a clear failure for None, text, arrays, NaN."""
+    arr = answer_array(answer, f"the answer of {name}", "() (a float)")
+    if arr.ndim:
+        raise AssertionError(f"{name} should return a number (float), got {answer!r}")
+    if not np.isfinite(arr):
+        raise AssertionError(f"{name} returned {float(arr)}: expected a finite number")
+    return float(arr)
 
 
 def test_ex1_drive_force(student: ModuleType, variant: dict[str, Any]) -> None:
@@ -38,11 +49,10 @@ def test_ex2_drive_acceleration_moving(student: ModuleType, variant: dict[str, A
         if v == 0.0:
             continue
         F = float(drive.force(acceleration=a, velocity=v))
-        assert_array_close(
-            np.asarray(student.drive_acceleration(drive.mass, drive.viscous, drive.coulomb,
-                                                  drive.weight, F, v), dtype=float),
-            np.asarray(drive.acceleration(force=F, velocity=v)), name="a", unit="m/s^2",
-            atol=1e-9)
+        got = _scalar(student.drive_acceleration(drive.mass, drive.viscous, drive.coulomb,
+                                                 drive.weight, F, v), "drive_acceleration")
+        assert_array_close(got, np.asarray(drive.acceleration(force=F, velocity=v)),
+                           name="a", unit="m/s^2", atol=1e-9)
 
 
 def test_ex2_coulomb_friction_at_rest(student: ModuleType, variant: dict[str, Any]) -> None:
@@ -53,7 +63,7 @@ def test_ex2_coulomb_friction_at_rest(student: ModuleType, variant: dict[str, An
         # just after break-away the drive moves in the direction of F - g
         expected = 0.0 if abs(net) <= fc else float(
             drive.acceleration(force=F, velocity=1e-300 * np.sign(net)))
-        got = float(student.drive_acceleration(m, fv, fc, g, F, 0.0))
+        got = _scalar(student.drive_acceleration(m, fv, fc, g, F, 0.0), "drive_acceleration")
         naive = (F - g) / m
         if abs(got - expected) > 1e-9:
             if abs(net) <= fc and abs(got - naive) < 1e-9:

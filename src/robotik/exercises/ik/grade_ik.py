@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from robotik._testing import answer_array
 from robotik.models import irb1100, planar
 from robotik.testing import assert_ik_solutions_equal, assert_joint_angles_close
 
@@ -27,9 +28,20 @@ def _expected(x: float, y: float, l1: float, l2: float) -> np.ndarray:
     return sols
 
 
+def _rows(answer: Any) -> np.ndarray:
+    """planar_ik's answer as (k, 2) rows, without the rows that hold NaN."""
+    got = answer_array(answer, "the answer of planar_ik", "(k, 2)")
+    if got.size % 2:
+        raise AssertionError(f"planar_ik should return an array of shape (k, 2), got shape "
+                             f"{got.shape}")
+    rows = got.reshape(-1, 2)
+    return np.asarray(rows[~np.any(np.isnan(rows), axis=1)], dtype=np.float64)
+
+
 def test_ex1_both_elbow_configurations(student: ModuleType, variant: dict[str, Any]) -> None:
     (l1, l2), (x, y) = variant["lengths"], variant["goal"]
-    got = np.asarray(student.planar_ik(x, y, l1, l2), dtype=float)
+    got = answer_array(student.planar_ik(x, y, l1, l2), "the answer of planar_ik",
+                       "(k, 2)")
     if got.ndim == 1:
         raise AssertionError(f"planar_ik returned one solution of shape {got.shape}; return "
                              "all solutions as an array of shape (k, 2), one row each")
@@ -39,10 +51,12 @@ def test_ex1_both_elbow_configurations(student: ModuleType, variant: dict[str, A
 
 def test_ex2_unreachable_goal(student: ModuleType, variant: dict[str, Any]) -> None:
     l1, l2 = variant["lengths"]
-    for r, where in ((1.05 * (l1 + l2), "farther than l1 + l2"),
-                     (0.5 * abs(l1 - l2), "closer than |l1 - l2|")):
-        got = np.asarray(student.planar_ik(r, 0.0, l1, l2), dtype=float).reshape(-1, 2)
-        got = got[~np.any(np.isnan(got), axis=1)]
+    cases = [(1.05 * (l1 + l2), "farther than l1 + l2")]
+    if abs(l1 - l2) > 1e-9:
+        # with l1 = l2 there is no inner hole: the folded arm (q2 = pi) reaches the base
+        cases.append((0.5 * abs(l1 - l2), "closer than |l1 - l2|"))
+    for r, where in cases:
+        got = _rows(student.planar_ik(r, 0.0, l1, l2))
         if len(got):
             miss = 1e3 * np.max(np.linalg.norm(_tip(got, [l1, l2]) - [r, 0.0], axis=-1))
             raise AssertionError(
@@ -53,8 +67,7 @@ def test_ex2_unreachable_goal(student: ModuleType, variant: dict[str, Any]) -> N
 
 def test_ex2_stretched_arm(student: ModuleType, variant: dict[str, Any]) -> None:
     l1, l2 = variant["lengths"]
-    got = np.asarray(student.planar_ik(0.0, l1 + l2, l1, l2), dtype=float).reshape(-1, 2)
-    got = got[~np.any(np.isnan(got), axis=1)]
+    got = _rows(student.planar_ik(0.0, l1 + l2, l1, l2))
     if len(got) == 2 and np.allclose(got[0], got[1], atol=1e-6):
         raise AssertionError("at the stretched arm (Strecklage, q2 = 0) both configurations "
                              "are the same pose: return it once, not twice")
@@ -70,7 +83,15 @@ def test_ex3_same_configuration(student: ModuleType, variant: dict[str, Any]) ->
     own = robot.inverse_kinematics(robot.forward_kinematics(q_now))
     slot = int(np.nanargmin(np.abs((own.q - q_now + np.pi) % (2 * np.pi) - np.pi).max(axis=1)))
     target = robot.inverse_kinematics(T_target)
-    got = np.asarray(student.same_configuration(robot, T_target, q_now), dtype=float)
+    if not target.valid[slot]:
+        # the data must keep the configuration (see variant.py); never grade against NaN
+        raise RuntimeError(f"grader data error: the target has no solution in the "
+                           f"configuration '{target.labels[slot]}' ({target.status[slot]})")
+    got = answer_array(student.same_configuration(robot, T_target, q_now),
+                       "the answer of same_configuration", "(6,)")
+    if got.shape != (6,):
+        raise AssertionError(f"same_configuration should return the six joint angles of one "
+                             f"solution, shape (6,), got shape {got.shape}")
     labels = target.labels
     mistakes = {f"this is the solution '{labels[k]}', but the robot stands in "
                 f"'{labels[slot]}': a configuration change on the way passes a singularity":

@@ -6,6 +6,8 @@ from typing import Any
 
 import numpy as np
 
+from robotik.models import irb1100
+
 __all__ = ["make_variant"]
 
 
@@ -25,8 +27,31 @@ def make_variant(seed: int | None) -> dict[str, Any]:
     l1, l2 = rng.uniform(0.2, 0.6, 2).round(3)
     r = rng.uniform(abs(l1 - l2) + 0.05, l1 + l2 - 0.05)
     phi = rng.uniform(-np.pi, np.pi)
-    q = rng.uniform(-1.0, 1.0, 6)
-    q[4] = rng.choice([-1.0, 1.0]) * rng.uniform(0.3, 1.5)      # away from the wrist singularity
+    robot = irb1100()
+    while True:
+        q = rng.uniform(-1.0, 1.0, 6)
+        q[4] = rng.choice([-1.0, 1.0]) * rng.uniform(0.3, 1.5)  # away from the wrist singularity
+        q = q.round(3)
+        step = rng.uniform(-0.05, 0.05, 6)
+        if _keeps_configuration(robot, q, q + step):
+            break
     return {"lengths": [float(l1), float(l2)],
             "goal": [float(r * np.cos(phi)), float(r * np.sin(phi))],
-            "q_current": q.round(3).tolist(), "step": rng.uniform(-0.05, 0.05, 6).tolist()}
+            "q_current": q.tolist(), "step": step.tolist()}
+
+
+def _keeps_configuration(robot: Any, q_now: np.ndarray, q_goal: np.ndarray) -> bool:
+    """Whether both poses are inside the joint ranges and in the same configuration slot.
+
+    Axis 3 stops at 55 deg (< 1 rad), and near the shoulder singularity a small step can
+    change the configuration: then the target has no solution in the current one (or it is
+    far away), and exercise 3 would have no answer to grade.
+    """
+    def slot(q: np.ndarray) -> int | None:
+        sols = robot.inverse_kinematics(robot.forward_kinematics(q))
+        diff = np.abs((sols.q - q + np.pi) % (2.0 * np.pi) - np.pi).max(axis=1)
+        hits = np.flatnonzero(diff < 1e-9)
+        return int(hits[0]) if len(hits) == 1 else None
+
+    now = slot(q_now)
+    return now is not None and now == slot(q_goal)

@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from robotik._testing import answer_array
 from robotik.estimation import kf_correct, kf_predict, white_noise_acceleration
 from robotik.testing import assert_array_close, assert_estimate_consistent
 
@@ -21,9 +22,10 @@ def _model(variant: dict[str, Any]) -> dict[str, np.ndarray]:
             "u": np.asarray(variant["u"]), "z": np.asarray(variant["z"])}
 
 
-def _pair(result: Any, name: str) -> tuple[Any, Any]:
+def _pair(result: Any, name: str, what: str = "(x, P)") -> tuple[Any, Any]:
     if not isinstance(result, tuple) or len(result) != 2:
-        raise AssertionError(f"{name} should return the tuple (x, P), got {type(result).__name__}")
+        raise AssertionError(f"{name} should return the tuple {what}, got "
+                             f"{type(result).__name__}")
     return result[0], result[1]
 
 
@@ -84,15 +86,24 @@ def _monte_carlo(Q: np.ndarray, R: np.ndarray, variant: dict[str, Any],
 def test_ex3_tuning(student: ModuleType, variant: dict[str, Any]) -> None:
     result = student.tune_constant_velocity(variant["dt"], variant["sigma_acceleration"],
                                             variant["sigma_position"])
-    Q, R = _pair(result, "tune_constant_velocity")
+    Q, R = _pair(result, "tune_constant_velocity", "(Q, R)")
     m = _model(variant)
-    Q, R = np.asarray(Q, dtype=float), np.atleast_2d(np.asarray(R, dtype=float))
+    Q = answer_array(Q, "Q (from tune_constant_velocity)", "(2, 2)")
+    R = np.atleast_2d(answer_array(R, "R (from tune_constant_velocity)", "(1, 1)"))
+    for M, name, shape in ((Q, "Q", (2, 2)), (R, "R", (1, 1))):
+        if M.shape != shape:
+            raise AssertionError(f"{name} should have shape {shape}, got shape {M.shape}")
+        if not np.all(np.isfinite(M)):
+            raise AssertionError(f"{name} contains NaN or inf")
     s = variant["sigma_position"]
     if R.shape == (1, 1) and abs(R[0, 0] - s) < 1e-12 and abs(s - s * s) > 1e-9:
         raise AssertionError(f"R = {R[0, 0]:.4g} is the standard deviation of the sensor; R "
                              f"is its variance (Messrauschen): R = sigma^2 = {s * s:.4g} m^2")
     # first the filter's behaviour (is it overconfident?), then the exact matrices
-    truth, est, cov = _monte_carlo(Q, R, variant)
+    try:
+        truth, est, cov = _monte_carlo(Q, R, variant)
+    except ValueError as err:           # robotik rejects Q or R (not symmetric, ...)
+        raise AssertionError(f"the filter cannot run with this Q and R: {err}") from None
     assert_estimate_consistent(truth, est, cov, confidence=0.999)
     assert_array_close(Q, m["Q"], name="Q", rtol=1e-9, atol=1e-15,
                        mistakes={"sigma instead of sigma^2 in Q = G sigma^2 G^T":

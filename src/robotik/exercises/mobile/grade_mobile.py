@@ -8,6 +8,7 @@ from typing import Any
 
 import numpy as np
 
+from robotik._testing import answer_array
 from robotik.mobile import OccupancyGrid
 from robotik.mobile import dijkstra as robotik_dijkstra
 from robotik.mobile import distance_transform as robotik_distance_transform
@@ -20,12 +21,14 @@ def _occupied(variant: dict[str, Any]) -> np.ndarray:
 
 def _compare_distances(got: Any, expected: np.ndarray, what: str,
                        mistakes: dict[str, np.ndarray]) -> None:
-    arr = np.asarray(got, dtype=float)
+    arr = answer_array(got, "the answer of distance_transform", str(expected.shape))
     if arr.shape != expected.shape:
         raise AssertionError(f"{what} should have shape {expected.shape}, got {arr.shape}")
     finite = np.isfinite(expected)
-    if np.any(np.isfinite(arr) != finite):
-        k = tuple(int(i) for i in np.argwhere(np.isfinite(arr) != finite)[0])
+    # +inf exactly where the expected distance is inf (NaN or -inf are no distance)
+    wrong_kind = np.where(finite, ~np.isfinite(arr), arr != np.inf)
+    if np.any(wrong_kind):
+        k = tuple(int(i) for i in np.argwhere(wrong_kind)[0])
         raise AssertionError(
             f"{what} at cell {k} is {arr[k]}, expected {expected[k]}: obstacles and cells "
             "that cannot reach the goal get inf")
@@ -56,18 +59,27 @@ def test_ex1_distance_transform(student: ModuleType, variant: dict[str, Any]) ->
 def test_ex2_dijkstra(student: ModuleType, variant: dict[str, Any]) -> None:
     graph, source = variant["graph"], variant["source"]
     expected, _ = robotik_dijkstra(graph, source)
-    got = dict(student.dijkstra(graph, source))
+    answer = student.dijkstra(graph, source)
+    try:
+        got = {node: float(d) for node, d in dict(answer).items()}
+    except (TypeError, ValueError):
+        raise AssertionError(f"dijkstra should return a dict {{node: distance}} of numbers, "
+                             f"got {answer!r}") from None
     for node, d in expected.items():
         if node not in got:
             raise AssertionError(f"node {node!r} (distance {d:.4g}) is missing in the result")
-        if abs(float(got[node]) - d) > 1e-9:
+        if math.isinf(d):
+            if got[node] != math.inf:
+                raise AssertionError(f"node {node!r} cannot be reached from {source!r} (edges "
+                                     f"are directed), so its distance is inf, not {got[node]}")
+        elif not abs(got[node] - d) <= 1e-9:      # also fails for NaN
             raise AssertionError(
                 f"distance to {node!r} is {got[node]}, expected {d:.4g}: a shorter way goes "
                 "over more edges; a node's distance is final only when it is taken from the "
                 "queue with the smallest distance")
     nodes = set(graph) | {v for nbrs in graph.values() for v in nbrs}
     for node in nodes - set(expected):
-        if math.isfinite(float(got.get(node, math.inf))):
+        if got.get(node, math.inf) != math.inf:
             raise AssertionError(f"node {node!r} cannot be reached from {source!r} (edges are "
                                  f"directed), so its distance is inf, not {got[node]}")
 
@@ -79,7 +91,8 @@ def test_ex3_plan(student: ModuleType, variant: dict[str, Any]) -> None:
     if path is None:
         raise AssertionError(f"plan returned None, but the goal {goal} can be reached from "
                              f"{start}")
-    assert_path_valid(OccupancyGrid(occ), path, start, goal)
+    cells = answer_array(getattr(path, "cells", path), "the path from plan", "(k, 2)")
+    assert_path_valid(OccupancyGrid(occ), cells, start, goal)
 
 
 def test_ex3_unreachable_goal(student: ModuleType, variant: dict[str, Any]) -> None:

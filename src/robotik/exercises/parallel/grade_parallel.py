@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 
+from robotik._testing import answer_array
 from robotik.parallel import DeltaRobot
 from robotik.testing import assert_array_close, assert_joint_angles_close
 
@@ -45,8 +46,12 @@ def test_ex2_delta_ik(student: ModuleType, variant: dict[str, Any]) -> None:
         expected = robot.inverse_kinematics(p)
         roots = _roots(robot, p)
         other = np.where(np.isclose(np.cos(roots[0] - expected), 1.0), roots[1], roots[0])
+        got = answer_array(student.delta_ik(robot, p), "the answer of delta_ik", "(3,)")
+        if got.shape != (3,):
+            raise AssertionError(f"delta_ik should return the three actuator angles, shape "
+                                 f"(3,), got shape {got.shape}")
         assert_joint_angles_close(
-            student.delta_ik(robot, p), expected, atol=1e-8,
+            got, expected, atol=1e-8,
             mistakes={"the elbow-in root: of psi +- arccos(k / rho) take the one with the "
                       "larger cos(theta) (elbow out)": other,
                       "the sign convention: positive angles turn the arm down": -expected})

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 import robotik.rotations as rot
+from robotik._testing import answer_array
 from robotik.testing import (
     assert_array_close,
     assert_euler_equivalent,
@@ -35,8 +36,9 @@ def test_ex2_zyz_at_gimbal_lock(student: ModuleType, variant: dict[str, Any]) ->
     for beta in (0.0, np.pi):
         angles = np.array([alpha, beta, gamma])
         R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
-        answer = np.asarray(student.zyz_from_matrix(R), dtype=float)
-        if not np.all(np.isfinite(answer)):
+        answer = answer_array(student.zyz_from_matrix(R), "the answer of zyz_from_matrix",
+                              "(3,)")
+        if answer.shape == (3,) and not np.all(np.isfinite(answer)):
             raise AssertionError(
                 f"at gimbal lock (beta = {np.rad2deg(beta):.0f} deg) the answer is "
                 f"{answer.tolist()}: sin(beta) = 0 and the sheet's formula divides by it. "
