@@ -191,3 +191,16 @@ def test_braking_applies_the_efficiency_the_other_way_and_earns_no_energy() -> N
     up = size_drives(axis, trapezoidal(0.0, 0.4, v_max=0.5, a_max=2.0).resample(1e-4),
                      Drive(Motor(1.0, 3.0, 1000.0), gear_ratio=100.0, efficiency=0.5))
     assert up.energy[0] == pytest.approx(10.0 * 0.4 / 0.5, rel=1e-3)  # m g h / eta
+
+
+def test_a_motor_that_is_only_too_slow_fails_on_speed_with_a_finite_margin() -> None:
+    # 0.2 m in 1 s through a 1000:1 gear: peak motor speed 375 rad/s (quintic: 1.875 h / T)
+    move = quintic(0.0, 0.2, 1.0).resample(1e-3)
+    slow = Drive(Motor(1.0, 3.0, 100.0, rotor_inertia=1e-4), 1000.0, 0.9)
+    report = size_drives(AXIS, move, slow)
+    assert report.peak_speed[0] == pytest.approx(375.0)
+    # (was: margin -inf, blamed on the torque-speed envelope, which is 0 above max_speed)
+    assert report.limiting == ("speed",)
+    assert report.margin[0] == pytest.approx(1.0 - 375.0 / 100.0)
+    fast = Drive(Motor(1.0, 3.0, 1000.0, rotor_inertia=1e-4), 1000.0, 0.9)
+    assert size_drives(AXIS, move, fast).margin[0] == pytest.approx(1.0 - 375.0 / 1000.0)

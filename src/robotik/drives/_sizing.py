@@ -349,6 +349,10 @@ def _evaluate(t: FloatArray, qd: FloatArray, qdd: FloatArray, tau: FloatArray,
         with np.errstate(divide="ignore", invalid="ignore"):
             use = np.where(avail > 0, np.abs(torque[:, j]) / avail,
                            np.where(np.abs(torque[:, j]) > 0, np.inf, 0.0))
+        # above max_speed the speed criterion fails (with its finite reserve); the envelope
+        # judges the points the motor can run at, or a motor that is only too slow would
+        # fail the envelope with a margin of -inf
+        use = np.where(np.abs(speed[:, j]) <= m.max_speed, use, 0.0)
         reserves[j] = [1 - rms[j] / m.rated_torque, 1 - peak[j] / m.peak_torque,
                        1 - w_peak[j] / m.max_speed, 1 - float(use.max())]
     margin = reserves.min(axis=1)
