@@ -15,7 +15,8 @@ __all__ = ["check_endpoints", "check_limit", "compose", "from_axis_phases", "int
 
 FloatArray = NDArray[np.float64]
 
-#: breaks closer than this (relative to the duration) are merged into one
+#: breaks closer than this (relative to the duration) are merged into one; relative to the
+#: duration itself, never to 1 s, so that a short motion (large limits) keeps its phases
 _MERGE_TOL = 1e-12
 
 SYNC_MODES = ("time", "phase", "none")
@@ -31,6 +32,8 @@ def check_endpoints(q0: ArrayLike, q1: ArrayLike) -> tuple[FloatArray, FloatArra
     a, b = np.atleast_1d(a), np.atleast_1d(b)
     if a.shape != b.shape:
         raise ValueError(f"Expected q0 and q1 with the same shape, got {a.shape} and {b.shape}")
+    if a.size == 0:
+        raise ValueError(f"Expected q0 and q1 with at least one joint, got shape {a.shape}")
     return a, b
 
 
@@ -93,7 +96,7 @@ def from_axis_phases(durations: FloatArray, coefficients: FloatArray, q_end: Flo
     axis_breaks = np.concatenate([np.zeros((n, 1)), np.cumsum(durations, axis=1)], axis=1)
     candidates = np.concatenate([axis_breaks.ravel(), [0.0, T]])
     candidates = np.sort(candidates[candidates <= T])
-    tol = _MERGE_TOL * max(T, 1.0)
+    tol = _MERGE_TOL * T
     keep = np.concatenate([[True], np.diff(candidates) > tol])
     breaks = candidates[keep]
     breaks[-1] = T
@@ -153,7 +156,7 @@ def compose(path: JointTrajectory, timing: JointTrajectory, name: str) -> JointT
     t_knots = _invert(timing, knots) if knots.size else np.zeros(0)
     T0, T1 = float(timing.breaks[0]), float(timing.breaks[-1])
     candidates = np.sort(np.concatenate([timing.breaks, t_knots]))
-    tol = _MERGE_TOL * max(T1 - T0, 1.0)
+    tol = _MERGE_TOL * (T1 - T0)
     keep = np.concatenate([[True], np.diff(candidates) > tol])
     breaks = candidates[keep]
     breaks[-1] = T1

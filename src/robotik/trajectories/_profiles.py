@@ -16,18 +16,33 @@ FloatArray = NDArray[np.float64]
 
 
 # ---------------------------------------------------------------------- trapezoidal
-def _trapezoid_optimal(D: FloatArray, v: FloatArray, a: FloatArray) -> FloatArray:
-    """Shortest rest-to-rest time per axis: D/v + v/a, or 2 sqrt(D/a) for a triangle."""
-    with np.errstate(invalid="ignore"):
-        cruise = v * v / a <= D
-        T = np.where(cruise, D / v + v / a, 2.0 * np.sqrt(D / a))
-    return np.where(D > 0, T, 0.0)
+def _trapezoid_optimal(D: FloatArray, v: FloatArray,
+                       a: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Shortest rest-to-rest time per axis and its blend time.
+
+    D/v + v/a with blends v/a, or 2 sqrt(D/a) for a triangle with blends sqrt(D/a). The
+    cruise test is v/a <= D/v (not v^2/a <= D, whose square overflows for large limits).
+    """
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        cruise = v / a <= D / v
+        t_a = np.where(cruise, v / a, np.sqrt(D / a))
+        T = np.where(cruise, D / v + v / a, 2.0 * t_a)
+    moving = D > 0
+    return np.where(moving, T, 0.0), np.where(moving, t_a, 0.0)
 
 
 def _trapezoid_with_time(D: FloatArray, a: FloatArray, T: float) -> FloatArray:
-    """Blend time t_a of an axis that keeps acceleration a and lasts T (T >= optimum)."""
-    root = np.sqrt(np.maximum(T * T / 4.0 - D / a, 0.0))
-    return np.where(D > 0, T / 2.0 - root, 0.0)
+    """Blend time t_a of an axis that keeps acceleration a and lasts T (T >= optimum).
+
+    The root of :math:`a t_a^2 - a T t_a + D = 0`, :math:`t_a = T/2 - \\sqrt{T^2/4 - D/a}`,
+    in the form without cancellation, :math:`t_a = (D/(a h)) / (1 + \\sqrt{1 - D/(a h^2)})`
+    with :math:`h = T/2` (the difference loses every digit when t_a << T).
+    """
+    h = T / 2.0
+    with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
+        e = D / (a * h)
+        t_a = np.minimum(e / (1.0 + np.sqrt(np.maximum(1.0 - e / h, 0.0))), h)
+    return np.where(D > 0, t_a, 0.0)
 
 
 def _trapezoid_axes(D: FloatArray, v: FloatArray | None, a: FloatArray | None,
@@ -39,13 +54,12 @@ def _trapezoid_axes(D: FloatArray, v: FloatArray | None, a: FloatArray | None,
             raise ValueError("Expected a_max (and v_max) or a duration for trapezoidal, got "
                              "neither a_max nor duration")
         v_ = np.full(D.shape, np.inf) if v is None else v
-        T_axes = _trapezoid_optimal(D, v_, a)
+        T_axes, t_opt = _trapezoid_optimal(D, v_, a)
         T = float(T_axes.max(initial=0.0))
         if sync == "none":
-            with np.errstate(invalid="ignore", divide="ignore"):
-                t_a = np.where(v_ * v_ / a <= D, v_ / a, np.sqrt(D / a))
-            return np.where(moving, t_a, 0.0), a, T
-        return _trapezoid_with_time(D, a, T), a, T
+            return t_opt, a, T
+        # the axis that sets T keeps its own blends (the root is ill-conditioned there)
+        return np.where(T_axes >= T, t_opt, _trapezoid_with_time(D, a, T)), a, T
     T = duration
     with np.errstate(invalid="ignore", divide="ignore"):
         if a is None:
@@ -73,7 +87,7 @@ def _trapezoid_axes(D: FloatArray, v: FloatArray | None, a: FloatArray | None,
                     f"{j + 1}, got {a[j]:.6g}: even a triangle profile needs that (give a "
                     "larger a_max or a longer duration)")
             return _trapezoid_with_time(D, a, T), a, T
-        T_axes = _trapezoid_optimal(D, v, a)
+        T_axes = _trapezoid_optimal(D, v, a)[0]
         if T_axes.max(initial=0.0) > T * (1 + 1e-12):
             j = int(np.argmax(T_axes))
             raise ValueError(
@@ -173,8 +187,8 @@ def trapezoidal(q0: ArrayLike, q1: ArrayLike, *, v_max: ArrayLike | None = None,
 # ---------------------------------------------------------------------- S-curve
 def _acc_time(vc: FloatArray, a: FloatArray, j: FloatArray) -> FloatArray:
     """Time from rest to speed vc with limits a, j (and back to zero acceleration)."""
-    with np.errstate(invalid="ignore"):
-        return np.where(vc * j >= a * a, vc / a + a / j, 2.0 * np.sqrt(vc / j))
+    with np.errstate(invalid="ignore", divide="ignore"):  # vc/a >= a/j: vc j >= a^2 unsquared
+        return np.where(vc / a >= a / j, vc / a + a / j, 2.0 * np.sqrt(vc / j))
 
 
 def _scurve_peak(D: FloatArray, v: FloatArray, a: FloatArray, j: FloatArray) -> FloatArray:
@@ -184,7 +198,7 @@ def _scurve_peak(D: FloatArray, v: FloatArray, a: FloatArray, j: FloatArray) -> 
         r = a / j
         vp_a = 0.5 * a * (-r + np.sqrt(r * r + 4.0 * D / a))  # constant-acceleration phase
         vp_b = np.cbrt(D * D * j / 4.0)  # no constant-acceleration phase
-        vp = np.where(vp_a * j >= a * a, vp_a, vp_b)
+        vp = np.where(vp_a / a >= r, vp_a, vp_b)
     return np.where(reach, v, vp)
 
 
@@ -284,7 +298,7 @@ def scurve(q0: ArrayLike, q1: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
             vc = np.where(total < T_all, _scurve_with_time(D, vc, a, j, T_all), vc)
             total = np.where(moving, T_all, 0.0)
     with np.errstate(invalid="ignore", divide="ignore"):
-        const = vc * j >= a * a
+        const = vc / a >= a / j
         Tj = np.where(const, a / j, np.sqrt(vc / j))
         Ta = np.where(const, vc / a - a / j, 0.0)
         Tv = np.maximum(total - 2.0 * (2.0 * Tj + Ta), 0.0)

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_count
+from robotik._validation import check_array, check_count, check_scalar
 
 from ._pieces import check_limit, compose
 from ._trajectory import JointTrajectory
@@ -70,7 +70,7 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     n_grid : int
         Number of grid intervals in s (>= 2); the path's knots are added to the grid.
     sd_start, sd_end : float
-        Path speed ds/dt at start and end (default 0: rest to rest).
+        Path speed ds/dt at start and end, >= 0 (default 0: rest to rest).
 
     Returns
     -------
@@ -80,8 +80,9 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     Raises
     ------
     ValueError
-        On bad limits or shapes, or a path that cannot be followed from ``sd_start`` to
-        ``sd_end`` within the limits.
+        On bad limits or shapes, a negative ``sd_start`` or ``sd_end``, a path of zero
+        length, or a path that cannot be followed from ``sd_start`` to ``sd_end`` within
+        the limits.
 
     Notes
     -----
@@ -122,7 +123,8 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     vmax = check_limit(qd_lim, "qd_max", n, allow_inf=True)
     amax = check_limit(qdd_lim, "qdd_max", n)
     N = check_count(n_grid, "n_grid", 2)
-    x_start, x_end = float(sd_start) ** 2, float(sd_end) ** 2
+    x_start = check_scalar(sd_start, "sd_start", nonnegative=True) ** 2
+    x_end = check_scalar(sd_end, "sd_end", nonnegative=True) ** 2
     s0, s1 = float(geometry.breaks[0]), float(geometry.breaks[-1])
     if not s1 > s0:
         raise ValueError("Expected a path with a parameter range of positive length")
@@ -131,8 +133,11 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     ds = np.diff(grid)
     M = grid.size
     # u bounds per joint: lower = -alpha - r x, upper = alpha - r x (alpha = a/|q'|)
+    moving = np.abs(dq) > 1e-12
+    if not moving.any():
+        raise ValueError(f"Expected a path that moves, got one of zero length (it stays at "
+                         f"q = {np.round(geometry.sample(s0)[0], 12).tolist()})")
     with np.errstate(divide="ignore", invalid="ignore"):
-        moving = np.abs(dq) > 1e-12
         alpha = np.where(moving, amax / np.abs(dq), np.inf)
         r = np.where(moving, ddq / np.where(moving, dq, 1.0), 0.0)
         x_vel = np.where(moving, (vmax / np.abs(dq)) ** 2, np.inf).min(axis=1)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar
+from robotik._validation import check_array, check_count, check_scalar
 from robotik.errors import ConvergenceError
 
 from ._pieces import check_limit
@@ -42,7 +42,7 @@ def via_points(points: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
         Shortest blend duration (s), >= 0 (like RTB's ``tacc``); 0 lets the acceleration
         limit decide. Longer blends round the corners more and accelerate less.
     max_iterations : int
-        Limit on the segment-time adjustment (see Notes).
+        Limit on the segment-time adjustment (see Notes), >= 1.
 
     Returns
     -------
@@ -53,7 +53,7 @@ def via_points(points: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
     Raises
     ------
     ValueError
-        On bad shapes, NaN or limits <= 0.
+        On bad shapes, NaN, limits <= 0 or ``max_iterations`` < 1.
     ConvergenceError
         If the segment times do not settle (not seen in practice).
 
@@ -86,9 +86,10 @@ def via_points(points: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
     v = check_limit(v_max, "v_max", n)
     a = check_limit(a_max, "a_max", n)
     tb_min = check_scalar(blend, "blend", nonnegative=True)
+    iterations = check_count(max_iterations, "max_iterations", 1)
     dP = np.diff(P, axis=0)
     T = (np.abs(dP) / v).max(axis=1)
-    for _ in range(max_iterations):
+    for _ in range(iterations):
         with np.errstate(invalid="ignore", divide="ignore"):
             V = np.where(T[:, None] > 0, dP / T[:, None], 0.0)
         Vext = np.concatenate([np.zeros((1, n)), V, np.zeros((1, n))])
@@ -99,7 +100,7 @@ def via_points(points: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
             break
         T = np.maximum(T, need)
     else:
-        raise ConvergenceError(f"via_points: segment times did not settle in {max_iterations} "
+        raise ConvergenceError(f"via_points: segment times did not settle in {iterations} "
                                "iterations")
     T = np.maximum(T, need)
     # nominal times at the points; the motion starts half a blend before the first point
@@ -117,7 +118,9 @@ def via_points(points: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
             breaks.append(t_hi)
             coefs.append(np.stack([P[k] + V[k] * tb[k] / 2, V[k], np.zeros(n)]))
     breaks.append(t_pts[-1] + tb[-1] / 2)
-    return JointTrajectory(np.array(breaks), np.array(coefs), name="via points")
+    # a segment that T_k = (t_b,k + t_b,k+1)/2 leaves without length can end an ulp before
+    # it starts (rounding of the sums above): it has length zero
+    return JointTrajectory(np.maximum.accumulate(breaks), np.array(coefs), name="via points")
 
 
 def spline(times: ArrayLike, points: ArrayLike, *,
