@@ -138,17 +138,19 @@ def test_time_optimal_matches_toppra(rng) -> None:
         ours = time_optimal(None, wp, qd_max=vlim, qdd_max=alim)
         # the target: within 1 % of toppra with its own grid
         assert ours.duration == pytest.approx(toppra_duration(wp, vlim, alim), rel=0.01)
-        # on the same grid the two discretisations agree much closer
+        # on the same grid the same discretisation (limits at both ends of each interval)
+        # agrees to the accuracy of toppra's LP solver (was 6e-4 with the limits at the
+        # start of each interval only)
         grid = np.unique(np.concatenate([np.linspace(0, 1, 1001), np.linspace(0, 1, 5)]))
         assert ours.duration == pytest.approx(toppra_duration(wp, vlim, alim, grid),
-                                              rel=2e-3)
+                                              rel=2e-5)
         q, qd, _ = ours.sample([0.0, ours.duration])
         np.testing.assert_allclose(q, wp[[0, -1]], atol=1e-12)
         np.testing.assert_allclose(qd, 0.0, atol=1e-12)
         # the limits hold up to the discretisation error between grid points
         _, qd, qdd = ours.sample(np.linspace(0, ours.duration, 5001))
         assert np.all(np.abs(qd) <= vlim * 1.001)
-        assert np.all(np.abs(qdd) <= alim * 1.05)
+        assert np.all(np.abs(qdd) <= alim * 1.001)
 
 
 def test_time_optimal_takes_a_robot_or_a_pair_of_limits() -> None:

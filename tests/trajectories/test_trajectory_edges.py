@@ -5,7 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from robotik.trajectories import JointTrajectory, scurve, time_optimal, trapezoidal, via_points
+from robotik.trajectories import (
+    JointTrajectory,
+    quintic,
+    scurve,
+    time_optimal,
+    trapezoidal,
+    via_points,
+)
 
 
 def extremes(traj: JointTrajectory, order: int) -> np.ndarray:
@@ -131,3 +138,24 @@ def test_profiles_reject_empty_end_points() -> None:
     # before: "Expected coefficients with shape (1, d + 1, n), got shape (1, 3, 0)"
     with pytest.raises(ValueError, match=r"q0 and q1 with at least one joint, got shape \(0,\)"):
         trapezoidal([], [], v_max=1.0, a_max=1.0)
+
+
+@pytest.mark.parametrize("n_grid", [100, 1000])
+def test_time_optimal_keeps_the_acceleration_limit_where_the_path_turns_back(n_grid) -> None:
+    # q(s) = 4 s (1 - s) through 0, 1, 0: q' = 0 at s = 1/2. The fastest motion under
+    # |qdd| <= 1 is bang-bang: 2 s to 1 rad and 2 s back, 4 s in all
+    traj = time_optimal(None, [[0.0], [1.0], [0.0]], qd_max=2.0, qdd_max=1.0, n_grid=n_grid)
+    _, qd, qdd = traj.sample(np.linspace(0.0, traj.duration, 20001))
+    # (was: 2.5 times the limit at every n_grid, the limit imposed at s_i only)
+    assert np.abs(qdd).max() <= 1.0 + 1e-9
+    assert np.abs(qd).max() <= 1.0 + 1e-9  # the bang-bang peak speed, sqrt(a h) = 1 rad/s
+    assert traj.duration == pytest.approx(4.0, rel=10.0 / n_grid)
+    assert traj.duration >= 4.0
+
+
+def test_time_optimal_along_a_quintic_stays_near_the_limit() -> None:
+    path = quintic(np.zeros(2), [1.0, -0.5], 1.0)  # q' = 0 at both ends of the path
+    traj = time_optimal(None, path, qd_max=2.0, qdd_max=1.0, n_grid=1000)
+    qdd = traj.sample(np.linspace(0.0, traj.duration, 20001))[2]
+    # (was: 5 times the limit) the discretisation error between grid points remains
+    assert np.abs(qdd).max() <= 1.03

@@ -91,11 +91,17 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     are, at each grid point :math:`s_i`, the linear constraints
     :math:`|q'_j| \\sqrt{x} \\le \\dot q_{max,j}` and :math:`|q'_j u + q''_j x| \\le
     \\ddot q_{max,j}`, and :math:`x_{i+1} = x_i + 2 u_i (s_{i+1} - s_i)` with :math:`u`
-    constant on each interval. A backward pass computes the largest :math:`x_i` from which
+    constant on each interval. The acceleration limits hold at both ends of each interval:
+    at :math:`s_{i+1}` with :math:`x_{i+1} = x_i + 2 u_i \\Delta s_i`, again rows
+    :math:`|(q'_j + 2 \\Delta s_i q''_j) u + q''_j x| \\le \\ddot q_{max,j}` (the
+    *interpolation* scheme). Imposed at :math:`s_i` only, a joint whose :math:`q'` passes
+    through zero (a path that turns back) allows a huge :math:`u_i` there, and the
+    acceleration at the interval's end exceeded the limit 2 to 5 times over whatever
+    ``n_grid``. A backward pass computes the largest :math:`x_i` from which
     the end can still be reached (the controllable sets), a forward pass then takes the
     largest :math:`u_i` that stays inside them (Pham and Pham, *A new approach to
     time-optimal path parameterization based on reachability analysis*, IEEE T-RO 2018;
-    the same discretisation as toppra). The time of interval i is
+    the same discretisation as toppra's default). The time of interval i is
     :math:`2\\Delta s_i / (\\sqrt{x_i} + \\sqrt{x_{i+1}})`. The limits hold at the grid
     points; between them they can be exceeded by a discretisation error that falls with
     ``n_grid``.
@@ -142,30 +148,45 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
         r = np.where(moving, ddq / np.where(moving, dq, 1.0), 0.0)
         x_vel = np.where(moving, (vmax / np.abs(dq)) ** 2, np.inf).min(axis=1)
         x_acc = np.where(~moving & (np.abs(ddq) > 0), amax / np.abs(ddq), np.inf).min(axis=1)
+        # the same limits at the end of each interval, with x_{i+1} = x_i + 2 ds_i u_i:
+        # |(q'_{i+1} + 2 ds_i q''_{i+1}) u + q''_{i+1} x| <= qdd_max, rows of the same form
+        c_end = dq[1:] + 2.0 * ds[:, None] * ddq[1:]
+        moving_end = np.abs(c_end) > 1e-12
+        alpha_end = np.where(moving_end, amax / np.abs(c_end), np.inf)
+        r_end = np.where(moving_end, ddq[1:] / np.where(moving_end, c_end, 1.0), 0.0)
+        x_acc_end = np.where(~moving_end & (np.abs(ddq[1:]) > 0), amax / np.abs(ddq[1:]),
+                             np.inf).min(axis=1)
     x_hi = np.minimum(x_vel, x_acc)
-    # L(x) <= H(x): (r_k - r_j) x <= alpha_j + alpha_k for every pair
-    pair_c = r[:, None, :] - r[:, :, None]
-    pair_d = alpha[:, None, :] + alpha[:, :, None]
-    finite = np.isfinite(pair_d)
-    feas_lo, feas_hi = np.zeros(M), x_hi.copy()
-    for i in range(M):
-        sel = finite[i].ravel()
-        feas_lo[i], feas_hi[i] = _interval(pair_c[i].ravel()[sel], pair_d[i].ravel()[sel],
-                                           0.0, float(x_hi[i]))
+    # rows of interval i: the limits at s_i and at s_{i+1}; the last point has its own only
+    A = np.concatenate([alpha[:-1], alpha_end], axis=1)
+    R = np.concatenate([r[:-1], r_end], axis=1)
+    x_top = np.concatenate([np.minimum(x_hi[:-1], x_acc_end), x_hi[-1:]])
+    # L(x) <= H(x): (r_k - r_j) x <= alpha_j + alpha_k for every pair of rows (all points
+    # at once; the last point has only its own rows, padded with free ones)
+    a_pts = np.concatenate([A, np.concatenate([alpha[-1:], np.full((1, n), np.inf)], axis=1)])
+    r_pts = np.concatenate([R, np.concatenate([r[-1:], np.zeros((1, n))], axis=1)])
+    pair_c = (r_pts[:, None, :] - r_pts[:, :, None]).reshape(M, -1)
+    pair_d = (a_pts[:, None, :] + a_pts[:, :, None]).reshape(M, -1)
+    finite = np.isfinite(pair_d)  # a pair with a free row does not constrain x
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bound = pair_d / pair_c
+    feas_hi = np.minimum(x_top, np.where(finite & (pair_c > 0), bound, np.inf).min(axis=1))
+    feas_lo = np.maximum(0.0, np.where(finite & (pair_c < 0), bound, -np.inf).max(axis=1))
+    blocked = (finite & (pair_c == 0.0) & (pair_d < 0.0)).any(axis=1)  # (never: alpha > 0)
+    feas_lo[blocked], feas_hi[blocked] = 1.0, 0.0
     # backward pass: controllable sets K_i = [k_lo, k_hi]
     k_lo, k_hi = np.zeros(M), np.zeros(M)
     k_lo[-1] = k_hi[-1] = x_end
     if not feas_lo[-1] <= x_end <= feas_hi[-1] * (1 + 1e-12):
         raise ValueError(f"Expected sd_end^2 within [{feas_lo[-1]:.6g}, {feas_hi[-1]:.6g}] "
                          f"at the end of the path, got {x_end:.6g}")
-    sel_j = np.isfinite(alpha)
+    sel_j = np.isfinite(A)
     for i in range(M - 2, -1, -1):
         h2 = 2.0 * ds[i]
         sj = sel_j[i]
         # x + 2 ds L(x) <= k_hi[i+1] and x + 2 ds H(x) >= k_lo[i+1]
-        c = np.concatenate([1.0 - h2 * r[i, sj], -(1.0 - h2 * r[i, sj])])
-        d = np.concatenate([k_hi[i + 1] + h2 * alpha[i, sj],
-                            -(k_lo[i + 1] - h2 * alpha[i, sj])])
+        c = np.concatenate([1.0 - h2 * R[i, sj], -(1.0 - h2 * R[i, sj])])
+        d = np.concatenate([k_hi[i + 1] + h2 * A[i, sj], -(k_lo[i + 1] - h2 * A[i, sj])])
         if not sj.any():  # no joint moves here: u is free
             c = np.array([1.0, -1.0])
             d = np.array([np.inf, np.inf])
@@ -183,7 +204,7 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     x[0] = min(max(x_start, k_lo[0]), k_hi[0])
     for i in range(M - 1):
         sj = sel_j[i]
-        H = float(np.min(alpha[i, sj] - r[i, sj] * x[i])) if sj.any() else math.inf
+        H = float(np.min(A[i, sj] - R[i, sj] * x[i])) if sj.any() else math.inf
         u[i] = min(H, (k_hi[i + 1] - x[i]) / (2.0 * ds[i]))
         x[i + 1] = min(max(x[i] + 2.0 * ds[i] * u[i], k_lo[i + 1]), k_hi[i + 1])
         u[i] = (x[i + 1] - x[i]) / (2.0 * ds[i])
