@@ -133,10 +133,10 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
     --------
     >>> check_scalar(2, "mass", positive=True)
     2.0
-    >>> check_scalar("a", "mass")
+    >>> check_scalar("2", "mass")
     Traceback (most recent call last):
     ...
-    ValueError: Expected mass to be a number, got 'a'
+    ValueError: Expected mass to be a number, got '2'
     """
     if type(x) is float and -math.inf < x < math.inf:  # a finite Python float: no conversion
         value = x
@@ -150,8 +150,11 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
 
 
 def _as_scalar(x: Any, name: str) -> float:
-    """``x`` as a finite Python float, or a ValueError naming ``name``."""
-    if isinstance(x, (bool, np.bool_)):
+    """``x`` as a finite Python float, or a ValueError naming ``name``.
+
+    Not a bool, None or text: numpy would turn them into 1.0, NaN or the number written.
+    """
+    if x is None or isinstance(x, (bool, np.bool_, str, bytes)):
         raise ValueError(f"Expected {name} to be a number, got {x!r}")
     try:
         arr = np.asarray(x, dtype=np.float64) if not isinstance(x, float) else None
