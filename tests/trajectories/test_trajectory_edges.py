@@ -159,3 +159,13 @@ def test_time_optimal_along_a_quintic_stays_near_the_limit() -> None:
     qdd = traj.sample(np.linspace(0.0, traj.duration, 20001))[2]
     # (was: 5 times the limit) the discretisation error between grid points remains
     assert np.abs(qdd).max() <= 1.03
+
+
+def test_jerk_takes_a_scalar_time_like_sample() -> None:
+    curve = scurve([0.0, 0.0], [1.0, -0.5], v_max=1.0, a_max=2.0, j_max=10.0)
+    one = curve.jerk(0.01)
+    assert one.shape == (2,)
+    np.testing.assert_array_equal(one, curve.jerk([0.01])[0])
+    assert one[0] == pytest.approx(10.0)
+    with pytest.raises(ValueError, match=r"scalar or with shape \(m,\), got shape \(1, 1\)"):
+        curve.jerk([[0.01]])

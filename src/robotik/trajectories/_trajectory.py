@@ -271,7 +271,8 @@ class JointTrajectory:
         return q, qd, qdd
 
     def jerk(self, t: ArrayLike) -> FloatArray:
-        """The jerk (third derivative) at the times ``t``, shape (m, n).
+        """The jerk (third derivative) at the times ``t``, shape (m, n) (shape (n,) for a
+        scalar ``t``, as :meth:`sample`).
 
         Raises
         ------
@@ -287,8 +288,11 @@ class JointTrajectory:
         if not self.jerk_defined:
             raise ValueError(f"The jerk of this {self.name or 'trajectory'} is not defined: "
                              "its acceleration steps at a segment boundary")
-        ta = check_array(t, "t", (None,), batch=False)
-        return self._evaluate(ta, 3)[3]
+        ta = check_array(t, "t", finite=True)
+        if ta.ndim > 1:
+            raise ValueError(f"Expected t as a scalar or with shape (m,), got shape {ta.shape}")
+        out: FloatArray = self._evaluate(ta.reshape(-1), 3)[3]
+        return out[0] if ta.ndim == 0 else out
 
     def _sample_scalar(self, t: float) -> tuple[FloatArray, FloatArray, FloatArray]:
         """The single-time path (a controller's reference at every integrator stage)."""
