@@ -17,9 +17,11 @@ t_i = (-sin phi_i, cos phi_i, 0) at R u_i; theta_i = 0 is horizontal pointing ou
    k = (a^2 + b^2 + c^2 + r_f^2 - r_e^2) / (2 r_f). With rho = sqrt(a^2 + c^2) and
    psi = atan2(-c, a): theta = psi +- arccos(k / rho). Take the root with the elbow out
    (the larger cos theta), and wrap to (-pi, pi].
-3. *The unreachable goal.* ``delta_reachable(robot, p)``: True when every arm can reach p,
-   i.e. |k| <= rho for all three arms (the sheet: for parallel robots the inverse
-   kinematics is the easy direction; it also tells you the workspace).
+3. *The unreachable goal.* ``delta_reachable(robot, p)``: True when p lies below the base
+   plane (z < 0: the effector hangs under the base; the mirror point above it does not
+   count) and every arm can reach p, i.e. |k| <= rho for all three arms (the sheet: for
+   parallel robots the inverse kinematics is the easy direction; it also tells you the
+   workspace).
 """
 
 from __future__ import annotations
@@ -43,6 +45,6 @@ def delta_ik(robot: Any, p: ArrayLike) -> NDArray[np.float64]:
 
 
 def delta_reachable(robot: Any, p: ArrayLike) -> bool:
-    """Exercise 3: whether all three arms can reach the effector position p (which hangs
-    below the base plane, z < 0)."""
+    """Exercise 3: whether p is below the base plane (z < 0) and all three arms can reach
+    it."""
     raise NotImplementedError("your turn: exercise 3, delta_reachable")
