@@ -305,3 +305,15 @@ def test_joint_angles_against_a_nan_reference_is_an_error_not_a_pass() -> None:
         rt.assert_joint_angles_close(None, [0.1, 0.2])
     with pytest.raises(AssertionError, match="q is not a numeric array"):
         rt.assert_joint_angles_close("0.1, 0.2", [0.1, 0.2])
+
+
+def test_a_float32_answer_that_fails_is_told_so() -> None:
+    x = np.array([0.318591234567, -1.25])
+    with pytest.raises(AssertionError, match=r"float32 \(about 6 significant digits\)"):
+        rt.assert_array_close(x.astype(np.float32), x, name="p", unit="m")
+    q = np.array([0.3, -1.1, 2.0])
+    with pytest.raises(AssertionError, match="float32"):
+        rt.assert_joint_angles_close(q.astype(np.float32), q, atol=1e-9)
+    # a right float64 answer passes, and a float32 one within a coarse tolerance too
+    rt.assert_array_close(x, x, name="p")
+    rt.assert_array_close(x.astype(np.float32), x, name="p", atol=1e-6)

@@ -94,6 +94,16 @@ def _likely(answer: FloatArray, mistakes: Mapping[str, Any] | None,
     return ""
 
 
+def _precision_hint(answer: Any) -> str:
+    """The hint for an answer computed in float32 (or float16), else ''."""
+    dtype = getattr(answer, "dtype", None)
+    if dtype is not None and dtype.kind == "f" and dtype.itemsize < 8:
+        return (f"; likely mistake: the answer is {dtype} (about "
+                f"{int(np.finfo(dtype).precision)} significant digits), too coarse for "
+                "this tolerance: compute in float64, numpy's default")
+    return ""
+
+
 def _max_abs(a: FloatArray, b: FloatArray) -> float:
     return float(np.max(np.abs(a - b))) if a.size else 0.0
 
@@ -168,7 +178,8 @@ def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 
             "R is the transpose (the inverse) of the expected rotation: the axes of the "
             "rotated frame are the columns, not the rows", np.swapaxes(Re, -1, -2))
         hint = _likely(Ra, candidates,
-                       lambda a, b: float(np.max(_rotation_angle(a, b))), 100.0 * atol)
+                       lambda a, b: float(np.max(_rotation_angle(a, b))),
+                       100.0 * atol) or _precision_hint(R)
         raise AssertionError(
             f"rotations differ by {np.rad2deg(worst):.3g} deg (angle of R_expected^T R)"
             f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg{hint}")
@@ -206,7 +217,8 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
     candidates.setdefault("T is the transpose of the expected transform: the translation "
                           "belongs in the last column, not the last row",
                           np.swapaxes(Te, -1, -2))
-    hint = _likely(Ta, candidates, _max_abs, 1e-6 + 100.0 * atol_position)
+    hint = _likely(Ta, candidates, _max_abs, 1e-6 + 100.0 * atol_position) or \
+        _precision_hint(T)
     if not hint and np.allclose(Ta[..., 3, :3], Te[..., :3, 3], atol=1e-6 + atol_position) \
             and np.any(np.abs(Te[..., :3, 3]) > 1e-12):
         hint = ("; likely mistake: the translation was written into the last row; it "
@@ -299,7 +311,7 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
                               "and the sheet write (w, x, y, z) = (E0, E1, E2, E3)",
                               np.roll(qe, -1, axis=-1))
         hint = _likely(qa, candidates, lambda a, b: float(np.max(angle_between(a, b))),
-                       100.0 * atol)
+                       100.0 * atol) or _precision_hint(q)
         raise AssertionError(
             f"quaternions differ by a rotation of {np.rad2deg(float(np.max(angle))):.3g} deg"
             f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg{hint}")
@@ -457,7 +469,7 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
                               np.rad2deg(qe))
         hint = _likely(qa, candidates,
                        lambda a, b: float(np.max(_angle_difference(a, b, mask))),
-                       max(100.0 * atol, 1e-9))
+                       max(100.0 * atol, 1e-9)) or _precision_hint(q)
         if mask is not None and mask[joint]:
             raise AssertionError(f"joint {joint + 1} differs by {1e3 * value:.3g} mm{where}, "
                                  f"allowed {1e3 * atol:.3g} mm{hint}")
@@ -601,7 +613,8 @@ def assert_array_close(x: ArrayLike, x_expected: ArrayLike, *, name: str = "x",
         if want.ndim == 2 and want.shape[0] == want.shape[1]:
             candidates.setdefault("the transpose (rows and columns swapped)", want.T)
         scale = 1.0 + float(np.max(np.abs(want))) if want.size else 1.0
-        hint = _likely(got, candidates, _max_abs, 100.0 * (atol + rtol * scale))
+        hint = _likely(got, candidates, _max_abs, 100.0 * (atol + rtol * scale)) or \
+            _precision_hint(x)
         u = f" {unit}" if unit else ""
         raise AssertionError(f"{name}{where} is {float(got[k]):.6g}{u}, expected "
                              f"{float(want[k]):.6g}{u} (error {float(err[k]):.3g}{u}){hint}")
