@@ -169,3 +169,10 @@ def test_jerk_takes_a_scalar_time_like_sample() -> None:
     assert one[0] == pytest.approx(10.0)
     with pytest.raises(ValueError, match=r"scalar or with shape \(m,\), got shape \(1, 1\)"):
         curve.jerk([[0.01]])
+
+
+@pytest.mark.parametrize(("value", "shown"), [("1", "'1'"), (None, "None"), (True, "True")])
+def test_a_duration_given_as_text_none_or_bool_is_rejected(value, shown) -> None:
+    # (was: numpy turned "1" into 1.0 and None into NaN, "expected finite")
+    with pytest.raises(ValueError, match=rf"Expected duration to be a number, got {shown}"):
+        quintic(0.0, 1.0, value)
