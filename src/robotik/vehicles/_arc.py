@@ -22,11 +22,19 @@ from robotik._columns import Column, Ops
 
 __all__ = ["arc_partials", "arc_step", "dsinc"]
 
-_SMALL = 1e-4  # below this |a| the series of sinc' is exact to double precision
+#: below this |a| sinc' is taken from its series (7 terms: the 8th is < 1e-17 relative);
+#: the closed form cancels there (``a cos a - sin a ~ -a^3/3`` from terms ~ a: relative error
+#: ~ eps / a^2, 7e-9 at 1e-4), up here it is accurate to a few eps
+_SMALL = 0.5
+#: ``(-1)^n 2n / (2n + 1)!``, n = 1..7: the series ``sum_n c_n a^(2n - 1)`` of sinc'
+_C1, _C2, _C3, _C4, _C5, _C6, _C7 = (-1.0 / 3.0, 1.0 / 30.0, -1.0 / 840.0, 1.0 / 45360.0,
+                                     -1.0 / 3991680.0, 1.0 / 518918400.0,
+                                     -1.0 / 93405312000.0)
 
 
 def dsinc(ops: Ops, a: Column) -> Column:
-    """``d/da sin(a)/a = (a cos a - sin a) / a^2``, by its series ``-a/3 + a^3/30`` near 0.
+    """``d/da sin(a)/a = (a cos a - sin a) / a^2``, by its series ``-a/3 + a^3/30 - ...``
+    for ``|a| < 0.5``.
 
     Examples
     --------
@@ -37,7 +45,9 @@ def dsinc(ops: Ops, a: Column) -> Column:
     small = ops.abs(a) < _SMALL
     safe = ops.where(small, 1.0, a)
     exact = (safe * ops.cos(safe) - ops.sin(safe)) / (safe * safe)
-    return ops.where(small, -a / 3.0 + a**3 / 30.0, exact)
+    a2 = a * a
+    series = a * (_C1 + a2 * (_C2 + a2 * (_C3 + a2 * (_C4 + a2 * (_C5 + a2 * (_C6 + a2 * _C7))))))
+    return ops.where(small, series, exact)
 
 
 def arc_step(ops: Ops, x: Column, y: Column, th: Column, v: Column, w: Column,
