@@ -36,6 +36,9 @@ _TYPES = ("wrist", "elbow", "shoulder")
 _BITS = {"wrist": 1, "elbow": 2, "shoulder": 4}
 #: how closely ``forward_kinematics(q_start)`` must reproduce ``T_start`` (m and rad)
 _START_TOL = 1e-6
+#: |epsilon_0 . epsilon_1| at or below this (rounding level) is a half turn, whose slerp
+#: direction is not determined by the two poses
+_HALF_TURN_TOL = 1e-12
 
 
 @dataclass(frozen=True, eq=False)
@@ -102,6 +105,10 @@ class CartesianPath:
 def _interpolate(T0: FloatArray, T1: FloatArray, s: FloatArray) -> FloatArray:
     q0 = quaternion_from_matrix(T0[:3, :3], atol=1e-6)
     q1 = quaternion_from_matrix(T1[:3, :3], atol=1e-6)
+    if abs(float(np.dot(q0, q1))) <= _HALF_TURN_TOL:
+        raise ValueError("Expected T_start and T_goal with a rotation of less than 180 deg "
+                         "between them, got a half turn: the direction of the slerp is "
+                         "ambiguous (decided by rounding); split the move with a via pose")
     T = np.zeros((s.size, 4, 4))
     T[:, :3, :3] = matrix_from_quaternion(quaternion_slerp(q0, q1, s), atol=1e-6)
     T[:, :3, 3] = (1.0 - s)[:, None] * T0[:3, 3] + s[:, None] * T1[:3, 3]
@@ -164,7 +171,8 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
         ranges.
     ValueError
         For invalid arguments, a robot without OPW parameters, a ``q_start`` that does not
-        reach ``T_start`` or lies in another configuration than ``cfx``.
+        reach ``T_start`` or lies in another configuration than ``cfx``, or a rotation of
+        exactly 180 deg between the poses (slerp direction ambiguous).
 
     Notes
     -----
@@ -174,7 +182,10 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
     ``cfx`` change exactly where :math:`\\det J = -c_2 \\kappa\\, r \\sin(\\theta_3 +
     \\psi_3) \\sin\\theta_5` vanishes, so a path that would need another configuration
     must pass a singular pose: the sheet's rule that start and end of a Cartesian move need
-    the same configuration.
+    the same configuration. The slerp takes the shorter way (:math:`\\epsilon_1 \\to
+    -\\epsilon_1` if :math:`\\epsilon_0 \\cdot \\epsilon_1 < 0`); a rotation of exactly 180
+    deg (:math:`|\\epsilon_0 \\cdot \\epsilon_1| \\le 10^{-12}`) has no shorter way and is
+    refused (ValueError): split it with a via pose.
 
     Examples
     --------

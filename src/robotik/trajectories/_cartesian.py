@@ -11,6 +11,7 @@ from numpy.typing import ArrayLike
 from robotik._validation import check_array, check_count, check_scalar
 from robotik.kinematics import cartesian_path
 from robotik.rotations import quaternion_from_matrix
+from robotik.transforms import check_pose
 
 from ._pieces import compose
 from ._profiles import scurve, trapezoidal
@@ -96,12 +97,16 @@ def cartesian_line(robot: Any, T0: ArrayLike, T1: ArrayLike, *, v_max: float, a_
     """
     A = check_array(T0, "T0", (4, 4), batch=False)
     B = check_array(T1, "T1", (4, 4), batch=False)
+    A, B = check_pose(A, "T0"), check_pose(B, "T1")  # bottom row and rotation block
     v = check_scalar(v_max, "v_max", positive=True)
     a = check_scalar(a_max, "a_max", positive=True)
     L = float(np.linalg.norm(B[:3, 3] - A[:3, 3]))
     e0 = quaternion_from_matrix(A[:3, :3], atol=1e-6)
     e1 = quaternion_from_matrix(B[:3, :3], atol=1e-6)
-    theta = 2.0 * math.acos(min(1.0, abs(float(np.dot(e0, e1)))))
+    # the rotation angle, accurate also for tiny angles (acos of a dot near 1 is not):
+    # 2 * angle between the quaternions on the shorter arc, 4 atan2(|e1 - e0|, |e1 + e0|)
+    e1 = e1 if float(np.dot(e0, e1)) >= 0.0 else -e1
+    theta = 4.0 * math.atan2(float(np.linalg.norm(e1 - e0)), float(np.linalg.norm(e1 + e0)))
     if L == 0.0 and theta < 1e-12:
         raise ValueError("Expected T1 to differ from T0, got the same pose")
     rates: list[float] = []
