@@ -55,9 +55,9 @@ def answer_array(answer: Any, name: str, shape: str | None = None) -> FloatArray
 
 def _as_array(x: ArrayLike, name: str, tail: tuple[int, ...]) -> FloatArray:
     """Convert a student's answer, failing as an assertion (not a crash) when it is off."""
-    arr = answer_array(x, name, "(..., " + ", ".join(map(str, tail)) + ")")
+    want = "(..., " + ", ".join(map(str, tail)) + ")"
+    arr = answer_array(x, name, want)
     if arr.shape[arr.ndim - len(tail):] != tail or arr.ndim < len(tail):
-        want = "(..., " + ", ".join(map(str, tail)) + ")"
         raise AssertionError(f"{name} should have shape {want}, got shape {arr.shape}"
                              f"{_shape_hint(arr.shape, tail)}")
     if not np.all(np.isfinite(arr)):
