@@ -20,7 +20,15 @@ Every element is either read, or skipped knowingly, or refused, never half-read:
   ``<mimic>`` joint on the chain (robotik has no coupled joints), Gazebo's ``<gravity>0`` or
   ``<kinematic>1`` on a link, a link ``<origin>`` other than the identity (links have no
   placement of their own in URDF), and any element robotik does not know inside
-  ``<robot>``, ``<link>``, ``<joint>`` or ``<inertial>``.
+  ``<robot>``, ``<link>``, ``<joint>`` or ``<inertial>``;
+- refused as well, where the URDF specification (and urdfdom, so Pinocchio) requires what is
+  missing or allows one: a revolute or prismatic joint without ``<limit>``, a ``<limit>`` of
+  a movable joint without ``effort`` or ``velocity``, an ``<axis>`` without ``xyz``, an
+  ``<inertial>`` without ``<mass value>`` or one of the six ``<inertia>`` attributes, an
+  unnamed joint, two links or two joints of one name, a second ``<origin>``, ``<axis>``,
+  ``<limit>``, ... in a joint or a second ``<inertial>``, ``<mass>``, ``<inertia>`` in a link,
+  numbers that are not decimal (``1_0``, which Python's ``float`` reads as 10), and a
+  ``base_link`` on a loop of joints.
 
 Conventions (URDF specification):
 
@@ -28,8 +36,13 @@ Conventions (URDF specification):
   rpy angles are *extrinsic* x-y-z (the same as intrinsic z-y'-x'');
 - the child link's frame is the joint frame after the joint's motion about / along
   ``<axis xyz>`` (default ``1 0 0``; normalised here);
+- ``<limit lower upper>`` of a revolute or prismatic joint: each defaults to 0, as the
+  specification says (such a joint is locked at 0; a joint that turns freely is
+  ``continuous``); a continuous joint has no position limits, its ``lower``/``upper`` are
+  ignored;
 - ``<inertial>``: mass, and the inertia tensor about the centre of mass in the frame
-  ``<origin>`` of the inertial, given in the link frame.
+  ``<origin>`` of the inertial, given in the link frame. A massless link's rotational
+  inertia is kept (as Pinocchio keeps it).
 
 Fixed joints are folded into the placements: a fixed joint between two movable joints goes
 into the next placement, fixed joints after the last movable joint (up to ``tip_link``) form
@@ -42,6 +55,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -65,6 +79,17 @@ _SKIPPED = {
     "joint": {"calibration", "safety_controller"},
     "inertial": set(),
 }
+#: elements the URDF specification allows once: a second one would be silently dropped
+_ONCE = {
+    "robot": set(),
+    "link": {"inertial"},
+    "joint": {"origin", "parent", "child", "axis", "limit", "dynamics", "mimic", "calibration",
+              "safety_controller"},
+    "inertial": {"origin", "mass", "inertia"},
+}
+#: a decimal number as C's strtod reads it (plus inf, nan): not Python's "1_0" (= 10.0)
+_NUMBER = re.compile(r"[+-]?(?:(?:\d+\.?\d*|\.\d+)(?:[eE][+-]?\d+)?|inf(?:inity)?|nan)",
+                     re.IGNORECASE | re.ASCII)
 #: elements that are read
 _READ = {
     "robot": {"link", "joint"},
@@ -166,13 +191,20 @@ class _Tree:
     children: dict[str, list[_Joint]] = field(default_factory=dict)  # by parent link
 
 
+def _float(text: str) -> float:
+    """A decimal number; ``ValueError`` for anything else (``float`` also takes ``1_0``)."""
+    if _NUMBER.fullmatch(text.strip()) is None:
+        raise ValueError(f"not a decimal number: {text!r}")
+    return float(text)
+
+
 def _numbers(text: str | None, count: int, where: str, default: str) -> list[float]:
     raw = default if text is None else text
     parts = raw.split()
     if len(parts) != count:
         raise ValueError(f"Expected {count} numbers in {where}, got {raw!r}")
     try:
-        values = [float(p) for p in parts]
+        values = [_float(p) for p in parts]
     except ValueError:
         raise ValueError(f"Malformed number in {where}: {raw!r}") from None
     if not all(math.isfinite(v) for v in values):
@@ -187,7 +219,7 @@ def _attr(elem: ET.Element | None, key: str, where: str, default: float, *,
         return default
     text = elem.get(key, "")
     try:
-        value = float(text)
+        value = _float(text)
     except ValueError:
         raise ValueError(f"Malformed number in {where} {key}: {text!r}") from None
     if math.isnan(value) or (finite and math.isinf(value)):
@@ -211,11 +243,20 @@ def _parse_inertial(link: ET.Element, name: str) -> _Inertial | None:
     if inertial is None:
         return None
     where = f"<inertial> of link {name!r}"
-    mass = _attr(inertial.find("mass"), "value", where + " <mass>", 0.0, finite=True)
+    # the URDF specification requires <mass value> and all six <inertia> attributes: a
+    # missing one is refused, not read as 0 (urdfdom, and so Pinocchio, refuse it too)
+    mass_elem, el = inertial.find("mass"), inertial.find("inertia")
+    for tag, elem, keys in (("mass", mass_elem, ("value",)),
+                            ("inertia", el, ("ixx", "ixy", "ixz", "iyy", "iyz", "izz"))):
+        missing = [key for key in keys if elem is None or elem.get(key) is None]
+        if missing:
+            got = "no <" + tag + ">" if elem is None else f"<{tag}> without {', '.join(missing)}"
+            raise ValueError(f"Expected <{tag} {' '.join(k + '=...' for k in keys)}/> in "
+                             f"{where} (the URDF specification requires it), got {got}")
+    mass = _attr(mass_elem, "value", where + " <mass>", 0.0, finite=True)
     if mass < 0:
         raise ValueError(f"Expected a mass >= 0 in {where}, got {mass}")
     T = _origin(inertial.find("origin"), f"the inertial of link {name!r}")
-    el = inertial.find("inertia")
     k = {key: _attr(el, key, where + " <inertia>", 0.0, finite=True)
          for key in ("ixx", "ixy", "ixz", "iyy", "iyz", "izz")}
     inertia = np.array([[k["ixx"], k["ixy"], k["ixz"]], [k["ixy"], k["iyy"], k["iyz"]],
@@ -226,6 +267,13 @@ def _parse_inertial(link: ET.Element, name: str) -> _Inertial | None:
 
 def _check_children(elem: ET.Element, scope: str, what: str, source: str) -> None:
     """Refuse, by name, a child element of ``elem`` that robotik neither reads nor skips."""
+    tags = [child.tag for child in elem]
+    for tag in sorted(_ONCE[scope]):
+        if tags.count(tag) > 1:
+            raise ValueError(
+                f"Expected at most one <{tag}> in {what} of {source}, got {tags.count(tag)}: "
+                f"the URDF specification allows one, and reading only the first would drop "
+                f"the others silently")
     for child in elem:
         if child.tag not in _READ[scope] and child.tag not in _SKIPPED[scope]:
             raise ValueError(
@@ -256,6 +304,9 @@ def _check_link_extras(link: ET.Element, name: str, source: str) -> None:
 def _parse_joint(elem: ET.Element, source: str = "the URDF text") -> _Joint:
     name = elem.get("name", "")
     kind = elem.get("type", "")
+    if not name:
+        raise ValueError(f"Expected every <joint> to have a name, got a {kind!r} joint without "
+                         f"one in {source}")
     where = f"joint {name!r}"
     _check_children(elem, "joint", where, source)
     if kind not in (*_MOVABLE, "fixed", *_OFF_CHAIN_ONLY):
@@ -266,6 +317,9 @@ def _parse_joint(elem: ET.Element, source: str = "the URDF text") -> _Joint:
         raise ValueError(f"Expected <parent link> and <child link> in {where}")
     axis_elem = elem.find("axis")
     axis_text = axis_elem.get("xyz") if axis_elem is not None else None
+    if kind in _MOVABLE and axis_elem is not None and axis_text is None:
+        # the default 1 0 0 holds for a missing <axis>, not for an <axis> without xyz
+        raise ValueError(f"Expected <axis xyz=...> in {where}, got an <axis> without xyz")
     axis = np.array(_numbers(axis_text, 3, f"<axis xyz> of {where}", "1 0 0"), dtype=float)
     norm = float(np.linalg.norm(axis))
     if kind in _MOVABLE and norm < 1e-12:
@@ -273,9 +327,19 @@ def _parse_joint(elem: ET.Element, source: str = "the URDF text") -> _Joint:
     joint = _Joint(name, kind, parent.get("link", ""), child.get("link", ""),
                    _origin(elem.find("origin"), where), axis / (norm or 1.0))
     limit, dynamics = elem.find("limit"), elem.find("dynamics")
-    if kind != "continuous":
-        joint.lower = _attr(limit, "lower", f"<limit> of {where}", -math.inf)
-        joint.upper = _attr(limit, "upper", f"<limit> of {where}", math.inf)
+    if kind in ("revolute", "prismatic") and limit is None:
+        raise ValueError(f"Expected a <limit> in {kind} {where} (the URDF specification "
+                         f"requires one), got none; a revolute joint without position limits "
+                         f"is a continuous joint")
+    if kind in ("revolute", "prismatic"):  # lower and upper default to 0 (URDF specification)
+        joint.lower = _attr(limit, "lower", f"<limit> of {where}", 0.0)
+        joint.upper = _attr(limit, "upper", f"<limit> of {where}", 0.0)
+    missing = [key for key in ("effort", "velocity") if limit is not None and limit.get(key)
+               is None]
+    if kind in _MOVABLE and missing:
+        raise ValueError(f"Expected <limit effort=... velocity=...> in {where} (the URDF "
+                         f"specification requires both), got a <limit> without "
+                         f"{' and '.join(missing)}")
     joint.effort = _attr(limit, "effort", f"<limit> of {where}", math.inf)
     joint.velocity = _attr(limit, "velocity", f"<limit> of {where}", math.inf)
     joint.damping = _attr(dynamics, "damping", f"<dynamics> of {where}", 0.0, finite=True)
@@ -331,14 +395,22 @@ def _parse(source: str | os.PathLike[str]) -> _Tree:
         name = link.get("name")
         if not name:
             raise ValueError("Expected every <link> to have a name")
+        if name in tree.links:
+            raise ValueError(f"Expected distinct <link> names in {label}, got link {name!r} "
+                             f"twice (the second would replace the first)")
         _check_children(link, "link", f"link {name!r}", label)
         _check_link_extras(link, name, label)
         for inertial in link.findall("inertial"):
             _check_children(inertial, "inertial", f"the <inertial> of link {name!r}", label)
         tree.links[name] = _parse_inertial(link, name)
         tree.visuals[name] = [(v, name) for v in link.findall("visual")]
+    joint_names: set[str] = set()
     for elem in root.findall("joint"):
         joint = _parse_joint(elem, label)
+        if joint.name in joint_names:
+            raise ValueError(f"Expected distinct <joint> names in {label}, got joint "
+                             f"{joint.name!r} twice")
+        joint_names.add(joint.name)
         for role, link_name in (("parent", joint.parent), ("child", joint.child)):
             if link_name not in tree.links:
                 raise ValueError(f"Joint {joint.name!r} refers to a missing {role} link "
@@ -349,6 +421,20 @@ def _parse(source: str | os.PathLike[str]) -> _Tree:
         tree.joints[joint.child] = joint
         tree.children.setdefault(joint.parent, []).append(joint)
     return tree
+
+
+def _check_not_in_loop(tree: _Tree, base: str) -> None:
+    """Refuse a ``base`` link on a loop of joints (each link there has one parent, but there
+    is no root). If ``base`` is on none, nothing below it is, so the chain search ends."""
+    walk: list[str] = []
+    link = base
+    while link in tree.joints:
+        if link in walk:
+            loop = [tree.joints[name].name for name in walk[walk.index(link):]]
+            raise ValueError(f"URDF is not a tree: joints {loop} form a loop through base_link "
+                             f"{base!r} in {tree.source}")
+        walk.append(link)
+        link = tree.joints[link].parent
 
 
 def _movable_below(tree: _Tree, link: str) -> list[list[_Joint]]:
@@ -401,8 +487,9 @@ def _body_links(tree: _Tree, link: str, T: FloatArray) -> list[tuple[str, FloatA
 def _merge(parts: list[tuple[_Inertial, FloatArray]]) -> tuple[float, FloatArray, FloatArray]:
     """Mass, COM and inertia about the COM of rigidly joined parts (parallel-axis theorem)."""
     mass = sum(p.mass for p, _ in parts)
-    if mass <= 0:
-        return 0.0, np.zeros(3), np.zeros((3, 3))
+    if mass <= 0:  # massless parts: no COM, but their rotational inertia still counts
+        rotated = [T[:3, :3] @ p.inertia @ T[:3, :3].T for p, T in parts]
+        return 0.0, np.zeros(3), np.sum(rotated, axis=0) if rotated else np.zeros((3, 3))
     coms = [T[:3, :3] @ p.com + T[:3, 3] for p, T in parts]
     com = np.sum([p.mass * c for (p, _), c in zip(parts, coms, strict=True)], axis=0) / mass
     inertia = np.zeros((3, 3))
@@ -441,6 +528,7 @@ def _robot_fields(source: str | os.PathLike[str], base_link: str | None,
     for role, name in (("base_link", base_link), ("tip_link", tip_link)):
         if name is not None and name not in tree.links:
             raise ValueError(f"URDF {tree.name!r} has no link {name!r} ({role})")
+    _check_not_in_loop(tree, base_link)
     path, tip = _find_path(tree, base_link, tip_link)
     for joint in path:
         if joint.kind in _OFF_CHAIN_ONLY:
