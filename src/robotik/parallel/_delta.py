@@ -253,8 +253,11 @@ def _jacobian_kernel(ops: Ops, g: _Geometry, theta: Sequence[Column], tol: float
 
 
 # ------------------------------------------------------------------ messages
-_TYPE_TWO = ("Delta at a direct-kinematics (type II) singularity: the forearms are coplanar, "
-             "the effector velocity is not determined by the actuator rates")
+def _type_two(where: str, direct: float) -> str:
+    """The message of :meth:`DeltaRobot.jacobian` at a direct-kinematics singularity."""
+    return (f"Delta at a direct-kinematics (type II) singularity{where}: the forearms are "
+            f"coplanar, the effector velocity is not determined by the actuator rates "
+            f"(expected |det A| / r_e^3 >= 1e-12, got {direct:.3g})")
 
 
 def _where(batch: tuple[int, ...], index: tuple[int, ...]) -> str:
@@ -309,7 +312,7 @@ def _masked(values: FloatArray, valid: FloatArray, strict: bool) -> FloatArray:
     return out
 
 
-def _first_invalid(valid: FloatArray) -> tuple[int, ...] | None:
+def _first_invalid(valid: FloatArray | BoolArray) -> tuple[int, ...] | None:
     """The index of the first item whose validity flag (1.0 or 0.0) is not set."""
     if valid.all():
         return None
@@ -573,8 +576,8 @@ class DeltaRobot:
             Which root of each arm's equation (default: the robot's :attr:`elbow`).
         tol : float
             Tolerance of the final check, relative: a row is valid only if the forward
-            kinematics of its angles gives ``p`` back, ``max_k |FK(theta)_k - p_k| <= tol
-            * max(1, L)`` with ``L`` = base_radius + upper_arm + forearm (m).
+            kinematics of its angles gives ``p`` back, ``|FK(theta) - p| <= tol * max(1,
+            L)`` (Euclidean distance) with ``L`` = base_radius + upper_arm + forearm (m).
 
         Returns
         -------
@@ -922,14 +925,17 @@ class DeltaRobot:
         """
         g, tol = self._geometry, self._tolerance(TOL)
         out, batch = self._run(theta, lambda ops, c: _jacobian_kernel(ops, g, c, tol), 11)
-        limit = 1e-12 * self.forearm**3
+        cube = self.forearm**3
         if batch is None:
-            if abs(cast(list[float], out)[9]) < limit:
-                raise SingularityError(_TYPE_TWO)
+            direct = abs(cast(list[float], out)[9]) / cube
+            if direct < 1e-12:
+                raise SingularityError(_type_two("", direct))
             return np.array(out[:9]).reshape(3, 3)
         arr = cast(FloatArray, out)
-        if np.any(np.abs(arr[..., 9]) < limit):
-            raise SingularityError(_TYPE_TWO)
+        measure = np.abs(arr[..., 9]) / cube
+        bad = _first_invalid(measure >= 1e-12)
+        if bad is not None:
+            raise SingularityError(_type_two(_where(batch, bad), float(measure[bad])))
         return np.ascontiguousarray(arr[..., :9]).reshape(*batch, 3, 3)
 
     # ----------------------------------------------------------------- workspace
@@ -947,7 +953,8 @@ class DeltaRobot:
             Random source (seed or Generator; None = fresh).
         angle_range : (float, float)
             Limits of each actuator angle (rad); the default -40..80 degrees is typical
-            for industrial Delta robots.
+            for industrial Delta robots. Any interval works: angles that differ by whole
+            turns are the same configuration.
 
         Returns
         -------
@@ -986,6 +993,8 @@ class DeltaRobot:
         assembled = ~np.isnan(p[:, 0])
         p, th = p[assembled], th[assembled]
         back = self.inverse_kinematics(p, strict=False)
-        # the robot's own configuration: the same angles come back (NaN where unreachable)
-        same = np.all(np.abs(back - th) <= 1e-6, axis=-1)
+        # the robot's own configuration: the same angles come back (NaN where unreachable),
+        # up to whole turns (IK returns angles in (-pi, pi], angle_range may lie elsewhere)
+        turns = np.remainder(back - th + math.pi, 2.0 * math.pi) - math.pi
+        same = np.all(np.abs(turns) <= 1e-6, axis=-1)
         return np.ascontiguousarray(p[same])

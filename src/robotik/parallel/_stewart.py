@@ -79,9 +79,60 @@ def _check_lengths(lengths: FloatArray | list[float]) -> None:
         raise ValueError(f"Expected lengths > 0, got {float(arr[idx])!r} for leg {idx[-1]}{where}")
 
 
+def _leg_range(leg_range: object) -> tuple[float, float]:
+    """``leg_range`` as two Python floats, unchecked in value; text, bools, None and arrays
+    are refused (``float`` would read ``"0.9"`` as 0.9 and ``True`` as 1.0)."""
+    try:
+        lo_raw, hi_raw = cast(tuple[object, object], leg_range)
+        bounds = []
+        for x in (lo_raw, hi_raw):
+            if (x is None or isinstance(x, (bool, np.bool_, str, bytes))
+                    or np.ndim(cast(ArrayLike, x)) != 0):
+                raise TypeError(x)
+            bounds.append(float(cast(float, x)))
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"Expected leg_range as two numbers (l_min, l_max), got "
+                         f"{leg_range!r}") from exc
+    return bounds[0], bounds[1]
+
+
 def _range_message(where: str, leg: int, length: float, lo: float, hi: float) -> str:
     return (f"Pose{where} needs leg {leg} at length {length:.6g}, outside leg_range "
             f"({lo:g}, {hi:g})")
+
+
+#: Largest entry of ``|R^T R - I|`` of a start rotation that counts as rigid to rounding.
+_RIGID = 8.0 * np.finfo(np.float64).eps
+
+
+def _rigid_guess(T_guess: ArrayLike) -> FloatArray:
+    """``T_guess`` checked, its rotation block made orthonormal to rounding.
+
+    Newton's multiplicative updates keep ``R^T R`` of the start, so a guess that is a
+    rotation only within the check's tolerance (1e-9) would give a pose that is not rigid
+    to rounding (and a true leg-length residual far above the reported one). One Newton
+    step of the polar decomposition, ``R <- R (3 I - R^T R) / 2``, squares
+    the defect (1e-9 -> 1e-18). It is written entry by entry, so one pose and a batch
+    get the same bits, and applied only where ``R^T R`` is off by more than
+    :data:`_RIGID`: a guess rigid to rounding is used as given, bit for bit.
+    """
+    T0: FloatArray = check_transform(T_guess, name="T_guess")
+    R = T0[..., :3, :3]
+    col = [R[..., :, j] for j in range(3)]  # the columns, shape (..., 3)
+    gram = [[col[j][..., 0] * col[k][..., 0] + col[j][..., 1] * col[k][..., 1]
+             + col[j][..., 2] * col[k][..., 2] for k in range(3)] for j in range(3)]
+    defect = np.max(np.abs(np.stack([gram[j][k] - (j == k) for j in range(3)
+                                     for k in range(3)])), axis=0)
+    if not np.any(defect > _RIGID):
+        return T0
+    fixed = np.array(T0)  # a copy: the caller's T_guess stays as it is
+    keep = (defect <= _RIGID)[..., None]
+    for j in range(3):
+        m = [(1.5 if k == j else 0.0) - 0.5 * gram[k][j] for k in range(3)]
+        polar = (col[0] * m[0][..., None] + col[1] * m[1][..., None]
+                 + col[2] * m[2][..., None])
+        fixed[..., :3, j] = np.where(keep, col[j], polar)
+    return fixed
 
 
 def _poses(out: FloatArray) -> FloatArray:
@@ -145,11 +196,7 @@ class StewartPlatform:
         object.__setattr__(self, "platform_points",
                            _check_points(self.platform_points, "platform_points"))
         _check_distinct_legs(self.base_points, self.platform_points)
-        try:
-            lo, hi = (float(x) for x in self.leg_range)
-        except (TypeError, ValueError) as exc:
-            raise ValueError(f"Expected leg_range as two numbers (l_min, l_max), got "
-                             f"{self.leg_range!r}") from exc
+        lo, hi = _leg_range(self.leg_range)
         if not (math.isfinite(lo) and lo >= 0.0 and hi > lo) or math.isnan(hi):
             raise ValueError(f"Expected leg_range with 0 <= l_min < l_max, got ({lo}, {hi})")
         object.__setattr__(self, "leg_range", (lo, hi))
@@ -550,7 +597,9 @@ class StewartPlatform:
             Leg lengths (m, > 0).
         T_guess : array_like, shape (..., 4, 4), optional
             Start pose(s), broadcast against ``lengths``; default :meth:`home_pose`.
-            Newton finds the assembly mode nearest (roughly) to the guess.
+            Newton finds the assembly mode nearest (roughly) to the guess. Its rotation
+            block (a rotation within 1e-9) is made orthonormal to rounding first, so the
+            pose returned is rigid to rounding.
         tol : float
             Converged when the largest leg-length residual is at most
             ``tol * max(1, max_i l_i)`` (relative to the legs for lengths in mm).
@@ -615,7 +664,7 @@ class StewartPlatform:
             return self._forward_single(values, self._home_entries, tol, n_iter)
         ln = check_array(lengths, "lengths", (6,))
         _check_lengths(ln)
-        T0 = self.home_pose() if T_guess is None else check_transform(T_guess, name="T_guess")
+        T0 = self.home_pose() if T_guess is None else _rigid_guess(T_guess)
         try:
             shape = np.broadcast_shapes(ln.shape[:-1], T0.shape[:-2])
         except ValueError as exc:
