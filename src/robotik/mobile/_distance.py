@@ -239,8 +239,9 @@ def distance_transform_path(grid: OccupancyGrid, start: ArrayLike, goal: ArrayLi
         If the start is not connected to the goal.
     ValueError
         If start or goal lie outside the map or in an obstacle, or ``distances`` has the wrong
-        shape, holds NaN, is not 0 at the goal or is not the fixed point for this grid, goal
-        and ``corner_cutting`` along the way down (checked at every step, 1e-9 relative).
+        shape, holds NaN or a negative value (``-inf`` included), is not 0 at the goal or is
+        not the fixed point for this grid, goal and ``corner_cutting`` along the way down
+        (checked at every step, 1e-9 relative).
 
     Examples
     --------
@@ -264,8 +265,11 @@ def distance_transform_path(grid: OccupancyGrid, start: ArrayLike, goal: ArrayLi
         D = np.asarray(distances, dtype=np.float64)
         if D.shape != grid.shape:
             raise ValueError(f"Expected distances with shape {grid.shape}, got shape {D.shape}")
-        if np.isnan(D).any():
-            raise ValueError("Expected distances without NaN (inf marks unreachable cells)")
+        if not (D >= 0).all():  # one pass over the map for both checks
+            if np.isnan(D).any():
+                raise ValueError("Expected distances without NaN (inf marks unreachable cells)")
+            raise ValueError(f"Expected distances >= 0 (inf marks unreachable cells), got "
+                             f"{float(D.min())} at cell {tuple(np.argwhere(D < 0)[0].tolist())}")
         if D[g] != 0:
             raise ValueError(f"Expected distances to be 0 at the goal {g}, got {D[g]}")
     if not np.isfinite(D[s]):

@@ -22,6 +22,7 @@ from collections.abc import Callable, Hashable, Iterable, Mapping
 from typing import Any, TypeAlias
 
 import numpy as np
+from numpy.typing import NDArray
 
 from robotik.errors import NoPathFoundError
 
@@ -78,14 +79,49 @@ def successors(graph: Any, weight: Weight) -> tuple[Graph, WeightFunction | None
     )
 
 
+def _number(w: Any) -> float | None:
+    """``float(w)`` for a number, None for anything else (text such as ``"3"`` included)."""
+    if isinstance(w, (str, bytes)):
+        return None
+    try:
+        return float(w)
+    except (TypeError, ValueError):
+        return None
+
+
 def bad_weight(w: Any, u: Hashable, v: Hashable) -> ValueError:
     """The error for an edge weight that is not a number >= 0."""
-    try:
-        value = float(w)
-    except (TypeError, ValueError):
+    value = _number(w)
+    if value is None:
         return ValueError(f"Expected edge weights to be numbers, got {w!r} on edge {u!r} -> "
                           f"{v!r}")
     return ValueError(f"Expected edge weights >= 0, got {value} on edge {u!r} -> {v!r}")
+
+
+def weight_array(nodes: Iterable[Hashable], values: Iterable[Mapping[Hashable, Any]]
+                 ) -> NDArray[np.float64]:
+    """All weights of ``values`` (the neighbour mappings of ``nodes``, in order) as floats.
+
+    Raises the ``ValueError`` of :func:`bad_weight` for the first weight that is negative,
+    NaN or not a number (text is not a number: ``"3"`` is refused, not read as 3).
+    """
+    flat = [w for nbrs in values for w in nbrs.values()]
+    try:
+        data = np.array(flat)
+        if data.dtype.kind == "O" and not any(isinstance(w, (str, bytes)) for w in flat):
+            data = data.astype(np.float64)
+        ok = data.dtype.kind in "biuf" and data.ndim == 1 and bool((data >= 0).all())
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:  # negative, NaN or not a number: name the first such edge
+        for u, nbrs in zip(nodes, values, strict=False):
+            for v, w in nbrs.items():
+                value = _number(w)
+                if value is None or not value >= 0:
+                    raise bad_weight(w, u, v)
+        raise ValueError("Expected edge weights to be single numbers (e.g. not arrays of "
+                         "shape (1,))")
+    return np.asarray(data, dtype=np.float64)
 
 
 def weighted_edges(nbrs: Mapping[Hashable, Any], wf: WeightFunction, u: Hashable
@@ -117,20 +153,7 @@ class CompressedGraph:
                         nodes.append(v)
             cols = [index[v] for nbrs in values for v in nbrs]
         counts = [len(nbrs) for nbrs in values]
-        try:
-            data = np.array([w for nbrs in values for w in nbrs.values()], dtype=np.float64)
-            ok = bool((data >= 0).all())
-        except (TypeError, ValueError):
-            ok = False
-        if not ok:  # negative, NaN or not a number: name the first such edge
-            for u, nbrs in zip(nodes, values, strict=False):
-                for v, w in nbrs.items():
-                    try:
-                        valid = float(w) >= 0
-                    except (TypeError, ValueError):
-                        valid = False
-                    if not valid:
-                        raise bad_weight(w, u, v)
+        data = weight_array(nodes, values)
         n = len(nodes)
         indptr = np.zeros(n + 1, dtype=np.int64)
         np.cumsum(counts, out=indptr[1 : len(counts) + 1])
@@ -200,9 +223,7 @@ def search(succ: Graph, wf: WeightFunction | None, source: Hashable,
                                 next(tie), alt, v))
         except TypeError:  # a weight that is not a number: name the edge
             for v, w in (nbrs.items() if wf is None else weighted_edges(nbrs, wf, u)):
-                try:
-                    float(w)
-                except (TypeError, ValueError):
+                if _number(w) is None:
                     raise bad_weight(w, u, v) from None
             raise
     return settled, prev, expanded
@@ -381,7 +402,9 @@ def astar(graph: Any, source: Hashable, target: Hashable,
     NoPathFoundError
         If ``target`` cannot be reached.
     ValueError
-        Negative weights, source or target not in the graph, or a NaN heuristic value.
+        A negative, NaN or non-numeric weight on any edge (checked before the search, also
+        off the part of the graph it explores), source or target not in the graph, or a NaN
+        heuristic value.
     TypeError
         A ``weight`` that is neither an attribute name nor callable.
 
@@ -412,4 +435,8 @@ def astar(graph: Any, source: Hashable, target: Hashable,
     for node, name in ((source, "source"), (target, "target")):
         if not _is_node(succ, node):
             raise ValueError(f"{name} {node!r} is not a node of the graph")
+    # every weight, not only those the search relaxes: a negative edge it never reaches
+    # could still lead to a cheaper path than the one it returns
+    weight_array(succ, succ.values() if wf is None
+                 else [dict(weighted_edges(nbrs, wf, u)) for u, nbrs in succ.items()])
     return astar_search(succ, wf, source, target, heuristic)[0]

@@ -316,7 +316,9 @@ class OccupancyGrid:
         -------
         ndarray of int64, shape (..., 2)
             May lie outside the map; check with :meth:`contains_cell`. A point on the border
-            between two cells goes to the one with the larger index.
+            between two cells goes to the one with the larger index. Points within rounding
+            of a border are decided exactly for the floats given (point, origin, resolution),
+            so a point one float below a border stays in the lower cell.
 
         Examples
         --------
@@ -326,7 +328,23 @@ class OccupancyGrid:
                [ 0,  1],
                [ 0, -2]])
         """
-        return np.floor(self.grid_from_world(points) + 0.5).astype(np.int64)
+        p = check_array(points, "points", (2,))
+        q = self.grid_from_world(p)
+        cells = np.floor(q + 0.5)
+        # q and q + 1/2 are rounded: near a border (a half-integer) they may cross it, so
+        # those few are decided in rational arithmetic, as segment_free does
+        eps = np.finfo(float).eps
+        tol = 8.0 * eps * ((np.abs(p) + np.abs(self.origin))[..., ::-1] / self.resolution
+                           + np.abs(q) + 1.0)
+        near = np.abs(q - np.floor(q) - 0.5) <= tol
+        if near.any():
+            res = Fraction(self.resolution)
+            pr = p[..., ::-1]
+            origin = self.origin[::-1]
+            for i in zip(*np.nonzero(near), strict=True):
+                exact = (Fraction(float(pr[i])) - Fraction(float(origin[i[-1]]))) / res
+                cells[i] = math.floor(exact + Fraction(1, 2))
+        return cells.astype(np.int64)
 
     def contains_cell(self, cells: ArrayLike) -> BoolArray:
         """Whether integer cells ``(row, col)`` lie inside the map.
@@ -446,16 +464,22 @@ class OccupancyGrid:
         batch = p0.shape[:-1]
         a = p0.reshape(-1, 2)
         b = p1.reshape(-1, 2)
-        if a.shape[0] == 0:
-            return np.ones(batch, dtype=bool)
-        seg, rows, cols = supercover(a, b)
         n_rows, n_cols = self.shape
-        inside = (rows >= 0) & (rows < n_rows) & (cols >= 0) & (cols < n_cols)
-        bad = ~inside
-        bad[inside] = self.occupied[rows[inside], cols[inside]]
-        hits = np.bincount(seg[bad], minlength=a.shape[0])
-        result: BoolArray = (hits == 0).reshape(batch)
-        return result
+        # an end point on or beyond the map border touches a cell outside: not free. Only the
+        # other segments are traversed, so the work is bounded by the map, not by how far
+        # out a segment reaches (a segment to col 1e8 on a 3 x 3 map is decided at once)
+        ends = np.concatenate([a, b], axis=1)
+        within = ((ends[:, 0::2] > -0.5) & (ends[:, 0::2] < n_rows - 0.5)
+                  & (ends[:, 1::2] > -0.5) & (ends[:, 1::2] < n_cols - 0.5)).all(axis=1)
+        result: BoolArray = np.zeros(a.shape[0], dtype=bool)
+        todo = np.flatnonzero(within)
+        if todo.size:
+            seg, rows, cols = supercover(a[todo], b[todo])
+            inside = (rows >= 0) & (rows < n_rows) & (cols >= 0) & (cols < n_cols)
+            bad = ~inside
+            bad[inside] = self.occupied[rows[inside], cols[inside]]
+            result[todo] = np.bincount(seg[bad], minlength=todo.size) == 0
+        return result.reshape(batch)
 
     # ------------------------------------------------------------------ derived maps
     def inflate(self, radius: float) -> OccupancyGrid:

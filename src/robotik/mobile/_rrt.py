@@ -143,6 +143,25 @@ def _edge_samples(tree: RRTTree, nodes: NDArray[np.int64], samples: int) -> Floa
     return np.where((kappa == 0)[:, None, None], lines, arcs)
 
 
+def _leaves_map(center: FloatArray, radius: float, phi0: float, sweep: float,
+                shape: tuple[int, int]) -> bool:
+    """Whether the arc (grid coordinates, as for ``arc_cells``) reaches more than a cell
+    beyond the map border, so it surely touches a cell outside.
+
+    Decided from the arc's bounding box (its end points and the axis-extreme points it passes)
+    before its cells are enumerated, whose number grows with the arc's size, not the map's.
+    """
+    a, b = sorted((phi0, phi0 + sweep))
+    half_pi = 0.5 * math.pi
+    angles = [a, b] + [k * half_pi for k in range(math.floor(a / half_pi) + 1,
+                                                  math.ceil(b / half_pi))]
+    cv, cu = float(center[0]), float(center[1])
+    rows = [cv + radius * math.sin(phi) for phi in angles]
+    cols = [cu + radius * math.cos(phi) for phi in angles]
+    return (min(rows) < -1.5 or max(rows) > shape[0] + 0.5
+            or min(cols) < -1.5 or max(cols) > shape[1] + 0.5)
+
+
 class RRT:
     """A rapidly-exploring random tree for a car-like vehicle or a holonomic point robot.
 
@@ -315,9 +334,13 @@ class RRT:
         theta = p[2]
         center = p[:2] + radius * np.array([-math.sin(theta), math.cos(theta)])
         phi0 = math.atan2(p[1] - center[1], p[0] - center[0])
-        rows, cols = arc_cells(tuple(grid.grid_from_world(center)),
-                               abs(radius) / grid.resolution, phi0, sweep)
+        if abs(sweep) > 2.0 * math.pi:  # more than one lap: the same points as one lap
+            sweep = math.copysign(2.0 * math.pi, sweep)
+        center_rc = grid.grid_from_world(center)
         n_rows, n_cols = grid.shape
+        if _leaves_map(center_rc, abs(radius) / grid.resolution, phi0, sweep, grid.shape):
+            return False
+        rows, cols = arc_cells(tuple(center_rc), abs(radius) / grid.resolution, phi0, sweep)
         inside = (rows >= 0) & (rows < n_rows) & (cols >= 0) & (cols < n_cols)
         return bool(inside.all() and not grid.occupied[rows, cols].any())
 
