@@ -8,6 +8,7 @@ moves the drawn artists whenever a slider moves. What is shown comes from
 
 from __future__ import annotations
 
+import math
 from functools import partial
 from typing import TYPE_CHECKING, Any, Protocol, cast
 
@@ -229,12 +230,15 @@ class Teach:
             sax = self.figure.add_axes((0.66, top - i * step, 0.25, 0.6 * step))
             s = m.scale[i]
             lo, hi = float(m.lower[i] * s), float(m.upper[i] * s)
+            value = float(self._x[i] * s)
             slider = Slider(sax, f"{m.names[i]} ({m.units[i]})", lo, hi,
-                            valinit=float(np.clip(self._x[i] * s, lo, hi)), valfmt="%.1f",
+                            valinit=float(np.clip(value, lo, hi)), valfmt="%.1f",
                             color=SLIDER_COLOR)
             slider.label.set_fontsize(8)
             slider.valtext.set_fontsize(8)
             slider.drawon = False  # the pendant redraws (blits) once per change
+            if slider.val != value:  # outside its range: shown as it is (red), as by t.q = q
+                slider.set_val(value)
             slider.on_changed(partial(self._on_slider, i))
             self.sliders.append(slider)
         self._text_top = top - m.n * step - 0.01
@@ -258,7 +262,12 @@ class Teach:
         action()
 
     def _on_slider(self, i: int, value: float) -> None:
-        self._x[i] = float(value) / self.model.scale[i]
+        v = float(value)
+        if not math.isfinite(v):  # checked before it is stored: q stays usable
+            m = self.model
+            raise ValueError(f"Expected a finite value for slider {m.names[i]} ({m.units[i]}), "
+                             f"got {value!r}")
+        self._x[i] = v / self.model.scale[i]
         self._refresh()
 
     def _sync_sliders(self) -> None:

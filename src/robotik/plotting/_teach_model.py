@@ -101,8 +101,9 @@ class TeachModel:
 
     @property
     def has_ik_cycle(self) -> bool:
-        """Whether "next IK solution" works: a serial arm with analytic (OPW) IK."""
-        return self.kind == "serial" and getattr(self.robot, "opw_parameters", None) is not None
+        """Whether "next IK solution" works: a serial arm with analytic (OPW) IK (a
+        SerialRobot or a bare Chain whose ``opw`` geometry is known)."""
+        return self.kind == "serial" and _chain(self.robot).opw is not None
 
     def check(self, x: ArrayLike) -> FloatArray:
         """``x`` as a float array of shape (k,); ``ValueError`` naming the length otherwise."""
@@ -141,7 +142,7 @@ class TeachModel:
                              f"got {type(self.robot).__name__} without analytic inverse "
                              "kinematics")
         qa = self.check(q)
-        T = self.robot.forward_kinematics(qa)
+        T = forward_kinematics(_chain(self.robot), qa)
         centre = 0.5 * (self.lower + self.upper)
         return analytic_inverse_kinematics(self.robot, T, q_near=centre, within_limits=False)
 
@@ -150,7 +151,10 @@ class TeachModel:
 
         Takes the IK solutions of ``FK(q)`` (:meth:`ik_solutions`) and returns the valid
         slot after the one matching ``q`` (modulo full turns); pressing it repeatedly visits
-        every solution and comes back to ``q`` (up to multiples of ``2 pi``).
+        every solution and comes back to ``q`` (up to multiples of ``2 pi``). At a wrist or
+        shoulder singularity the IK returns one representative of a continuum (``q4 = 0``,
+        ``q1 = 0``): then the cycle starts after the nearest slot and comes back to that
+        representative, not to ``q``.
 
         Raises
         ------
@@ -216,7 +220,7 @@ def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
     names = tuple(getattr(robot, "joint_names", ()) or (f"q{i + 1}" for i in range(n)))
     zero = np.clip(np.zeros(n), lower, upper)
     home = zero if q is None else check_array(q, "q", (n,), batch=False, what="joint values")
-    opw = getattr(robot, "opw_parameters", None)
+    opw = None if chain.opw is None else chain.opw.parameters  # a bare Chain has them too
 
     def readout(x: FloatArray) -> Readout:
         out = _pose_readout(np.asarray(forward_kinematics(chain, x), dtype=float))
@@ -316,8 +320,8 @@ def _stewart_model(robot: Any, x: ArrayLike | None) -> TeachModel:
     return TeachModel("stewart", robot, ("x", "y", "z", "roll", "pitch", "yaw"),
                       ("mm",) * 3 + ("deg",) * 3,
                       np.array([1000.0] * 3 + [180.0 / math.pi] * 3), lower, upper,
-                      (-inf, inf), home, np.array([0.0, 0.0, h, 0.0, 0.0, 0.0]), readout,
-                      stewart_pose)
+                      (-inf, inf), np.array(home, dtype=float),  # a copy: not the caller's
+                      np.array([0.0, 0.0, h, 0.0, 0.0, 0.0]), readout, stewart_pose)
 
 
 def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:

@@ -14,6 +14,7 @@ import numpy as np
 import viser
 from numpy.typing import ArrayLike, NDArray
 
+from robotik._validation import check_array
 from robotik.kinematics import Chain, analytic_inverse_kinematics, solve_ik
 from robotik.plotting import TeachModel, format_readout, teach_model
 from robotik.rotations import matrix_from_euler, quaternion_from_matrix
@@ -226,6 +227,8 @@ class DeltaScene:
             radial = radial / np.linalg.norm(radial)
             _set_pose(self.nodes[f"arm{i}"], _frame(base[i], radial, axes[i]))
             leg = ends[i] - elbows[i]
+            if not ok and np.linalg.norm(leg) < 1e-12:  # effector joint on the base joint
+                leg = np.array([0.0, 0.0, -1.0])
             _set_pose(self.nodes[f"fore{i}"], _frame_z(elbows[i], leg))
             self.nodes[f"fore{i}/mesh"].color = LEG_COLOR if ok else WARNING_COLOR
 
@@ -293,9 +296,9 @@ class MapScene:
         A planned path (its ``points``), or world points ``(x, y)``.
     poses : array_like, shape (k, 3), optional
         Vehicle poses ``(x, y, theta)`` (m, rad) over time, e.g. a simulation; the viewer
-        loads them into its play controls.
+        starts at the first and loads them into its play controls (paused: press play).
     t : array_like, shape (k,), optional
-        Their time stamps (s); default one per 0.1 s.
+        Their time stamps (s, non-decreasing; only with ``poses``); default one per 0.1 s.
     vehicle_length : float, optional
         Length of the drawn vehicle (m); default 4 cells.
     """
@@ -324,14 +327,30 @@ class MapSceneView:
         self.extent = (lo, hi)
         self.size = float(max(hi - lo))
         poses = None if spec.poses is None else np.asarray(spec.poses, dtype=float)
-        if poses is not None and (poses.ndim != 2 or poses.shape[1] != 3):
-            raise ValueError(f"Expected poses with shape (k, 3), got shape {poses.shape}")
+        if poses is not None and (poses.ndim != 2 or poses.shape[1] != 3 or not len(poses)):
+            raise ValueError(f"Expected poses with shape (k, 3), k >= 1, got shape "
+                             f"{poses.shape}")
+        if poses is not None:
+            poses = check_array(poses, "poses", (3,), what="vehicle poses (x, y, theta)")
         self.poses = poses
+        self.t = self._times(spec.t, poses)
         start = (poses[0] if poses is not None
                  else np.array([*(0.5 * (lo + hi)), 0.0]))
-        home = start if q is None else np.asarray(q, dtype=float)
+        home = start if q is None else check_array(q, "q", (3,), batch=False,
+                                                   what="vehicle pose (x, y, theta)")
         self.model = _map_model(lo, hi, home)
         self.nodes: dict[str, Any] = {}
+
+    @staticmethod
+    def _times(t: Any, poses: FloatArray | None) -> FloatArray | None:
+        """The time stamps of the poses (default one per 0.1 s), checked."""
+        if poses is None:
+            if t is not None:
+                raise ValueError("Expected t only together with poses, got t without poses")
+            return None
+        if t is None:
+            return np.arange(len(poses), dtype=np.float64) * 0.1
+        return check_times(t, len(poses), "pose")
 
     def build(self, server: viser.ViserServer) -> None:
         spec, grid = self.spec, self.spec.grid
@@ -401,8 +420,8 @@ def _map_model(lo: FloatArray, hi: FloatArray, home: FloatArray) -> TeachModel:
     return TeachModel("map", None, ("x", "y", "theta"), ("mm", "mm", "deg"),
                       np.array([1000.0, 1000.0, 180.0 / math.pi]),
                       np.array([lo[0], lo[1], -math.pi]), np.array([hi[0], hi[1], math.pi]),
-                      (-inf, inf), np.asarray(home, dtype=float), np.asarray(home, dtype=float),
-                      readout, _vehicle_pose)
+                      (-inf, inf), np.array(home, dtype=float), np.array(home, dtype=float),
+                      readout, _vehicle_pose)  # copies: not the caller's array
 
 
 def map_text(x: FloatArray) -> str:
@@ -410,6 +429,20 @@ def map_text(x: FloatArray) -> str:
 
 
 # ----------------------------------------------------------------------------- helpers
+def check_times(t: ArrayLike, count: int, per: str) -> FloatArray:
+    """Time stamps ``t`` (s): finite, shape (count,), non-decreasing; ``ValueError`` else."""
+    ta = check_array(t, "t", (None,), batch=False, what="time stamps")
+    if ta.shape[0] != count:
+        raise ValueError(f"Expected t with {count} entries (one per {per}), got "
+                         f"{ta.shape[0]}")
+    back = np.flatnonzero(np.diff(ta) < 0)
+    if back.size:
+        k = int(back[0])
+        raise ValueError(f"Expected t in non-decreasing order, got t[{k + 1}] = "
+                         f"{ta[k + 1]:g} after t[{k}] = {ta[k]:g}")
+    return ta
+
+
 def _rz(angle: float) -> FloatArray:
     T = np.eye(4)
     T[:3, :3] = matrix_from_euler([0.0, 0.0, angle], "xyz", extrinsic=True)

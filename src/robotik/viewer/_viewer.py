@@ -7,6 +7,7 @@ import contextlib
 import html
 import io
 import math
+import numbers
 import threading
 import time
 from functools import partial
@@ -18,7 +19,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
 from robotik.plotting import TeachModel
-from robotik.viewer._scenes import TRAIL_COLOR, make_scene, readout_text
+from robotik.viewer._scenes import TRAIL_COLOR, check_times, make_scene, readout_text
 
 __all__ = ["Viewer", "view"]
 
@@ -37,18 +38,13 @@ def _trajectory(trajectory: Any, t: ArrayLike | None, n: int) -> tuple[FloatArra
         t, q_raw = trajectory.t, trajectory.q
     else:
         q_raw = trajectory
-    q = check_array(q_raw, "trajectory", (n,), what="trajectory values")
+    q = np.array(check_array(q_raw, "trajectory", (n,), what="trajectory values"))  # a copy
     if q.ndim != 2 or q.shape[0] < 1:
         raise ValueError(f"Expected trajectory with shape (N, {n}), got shape {q.shape}")
     if t is None:
         ta = np.arange(q.shape[0]) / PLAY_RATE
     else:
-        ta = check_array(t, "t", (None,), batch=False, what="time stamps")
-        if ta.shape[0] != q.shape[0]:
-            raise ValueError(f"Expected t with {q.shape[0]} entries (one per row of the "
-                             f"trajectory), got {ta.shape[0]}")
-        if np.any(np.diff(ta) < 0):
-            raise ValueError("Expected t in non-decreasing order")
+        ta = np.array(check_times(t, q.shape[0], "row of the trajectory"))
     return ta, q
 
 
@@ -109,6 +105,7 @@ class Viewer:
         self._stop_play = threading.Event()
         self._paused = threading.Event()
         self._traj: tuple[FloatArray, FloatArray] | None = None
+        self._speed = 1.0
         with contextlib.redirect_stdout(io.StringIO()):  # viser prints its own banner
             self.server = viser.ViserServer(host="127.0.0.1",
                                             port=0 if port is None else port, verbose=False)
@@ -168,6 +165,11 @@ class Viewer:
             self._gizmo.on_update(self._on_gizmo)
         self._time_slider: Any = None
         self._apply()
+        poses = getattr(self._scene, "poses", None)
+        if poses is not None:  # a MapScene's poses: loaded into the play controls, paused
+            self._load(self._scene.t, poses)
+            self._paused.set()
+            self._play_button.label = "play"
 
     def _show_frames(self, visible: bool) -> None:
         for frame in self._scene.joint_frames:
@@ -285,31 +287,42 @@ class Viewer:
         Raises
         ------
         ValueError
-            For a trajectory of the wrong shape, unordered or mismatched ``t``, or
-            ``speed <= 0``.
+            For a trajectory of the wrong shape or with NaN, unordered or mismatched ``t``,
+            ``speed`` not a finite real number > 0, or a closed viewer.
 
         Notes
         -----
         Between samples the coordinates are interpolated linearly (``np.interp`` per
         coordinate); the last frame is exactly the last sample.
         """
-        if not (isinstance(speed, int | float) and speed > 0 and math.isfinite(speed)):
-            raise ValueError(f"Expected speed > 0, got {speed!r}")
+        if self._closed:
+            raise ValueError("Expected an open Viewer for play, got one closed by close()")
+        if (isinstance(speed, bool) or not isinstance(speed, numbers.Real)
+                or not (speed > 0 and math.isfinite(speed))):
+            raise ValueError(f"Expected speed > 0 as a finite real number, got {speed!r}")
         ta, q = _trajectory(trajectory, t, self._model.n)
         self._stop()
+        self._load(ta, q)
+        self._speed = float(speed)
+        self._start(0.0)
+        if wait:
+            self.wait()
+
+    def _load(self, ta: FloatArray, q: FloatArray) -> None:
+        """Make ``(ta, q)`` the trajectory of the play controls (and the trail)."""
         self._traj = (ta, q)
         step = max(1, q.shape[0] // 400)  # a trail of at most ~400 points
         self._trail_index = np.arange(0, q.shape[0], step)
         self._trail = np.array([self._scene.tcp_pose(q[k])[:3, 3] for k in self._trail_index])
         self._trail_handle: Any = None
         self._ensure_time_controls(ta)
+
+    def _start(self, start: float) -> None:
         self._stop_play.clear()
         self._paused.clear()
-        self._play_thread = threading.Thread(target=self._run, args=(float(speed),),
-                                             daemon=True)
+        self._play_thread = threading.Thread(target=self._run, args=(self._speed,),
+                                             kwargs={"start": start}, daemon=True)
         self._play_thread.start()
-        if wait:
-            self.wait()
 
     def wait(self, timeout: float | None = None) -> None:
         """Block until :meth:`play` has finished (or ``timeout`` seconds passed)."""
@@ -333,14 +346,9 @@ class Viewer:
 
     def _toggle_pause(self) -> None:
         if self._paused.is_set():
-            self._paused.clear()
             self._play_button.label = "pause"
-            if self._play_thread is None or not self._play_thread.is_alive():
-                self._stop_play.clear()
-                self._play_thread = threading.Thread(target=self._run, args=(1.0,),
-                                                     kwargs={"start": self._time_slider.value},
-                                                     daemon=True)
-                self._play_thread.start()
+            self._stop()  # a paused thread ends within one frame
+            self._start(float(self._time_slider.value))  # at the speed play() was given
         else:
             self._paused.set()
             self._play_button.label = "play"
@@ -357,7 +365,7 @@ class Viewer:
         ta, q = self._traj
         s = ta[0] + time_from_start
         if s >= ta[-1]:
-            return np.asarray(q[-1], dtype=float)
+            return np.array(q[-1], dtype=float)
         return np.array([np.interp(s, ta, q[:, j]) for j in range(q.shape[1])])
 
     def _show_time(self, time_from_start: float) -> None:
