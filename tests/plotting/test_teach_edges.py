@@ -247,3 +247,23 @@ def test_viewer_resume_keeps_the_play_speed() -> None:
         v.wait(4.0)  # at speed 1 (the old resume) the rest took up to 6 s
         assert time.perf_counter() - start < 3.0
         np.testing.assert_allclose(v.q, q[-1])
+
+
+def test_euler_readout_flags_gimbal_lock_without_touching_the_warning_filters(monkeypatch
+                                                                              ) -> None:
+    # catch_warnings swaps the process-wide filters: a read-out in the viewer's play thread
+    # could lose another thread's warnings. The lock now comes back as a flag.
+    import warnings
+
+    def not_thread_safe(*args, **kwargs):
+        raise AssertionError("the read-out must not use warnings.catch_warnings")
+
+    model = teach_model(irb1100())
+    monkeypatch.setattr(warnings, "catch_warnings", not_thread_safe)
+    filters = list(warnings.filters)
+    locked = model.readout(np.deg2rad([0.0, 0.0, 0.0, 0.0, 90.0, 0.0]))  # tool along -z
+    free = model.readout(np.zeros(6))
+    assert warnings.filters == filters
+    assert locked["gimbal_lock"] is True and free["gimbal_lock"] is False
+    np.testing.assert_allclose(locked["euler_deg"], [0.0, 180.0, 0.0], atol=1e-9)
+    np.testing.assert_allclose(free["euler_deg"], [0.0, 90.0, 0.0], atol=1e-9)

@@ -11,7 +11,6 @@ here imports matplotlib.
 from __future__ import annotations
 
 import math
-import warnings
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
@@ -20,7 +19,6 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
-from robotik.errors import GimbalLockWarning
 from robotik.kinematics import (
     Chain,
     analytic_inverse_kinematics,
@@ -30,7 +28,9 @@ from robotik.kinematics import (
     manipulability,
     singularities,
 )
-from robotik.rotations import euler_from_matrix, matrix_from_euler
+from robotik.rotations import matrix_from_euler
+from robotik.rotations._checks import check_rotation_matrix
+from robotik.rotations._euler import euler_and_lock
 
 __all__ = ["EULER_EXTRINSIC", "EULER_SEQ", "NEAR_SINGULARITY", "TeachModel", "teach_model"]
 
@@ -187,10 +187,10 @@ def _chain(robot: Any) -> Chain:
 
 def _euler_deg(R: FloatArray) -> tuple[FloatArray, bool]:
     """Course Euler angles (deg) and whether R is at gimbal lock (then alpha carries all)."""
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always", GimbalLockWarning)
-        angles = euler_from_matrix(R, EULER_SEQ, extrinsic=EULER_EXTRINSIC)
-    locked = any(issubclass(w.category, GimbalLockWarning) for w in caught)
+    # the lock comes back as a flag: catching the warning is not thread-safe (the viewer's
+    # play thread and the main thread both make read-outs)
+    angles, locked = euler_and_lock(check_rotation_matrix(R), EULER_SEQ,
+                                    extrinsic=EULER_EXTRINSIC)
     return np.rad2deg(angles), locked
 
 

@@ -436,7 +436,32 @@ def euler_kernel(r: list[Any], axes: tuple[int, int, int], first_zero: bool, ops
 
 def _euler(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: Any
            ) -> FloatArray:
-    """Euler angles of a single item or a batch; ``entries(cols)`` gives the 9 R entries."""
+    """Euler angles of a single item or a batch; ``entries(cols)`` gives the 9 R entries.
+    Warns (:class:`GimbalLockWarning`) once if any item is at gimbal lock."""
+    out, n_lock, total = _euler_locks(arr, item_ndim, entries, seq, extrinsic)
+    if n_lock:
+        warnings.warn(
+            GimbalLockWarning(
+                f"Gimbal lock in {n_lock} of {total} rotation(s) (seq {seq!r}): only the sum "
+                f"or difference of the first and third angle is determined; the third angle "
+                f"is set to 0 and the first carries the whole rotation"
+            ),
+            stacklevel=3,
+        )
+    return out
+
+
+def euler_and_lock(R: FloatArray, seq: str, *, extrinsic: bool) -> tuple[FloatArray, bool]:
+    """Euler angles of one checked rotation matrix and whether it is at gimbal lock,
+    without a warning (for read-outs that show the lock themselves; catching the warning
+    with ``warnings.catch_warnings`` is not thread-safe)."""
+    out, n_lock, _ = _euler_locks(R, 2, _identity, seq, extrinsic)
+    return out, bool(n_lock)
+
+
+def _euler_locks(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: Any
+                 ) -> tuple[FloatArray, int, int]:
+    """The angles of :func:`_euler`, the number of items at gimbal lock and of all items."""
     axes, reverse = _intrinsic(seq, extrinsic)
     if arr.ndim == item_ndim:
         a, b, c, lock = euler_kernel(entries(arr.reshape(-1).tolist()), axes, reverse, FLOAT)
@@ -452,16 +477,7 @@ def _euler(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: A
 
         out = run_items(kernel, arr, item_ndim, 3)
         n_lock, total = sum(counts), math.prod(arr.shape[: arr.ndim - item_ndim])
-    if n_lock:
-        warnings.warn(
-            GimbalLockWarning(
-                f"Gimbal lock in {n_lock} of {total} rotation(s) (seq {seq!r}): only the sum "
-                f"or difference of the first and third angle is determined; the third angle "
-                f"is set to 0 and the first carries the whole rotation"
-            ),
-            stacklevel=3,
-        )
-    return out
+    return out, n_lock, total
 
 
 def euler_from_matrix(
