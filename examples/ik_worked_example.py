@@ -39,9 +39,19 @@ T_goal = T.copy()
 T_goal[2, 3] -= 0.10
 path = cartesian_path(robot, T, T_goal, 21)
 print(f"\ncartesian_path: {path.message}")
-# ... but a line to the same position with the wrist flipped must pass q5 = 0
+# ... a line to the pose of the flipped wrist passes close to q5 = 0 (q4 and q6 turn half a
+# turn in a short piece): 41 steps are too coarse, 401 follow it in the same configuration
 flipped = robot.forward_kinematics(np.deg2rad([20, 10, -30, 40, -50, 60]))
 try:
     cartesian_path(robot, T, flipped, 41)
 except SingularityError as err:
     print(f"cartesian_path to the flipped wrist: {err}")
+close = cartesian_path(robot, T, flipped, 401)
+print(f"with 401 steps: {close.message}")
+# ... and a line through q5 = 0 needs a configuration change, whatever the steps
+T_a = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, 40, 0]))
+T_b = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, -40, 0]))
+try:
+    cartesian_path(robot, T_a, T_b, 401)
+except SingularityError as err:
+    print(f"cartesian_path through q5 = 0: {err}")

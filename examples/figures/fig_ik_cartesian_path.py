@@ -1,4 +1,5 @@
-"""Singularity factors along two straight lines: one stays regular, one crosses q5 = 0."""
+"""Singularity factors along three straight lines: regular, close to q5 = 0 (the joints
+stay continuous with more steps) and through q5 = 0 (a configuration change)."""
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -15,11 +16,15 @@ def make_figure():
     T_down[2, 3] -= 0.10
     flipped = robot.forward_kinematics(np.deg2rad([20, 10, -30, 40, -50, 60]))
     fine = cartesian_path(robot, T0, T_down, 41)
-    bad = cartesian_path(robot, T0, flipped, 41, on_failure="report")
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.6), sharey=True, layout="constrained")
+    close = cartesian_path(robot, T0, flipped, 401)
+    T_a = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, 40, 0]))
+    T_b = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, -40, 0]))
+    across = cartesian_path(robot, T_a, T_b, 41, on_failure="report")
+    fig, axes = plt.subplots(1, 3, figsize=(13, 3.6), sharey=True, layout="constrained")
     names = ("wrist |sin q5|", "elbow |sin(theta3 + psi3)|", "shoulder |r| / reach")
     for ax, path, title in ((axes[0], fine, "10 cm straight down: regular"),
-                            (axes[1], bad, "to the flipped wrist: stops at q5 = 0")):
+                            (axes[1], close, "to the flipped wrist: close to q5 = 0"),
+                            (axes[2], across, "q5 from 40 to -40 deg: through q5 = 0")):
         for j, name in enumerate(names):
             ax.plot(path.s, path.factors[:, j], label=name)
         if path.step is not None:

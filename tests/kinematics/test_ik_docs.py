@@ -34,12 +34,19 @@ def test_page_code_blocks_run() -> None:
     namespace: dict[str, object] = {}
     for i, block in enumerate(blocks):
         exec(compile(block, f"inverse_kinematics.md block {i}", "exec"), namespace)
-    report = namespace["report"]
-    # the values the block quotes in its comment
+    report, fine, across = namespace["report"], namespace["fine"], namespace["across"]
+    # the values the block quotes in its comments
     assert (report.success, report.step, report.singularity, report.cfx_after) == (
-        False, 19, "wrist", 1)
-    assert "wrist singularity at step 19 of 41" in report.message
-    assert "configuration change cfx 0 -> cfx 1" in report.message
+        False, 19, "wrist", None)
+    assert "passing close to the wrist singularity" in report.message
+    assert "without crossing it" in report.message
+    assert np.nanmin(report.factors[:, 0]) > 0.025
+    assert fine.success and fine.cfx == 0
+    np.testing.assert_allclose(np.rad2deg(fine.q[-1]), [20, 10, -30, 220, 50, -120],
+                               atol=1e-9)
+    assert (across.step, across.singularity, across.cfx_after) == (20, "wrist", 1)
+    assert "wrist singularity at step 20 of 41" in across.message
+    assert "configuration change cfx 0 -> cfx 1" in across.message
 
 
 def test_confdata_table_is_the_output() -> None:

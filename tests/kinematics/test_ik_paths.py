@@ -45,20 +45,27 @@ def test_regular_line_is_straight_and_in_one_configuration(robot) -> None:
     assert np.all(robot.within_limits(path.q))
 
 
-def test_path_through_the_wrist_singularity_raises_with_step(robot) -> None:
+def test_path_close_to_the_wrist_singularity_raises_with_step(robot) -> None:
     qa = np.deg2rad([10, 20, -30, 30, 20, 40])
     qb = qa.copy()
-    qb[4] = -qb[4]  # the same arm, wrist flipped to q5 < 0
-    with pytest.raises(SingularityError, match=r"wrist singularity at step 20 of 41"):
-        cartesian_path(robot, robot.forward_kinematics(qa), robot.forward_kinematics(qb), 41)
-    path = cartesian_path(robot, robot.forward_kinematics(qa), robot.forward_kinematics(qb),
-                          41, on_failure="report")
+    qb[4] = -qb[4]  # the same pose as q5 = +20 deg with q4 and q6 turned by half a turn
+    Ta, Tb = robot.forward_kinematics(qa), robot.forward_kinematics(qb)
+    with pytest.raises(SingularityError, match=r"step 19 to step 20 of 41 .* close to the "
+                                               r"wrist singularity"):
+        cartesian_path(robot, Ta, Tb, 41)
+    path = cartesian_path(robot, Ta, Tb, 41, on_failure="report")
     assert not path.success and path.singularity == "wrist" and path.step == 20
-    # the configuration change it would need: q5 changes sign, cfx 0 -> 1
-    assert path.cfx == 0 and path.cfx_after == 1
-    assert "configuration change cfx 0 -> cfx 1" in path.message
+    # the line passes |sin q5| = 0.0037 from the singular set, it does not cross it: no
+    # configuration change is needed, the joints are continuous in cfx 0
+    assert path.cfx == 0 and path.cfx_after is None
+    assert "without crossing it" in path.message
     assert np.isnan(path.q[20:]).all() and not np.isnan(path.q[:20]).any()
     assert path.factors[20, 0] < 0.01  # |sin q5| at the middle
+    fine = cartesian_path(robot, Ta, Tb, 401)  # more steps: the same line succeeds in cfx 0
+    assert fine.success and fine.cfx == 0 and np.nanmin(fine.factors[:, 0]) > 3e-3
+    np.testing.assert_allclose(np.rad2deg(fine.q[-1]), [10, 20, -30, 210, 20, -140],
+                               atol=1e-9)
+    np.testing.assert_allclose(robot.forward_kinematics(fine.q[-1]), Tb, atol=1e-12)
 
 
 def test_path_through_axis_1_is_a_shoulder_singularity(robot) -> None:

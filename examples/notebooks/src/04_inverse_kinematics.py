@@ -110,8 +110,12 @@ rplt.plot_configurations(robot, sols);
 # %% [markdown]
 # ## Exercise 4.3: a straight line keeps its configuration
 #
-# Move the TCP 10 cm down in configuration cfx 0; then try a move whose end needs the
-# flipped wrist: the path must cross the wrist singularity and is refused.
+# Move the TCP 10 cm down in configuration cfx 0. Then move to the pose of the flipped
+# wrist (q5 = -50 deg): in cfx 0 that pose has q5 = +50 deg with q4 and q6 turned by half a
+# turn, so the line needs no configuration change, but it passes close to q5 = 0, where q4
+# and q6 turn fast. With 41 steps the joints jump and the path is refused ("without
+# crossing it"); with 401 steps it succeeds. A line that really crosses q5 = 0 (here: q5
+# from 40 to -40 deg in the plane of the arm) is refused with any number of steps.
 
 # %%
 path = cartesian_path(robot, T, trans_z(-0.10) @ T, 21, cfx=0)
@@ -124,6 +128,16 @@ try:
     cartesian_path(robot, T, T_flip, 41, cfx=0)
 except SingularityError as err:
     print("refused:", err)
+close = cartesian_path(robot, T, T_flip, 401, cfx=0)
+print("401 steps:", close.success, "ends at", np.rad2deg(close.q[-1]).round(1), "deg,",
+      "smallest |sin q5|", close.factors[:, 0].min().round(4))
+
+# %%
+T_a = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, 40, 0]))
+T_b = robot.forward_kinematics(np.deg2rad([0, 10, -20, 0, -40, 0]))
+for steps in (41, 401):
+    across = cartesian_path(robot, T_a, T_b, steps, on_failure="report")
+    print(steps, "steps:", across.success, across.singularity, "cfx after:", across.cfx_after)
 
 # %% [markdown]
 # ## Exercise 4.4: the closed form of the IRB 1100, step by step (OPW)

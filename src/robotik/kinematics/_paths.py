@@ -23,8 +23,15 @@ from robotik.transforms import check_pose
 
 from ._chain import ChainLike, as_chain
 from ._forward import forward_kinematics
-from ._ik import _name, analytic_inverse_kinematics, confdata_from_joints, opw_geometry
+from ._ik import (
+    LIMIT_TOL,
+    _name,
+    analytic_inverse_kinematics,
+    confdata_from_joints,
+    opw_geometry,
+)
 from ._opw import solve
+from ._opw_geometry import OPWGeometry
 
 __all__ = ["CartesianPath", "cartesian_path"]
 
@@ -39,6 +46,10 @@ _START_TOL = 1e-6
 #: |epsilon_0 . epsilon_1| at or below this (rounding level) is a half turn, whose slerp
 #: direction is not determined by the two poses
 _HALF_TURN_TOL = 1e-12
+#: a joint change (rad) that survives bisecting a jump down to the rounding level of s is a
+#: discontinuity: a crossing of the wrist or shoulder singular set flips joints by pi
+_CROSSING_JUMP = 1.0
+_BISECTIONS = 60
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,13 +76,16 @@ class CartesianPath:
     step : int or None
         The first step that failed.
     singularity : str or None
-        ``"wrist"``, ``"elbow"`` or ``"shoulder"`` when the path fails at a singularity.
+        ``"wrist"``, ``"elbow"`` or ``"shoulder"`` when the path fails at or next to a
+        singularity (a step below ``singular_tol`` or a joint jump beside one).
     message : str
         What happened.
     cfx_after : int or None
-        At a singularity: the configuration a continuous joint motion along the line
-        continues in beyond it (``cfx`` with the singularity's bit flipped), i.e. the
-        configuration change the line would need.
+        Where the line crosses the singular set: the configuration a continuous joint motion
+        along the line continues in beyond it (``cfx`` with the singularity's bit flipped),
+        i.e. the configuration change the line would need. None where the joints only move
+        faster than ``max_joint_step`` close to a wrist or shoulder singularity without
+        crossing it (the joint path is continuous there: more steps solve it).
 
     Examples
     --------
@@ -123,6 +137,37 @@ def _unwrap(q: FloatArray, q_first: FloatArray) -> FloatArray:
     out: FloatArray = q_first + np.concatenate([np.zeros((1, q.shape[1])),
                                                 np.cumsum(d, axis=0)])
     return out
+
+
+def _crosses(geometry: OPWGeometry, T0: FloatArray, T1: FloatArray, conf: int,
+             s_a: float, s_b: float, q_a: FloatArray, q_b: FloatArray) -> bool:
+    """Whether the joint path of configuration ``conf`` is discontinuous between the path
+    parameters ``s_a`` and ``s_b`` (joint values ``q_a``, ``q_b``): the line crosses a
+    wrist or shoulder singular set there (q4 and q6, or q1, flip by 180 deg) rather than
+    passing close to it with fast but continuous joints.
+
+    Bisects towards the larger joint change until the interval is at the rounding level of
+    ``s``; a discontinuity keeps its jump (of about pi), a continuous motion shrinks it.
+    """
+    params = geometry.parameters
+    d = q_b - q_a
+    gap = float(np.abs(d - _TWO_PI * np.round(d / _TWO_PI)).max())
+    for _ in range(_BISECTIONS):
+        s_m = 0.5 * (s_a + s_b)
+        if not s_a < s_m < s_b:
+            break
+        T_m = geometry.flange_poses(_interpolate(T0, T1, np.array([s_m])))[0]
+        q_m = solve(params, T_m, q_a)[0][conf]
+        if np.isnan(q_m).any():
+            return True
+        d_a, d_b = q_m - q_a, q_b - q_m
+        d_a = np.abs(d_a - _TWO_PI * np.round(d_a / _TWO_PI)).max()
+        d_b = np.abs(d_b - _TWO_PI * np.round(d_b / _TWO_PI)).max()
+        if d_a >= d_b:
+            s_b, q_b, gap = s_m, q_m, float(d_a)
+        else:
+            s_a, q_a, gap = s_m, q_m, float(d_b)
+    return gap > _CROSSING_JUMP
 
 
 def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_steps: int, *,
@@ -251,7 +296,11 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
     q_first = q_seed + _TWO_PI * np.round((np.asarray(q_first) - q_seed) / _TWO_PI)
     q = _unwrap(np.where(missing[:, None], 0.0, q_raw), q_first)
     dq = np.abs(np.diff(q, axis=0)).max(axis=-1)
-    inside = np.asarray(np.all((q >= chain.lower) & (q <= chain.upper), axis=-1))
+    # a joint at its limit comes back within rounding of it (as in the analytic IK): count
+    # LIMIT_TOL beyond a limit as at the limit, and clip it in
+    lower, upper = chain.lower, chain.upper
+    inside = np.asarray(np.all((q >= lower - LIMIT_TOL) & (q <= upper + LIMIT_TOL), axis=-1))
+    q = np.where(inside[:, None], np.clip(q, lower, upper), q)
     singular = np.asarray((factors < tol).any(axis=-1))
     jumps = np.concatenate([[False], dq > jump])
     bad = missing | singular | jumps | ~inside
@@ -269,15 +318,26 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
     elif singular[k] or jumps[k]:
         window = factors[max(k - 1, 0):k + 1].min(axis=0)
         kind = _TYPES[int(np.argmin(window))]
-        after = conf ^ _BITS[kind]
-        what = "passes the" if singular[k] else "jumps across the"
-        reason = (f"the path {what} {kind} singularity at step {k} of {s.size} (s = "
-                  f"{s[k]:.3f}, factors {np.round(window, 6).tolist()}): beyond it the line "
-                  f"continues in another configuration, a configuration change cfx {conf} -> "
-                  f"cfx {after}")
         error = SingularityError
+        if (not singular[k] and kind != "elbow"
+                and not _crosses(geometry, T0, T1, conf, float(s[k - 1]), float(s[k]),
+                                 q[k - 1], q[k])):
+            # fast but continuous: the line passes close to the singular set, not through
+            reason = (f"the joints move by {dq[k - 1]:.3g} rad from step {k - 1} to step {k} "
+                      f"of {s.size} (more than max_joint_step = {jump:.3g}) passing close to "
+                      f"the {kind} singularity (s = {s[k]:.3f}, factors "
+                      f"{np.round(window, 6).tolist()}) without crossing it: the joints stay "
+                      "continuous in this configuration; use more steps or a larger "
+                      "max_joint_step")
+        else:
+            after = conf ^ _BITS[kind]
+            what = "passes the" if singular[k] else "jumps across the"
+            reason = (f"the path {what} {kind} singularity at step {k} of {s.size} (s = "
+                      f"{s[k]:.3f}, factors {np.round(window, 6).tolist()}): beyond it the "
+                      f"line continues in another configuration, a configuration change cfx "
+                      f"{conf} -> cfx {after}")
     else:
-        j = int(np.argmax((q[k] < chain.lower) | (q[k] > chain.upper)))
+        j = int(np.argmax((q[k] < lower - LIMIT_TOL) | (q[k] > upper + LIMIT_TOL)))
         reason = (f"joint {j + 1} leaves its range at step {k} ({np.rad2deg(q[k, j]):.1f} "
                   "deg)")
         error = UnreachablePoseError

@@ -28,6 +28,9 @@ __all__ = ["ResolvedRateResult", "joint_velocities", "resolved_rate"]
 FloatArray = NDArray[np.float64]
 Method = Literal["inverse", "pinv", "dls"]
 _METHODS = ("inverse", "pinv", "dls")
+#: DLS solves its normal equations J J^T + lam^2 I while their condition number stays below
+#: this (about 8 of 16 digits kept), else it takes the SVD form
+_NORMAL_COND = 1e8
 
 
 def _check_method(method: str) -> Method:
@@ -69,7 +72,9 @@ def joint_velocities(J: ArrayLike, x_dot: ArrayLike, *, method: Method = "invers
     ------
     SingularityError
         ``method="inverse"`` at a singular J (the message gives the smallest singular value),
-        or ``method="dls"`` with ``damping=0`` at a singular J.
+        or ``method="dls"`` with ``damping=0`` at a singular J (``sigma_min <= tol *
+        sigma_max``, as for ``"inverse"``) or with more rows than columns (``J J^T`` is then
+        singular).
     ValueError
         Bad shapes, NaN/inf, an unknown method, or ``method="inverse"`` with a non-square J.
 
@@ -125,21 +130,36 @@ def joint_velocities(J: ArrayLike, x_dot: ArrayLike, *, method: Method = "invers
     if method == "pinv":
         return np.asarray(np.einsum("...ij,...j->...i", np.linalg.pinv(Ja, rcond=tol), xd))
     lam = check_scalar(damping, "damping", nonnegative=True)
+    if lam == 0.0:  # undamped: J^T (J J^T)^-1 needs an invertible J J^T
+        if m > n:
+            raise SingularityError(
+                f"J J^T ({m} x {m}) of a J with shape {Ja.shape[-2:]} has rank at most "
+                f"{n} < {m}, and damping = 0 does not regularize it; use damping > 0 or "
+                "method='pinv'")
+        raise_if_singular(Ja, tol, " and damping = 0 does not regularize it; use damping > 0")
     s = np.linalg.svd(Ja, compute_uv=False)
     if np.any(s[..., -1] < lam):
         warnings.warn(
             f"damped least squares near a singularity: smallest singular value "
             f"{float(np.min(s[..., -1])):.3g} < damping {lam:.3g}", SingularityWarning,
             stacklevel=2)
+    lam2 = lam * lam
+    if s.ndim == 1:  # one J: on floats
+        top, low = float(s[0]), float(s[-1])
+        ill = (low * low + lam2) * _NORMAL_COND < top * top + lam2
+    else:
+        ill = bool(np.any((s[..., -1] ** 2 + lam2) * _NORMAL_COND < s[..., 0] ** 2 + lam2))
+    if m > n or ill:
+        # from the SVD J = U S V^T: J^T (J J^T + lam^2 I)^-1 = V S (S^2 + lam^2)^-1 U^T,
+        # exact for every shape; the normal equations below square the condition number of
+        # J, which loses every digit near a singularity when lam is small against sigma_max
+        U, s, Vt = np.linalg.svd(Ja, full_matrices=False)
+        y = s / (s * s + lam2) * np.einsum("...ji,...j->...i", U, xd)
+        return np.asarray(np.einsum("...ji,...j->...i", Vt, y))
     JT = np.swapaxes(Ja, -1, -2)
-    A = Ja @ JT + lam**2 * np.eye(m)
+    A = Ja @ JT + lam2 * np.eye(m)
     b = np.broadcast_to(xd, (*batch, m))
-    try:
-        y = np.linalg.solve(A, b[..., None])[..., 0]
-    except np.linalg.LinAlgError:
-        raise SingularityError(
-            f"Jacobian is singular (smallest singular value {float(np.min(s[..., -1])):.3g}) "
-            f"and damping = {lam:.3g} does not regularize it; use damping > 0") from None
+    y = np.linalg.solve(A, b[..., None])[..., 0]
     return np.asarray(np.einsum("...ij,...j->...i", JT, y))
 
 
