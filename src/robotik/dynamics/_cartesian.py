@@ -12,7 +12,7 @@ from robotik.errors import SingularityError
 from robotik.kinematics import ChainLike, as_chain, jacobian, jacobian_derivative, raise_if_singular
 
 from ._batch import GRAVITY, check_states
-from ._forward import solve_spd
+from ._kernels import NOT_POSITIVE_DEFINITE
 from ._terms import friction_torques, gravity_torques, mass_matrix, velocity_torques
 
 __all__ = ["CartesianDynamics", "cartesian_dynamics", "jacobian_derivative_times_velocity"]
@@ -173,8 +173,13 @@ def cartesian_dynamics(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
         \\mu = \\Lambda (J M^{-1}(V\\dot\\theta + F) - \\dot J\\dot\\theta), \\quad
         p = \\Lambda J M^{-1} G,
 
-    and :math:`\\tau = J^T(\\Lambda\\ddot x + \\mu + p)`. ``M^{-1}`` is applied by Cholesky
-    solves. Here f is the wrench the drives produce at the TCP (no contact).
+    and :math:`\\tau = J^T(\\Lambda\\ddot x + \\mu + p)`. Neither ``M^{-1}`` nor
+    ``J M^{-1} J^T`` is formed: with the Cholesky factor ``M = L L^T`` and the QR
+    factorization ``L^{-1} J^T = Q R``, ``J M^{-1} J^T = R^T R``, so
+    ``Lambda = R^{-1} R^{-T}`` and ``M^{-1} J^T Lambda = L^{-T} Q R^{-T}``. The error of
+    Lambda then grows with ``cond(J)``, not ``cond(J)^2`` (near a singularity the product
+    ``J M^{-1} J^T`` would lose every digit). Here f is the wrench the drives produce at
+    the TCP (no contact).
 
     Examples
     --------
@@ -193,23 +198,29 @@ def cartesian_dynamics(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
     qda = np.broadcast_to(qda, (*batch, n))
     J = jacobian(chain, qa, frame="world")
     M = mass_matrix(chain, qa)
-    # M^-1 J^T: one Cholesky factorization per state, the 6 rows of J as right-hand sides
-    Minv_JT = np.swapaxes(solve_spd(M, J), -1, -2)
+    try:
+        L = np.linalg.cholesky(M)  # M = L L^T
+    except np.linalg.LinAlgError:
+        raise SingularityError(NOT_POSITIVE_DEFINITE) from None
     if n < 6:
         raise SingularityError(f"J M^-1 J^T (6 x 6) is singular with fewer than 6 joints, "
                                f"got {n}: the TCP cannot be accelerated in every direction")
     raise_if_singular(J, _SINGULAR_TOL, ": a singular configuration, J M^-1 J^T has no "
                       "inverse")
-    A = J @ Minv_JT  # J M^-1 J^T, positive definite for a J of full row rank
-    Lambda = np.swapaxes(solve_spd(A, np.broadcast_to(np.eye(6), A.shape)), -1, -2)
+    # J M^-1 J^T = B^T B with B = L^-1 J^T = Q R (reduced QR), so Lambda = R^-1 R^-T: never
+    # forming J M^-1 J^T keeps cond(J) from being squared: Lambda's relative error is about
+    # cond(J) eps instead of cond(J)^2 eps (all digits lost near a singularity)
+    Q, R = np.linalg.qr(np.linalg.solve(L, np.swapaxes(J, -1, -2)))
+    R_inv_T = np.swapaxes(np.linalg.inv(R), -1, -2)
+    Lambda = np.swapaxes(R_inv_T, -1, -2) @ R_inv_T
     Lambda = 0.5 * (Lambda + np.swapaxes(Lambda, -1, -2))
     h_v = velocity_torques(chain, qa, qda)
     if chain.canonical_inertials.has_friction:
         h_v = h_v + friction_torques(chain, qda)
     G = gravity_torques(chain, qa, gravity=gravity)
     jdqd = jacobian_derivative_times_velocity(chain, qa, qda)
-    # Lambda J M^-1 x = (M^-1 J^T Lambda)^T x
-    K = Minv_JT @ Lambda  # (..., n, 6)
+    # Lambda J M^-1 x = K^T x with K = M^-1 J^T Lambda = L^-T Q R^-T
+    K = np.linalg.solve(np.swapaxes(L, -1, -2), Q @ R_inv_T)  # (..., n, 6)
     mu = np.einsum("...ia,...i->...a", K, h_v) - np.einsum("...ab,...b->...a", Lambda, jdqd)
     p = np.einsum("...ia,...i->...a", K, G)
     return CartesianDynamics(Lambda=Lambda, mu=mu, p=p, J=J, J_dot_qd=jdqd)

@@ -13,17 +13,17 @@ __all__ = ["combine_inertias", "with_friction", "with_payload"]
 FloatArray = NDArray[np.float64]
 
 
-def combine_inertias(m1: float, c1: FloatArray, I1: FloatArray, m2: float, c2: FloatArray,
-                     I2: FloatArray) -> tuple[float, FloatArray, FloatArray]:
+def combine_inertias(m1: float, c1: ArrayLike, I1: ArrayLike, m2: float, c2: ArrayLike,
+                     I2: ArrayLike) -> tuple[float, FloatArray, FloatArray]:
     """Mass, centre of mass and inertia (about the new COM) of two rigidly joined bodies.
 
     Parameters
     ----------
     m1, m2 : float
         Masses (kg), >= 0.
-    c1, c2 : ndarray, shape (3,)
+    c1, c2 : array_like, shape (3,)
         Centres of mass (m), in one common frame.
-    I1, I2 : ndarray, shape (3, 3)
+    I1, I2 : array_like, shape (3, 3)
         Inertias about the own centre of mass (kg m^2), axes of the common frame.
 
     Returns
@@ -34,6 +34,11 @@ def combine_inertias(m1: float, c1: FloatArray, I1: FloatArray, m2: float, c2: F
         Common centre of mass (the origin if both masses are zero).
     I : ndarray, shape (3, 3)
         Inertia about ``c``.
+
+    Raises
+    ------
+    ValueError
+        On a negative mass, NaN or inf, or a bad shape (naming the argument).
 
     Notes
     -----
@@ -50,11 +55,15 @@ def combine_inertias(m1: float, c1: FloatArray, I1: FloatArray, m2: float, c2: F
     >>> m, c.tolist(), np.diag(I).tolist()
     (2.0, [1.0, 0.0, 0.0], [0.0, 2.0, 2.0])
     """
+    m1, m2 = check_scalar(m1, "m1", nonnegative=True), check_scalar(m2, "m2", nonnegative=True)
+    c1, c2 = check_vector(c1, "c1", 3), check_vector(c2, "c2", 3)
+    I1 = check_array(I1, "I1", (3, 3), batch=False)
+    I2 = check_array(I2, "I2", (3, 3), batch=False)
     m = m1 + m2
     if m == 0.0:
         return 0.0, np.zeros(3), I1 + I2
     c = (m1 * c1 + m2 * c2) / m
-    out = np.array(I1 + I2, dtype=float)
+    out = I1 + I2
     for mk, ck in ((m1, c1), (m2, c2)):
         d = ck - c
         out += mk * (float(d @ d) * np.eye(3) - np.outer(d, d))

@@ -286,7 +286,10 @@ def simulate(
         Start and end time (s). Default for a controller with a reference trajectory
         (``torque.trajectory``): that trajectory's time span.
     dt : float, optional
-        Step (s); default 1 ms. The grid has ``N = round((t1 - t0) / dt)`` equal steps.
+        Largest step (s); default 1 ms. The grid has ``N = ceil((t1 - t0) / dt)`` equal steps
+        (up to a relative rounding tolerance of 1e-9, so a ``dt`` that divides the span gives
+        exactly ``(t1 - t0) / dt`` of them) of ``(t1 - t0) / N <= dt`` each, the last sample
+        at exactly ``t1``; ``SimulationResult.dt`` is the step used.
     method : {"rk4", "euler"}
         Classical fixed-step Runge-Kutta (4th order) or semi-implicit (symplectic) Euler.
     gravity : array_like, shape (3,)
@@ -300,7 +303,8 @@ def simulate(
     Raises
     ------
     ValueError
-        On bad shapes, NaN, a non-positive step or an unknown method, or no t_span.
+        On bad shapes, NaN, a non-positive step or an unknown method, or no t_span; if the
+        state stops being finite (a step too large for the model, or unbounded torques).
     TypeError
         If ``torque`` is a JointTrajectory (a motion, not a torque).
     SingularityError
@@ -313,7 +317,8 @@ def simulate(
     docstring): no chattering, no creep, and a joint at rest stays at rest while the other
     torques on it stay within its Coulomb level. Without Coulomb friction RK4's energy error
     is O(dt^4) (about 1e-9 relative for the IRB 1100 over 1 s at 1 ms); with friction the
-    energy decreases.
+    energy decreases. The torques are applied as given: the chain's ``effort_limits`` (and
+    joint position limits) are not enforced here, so saturate in the controller.
 
     Examples
     --------
@@ -347,7 +352,11 @@ def simulate(
         t_span = (float(reference.breaks[0]), float(reference.breaks[-1]))
     t0, t1 = check_time_span(t_span)
     h = 1e-3 if dt is None else check_scalar(dt, "dt", positive=True)
-    steps = max(1, round((t1 - t0) / h))
+    ratio = (t1 - t0) / h
+    # the fewest equal steps no longer than dt (a span that dt divides, up to rounding in
+    # t1 - t0, keeps its count): rounding to the nearest count would lengthen the step by
+    # up to half of dt and could take an explicit integrator past its stability limit
+    steps = max(1, math.ceil(ratio * (1.0 - 1e-9)))
     h = (t1 - t0) / steps
     source = _torque_source(torque, n, steps)
     all_free = [True] * n
@@ -355,6 +364,7 @@ def simulate(
     sticky = coulomb > 0
 
     T = t0 + h * np.arange(steps + 1, dtype=np.float64)
+    T[-1] = t1  # exactly the requested end (t0 + h N can miss it by a rounding error)
     Q = np.empty((steps + 1, n))
     QD = np.empty((steps + 1, n))
     QDD = np.empty((steps + 1, n))
@@ -391,6 +401,14 @@ def simulate(
             stuck[joint] = False
         return direction, stuck, tau, qdd
 
+    def diverged(t: float, q: list[float], qd: list[float]) -> ValueError:
+        """The error for a state that left the finite numbers in the step from t (q, qd)."""
+        return ValueError(
+            f"Expected dt small enough for a stable integration (or bounded torques), got "
+            f"dt = {h:.6g} s: the state is no longer finite after the step from t = {t:.6g} s "
+            f"(q = [{', '.join(f'{v:.3g}' for v in q)}], qd = "
+            f"[{', '.join(f'{v:.3g}' for v in qd)}]); use a smaller dt")
+
     def accel(t: float, k: int, q: list[float], qd: list[float], direction: list[float],
               free: list[bool]) -> FloatArray:
         return np.array(dyn.accelerations(source(k, t, np.array(q), np.array(qd)), q, qd,
@@ -410,12 +428,18 @@ def simulate(
             q_new = qa + h * v_new
         else:
             k1v = a1
-            q2, v2 = qa + 0.5 * h * va, va + 0.5 * h * k1v
-            k2v = accel(t + 0.5 * h, k, q2.tolist(), v2.tolist(), direction, free)
-            q3, v3 = qa + 0.5 * h * v2, va + 0.5 * h * k2v
-            k3v = accel(t + 0.5 * h, k, q3.tolist(), v3.tolist(), direction, free)
-            q4, v4 = qa + h * v3, va + h * k3v
-            k4v = accel(t + h, k, q4.tolist(), v4.tolist(), direction, free)
+            q2 = v2 = q3 = v3 = q4 = v4 = va
+            try:
+                q2, v2 = qa + 0.5 * h * va, va + 0.5 * h * k1v
+                k2v = accel(t + 0.5 * h, k, q2.tolist(), v2.tolist(), direction, free)
+                q3, v3 = qa + 0.5 * h * v2, va + 0.5 * h * k2v
+                k3v = accel(t + 0.5 * h, k, q3.tolist(), v3.tolist(), direction, free)
+                q4, v4 = qa + h * v3, va + h * k3v
+                k4v = accel(t + h, k, q4.tolist(), v4.tolist(), direction, free)
+            except ValueError:  # math.sin(inf), or a controller refusing a non-finite state
+                if not np.isfinite(np.concatenate([q2, v2, q3, v3, q4, v4])).all():
+                    raise diverged(t, q, qd) from None
+                raise
             q_new = qa + (h / 6.0) * (va + 2.0 * v2 + 2.0 * v3 + v4)
             v_new = va + (h / 6.0) * (k1v + 2.0 * k2v + 2.0 * k3v + k4v)
         v_new[stuck] = 0.0
@@ -430,7 +454,10 @@ def simulate(
             frac = np.divide(v0, denom, out=np.zeros_like(v0), where=denom != 0.0)
             q_new[stopped] = qa[stopped] + 0.5 * v0 * frac * h
             v_new = dyn.stop(q_new.tolist(), v_new, stopped | stuck)
-        q, qd = q_new.tolist(), v_new.tolist()
+        q_next, qd_next = q_new.tolist(), v_new.tolist()
+        if not math.isfinite(sum(q_next) + sum(qd_next)):  # (or so large that the sum overflows)
+            raise diverged(t, q, qd)
+        q, qd = q_next, qd_next
     energy = mechanical_energy(chain, Q, QD, gravity=gravity)
     return SimulationResult(t=T, q=Q, qd=QD, qdd=QDD, tau=TAU, energy=energy, stuck=STUCK,
                             method=method, dt=h)
