@@ -57,7 +57,22 @@ def measurement_or_nan(z: ArrayLike | None, m: int, batch: tuple[int, ...]) -> F
         z_ = z_[None]
     if z_.ndim == 0 or z_.shape[-1] != m or (not all_finite(z_) and np.isinf(z_).any()):
         check_measurement(z_, m)
+    if z_.shape[:-1] != batch:
+        check_batch(z_.shape, batch)
     return z_
+
+
+def check_batch(shape: tuple[int, ...], batch: tuple[int, ...]) -> None:
+    """A measurement of ``shape`` must broadcast to the filter's batch without changing it:
+    an extra leading axis (a column ``[[z]]`` for one filter, a stack of z for one filter)
+    would otherwise turn the filter's state into a batch or an outer sum."""
+    try:
+        fits = np.broadcast_shapes(shape[:-1], batch) == batch
+    except ValueError:
+        fits = False
+    if not fits:
+        raise ValueError(f"Expected z with shape {(*batch, shape[-1])} (the filter's batch "
+                         f"shape {batch}, m = {shape[-1]}), got shape {shape}")
 
 
 class DiscardedHistory(list[Any]):

@@ -76,3 +76,22 @@ def check_measurement(z: ArrayLike, m: int) -> FloatArray:
     if np.any(np.isinf(arr)):
         raise ValueError("Expected z with finite entries or NaN for missing ones, got inf")
     return arr
+
+
+def check_innovation(y: FloatArray, z: FloatArray, m: int, name: str) -> NDArray[np.bool_] | bool:
+    """The innovation ``y = residual(z, z_pred)`` (..., m) of a nonlinear filter; returns the
+    mask of missing components (False: none is missing).
+
+    y may be NaN only where z is (a missing component): a NaN that the residual makes of a
+    finite z would silently leave that component out, an inf would make x and P NaN.
+    """
+    if y.shape[-1:] != (m,):
+        raise ValueError(f"Expected {name} to return shape (..., {m}) like z, got shape "
+                         f"{y.shape}")
+    if all_finite(y):
+        return False
+    missing = np.isnan(y)
+    if np.isinf(y).any() or (missing & ~np.isnan(z)).any():
+        raise ValueError(f"Expected {name} to return finite values where z is finite (NaN "
+                         f"only for missing components of z), got {y!r} for z = {z!r}")
+    return missing

@@ -16,6 +16,11 @@ FloatArray = NDArray[np.float64]
 
 def _normalized_square(e: FloatArray, C: FloatArray, name: str) -> FloatArray:
     try:
+        np.broadcast_shapes(e.shape[:-1], C.shape[:-2])
+    except ValueError:
+        raise ValueError(f"Expected {name} with a batch shape broadcastable to the errors' "
+                         f"{e.shape[:-1]}, got shape {C.shape}") from None
+    try:
         sol = np.linalg.solve(C, e[..., None])[..., 0]
     except np.linalg.LinAlgError:
         raise ValueError(f"Expected {name} positive definite, got a singular matrix") from None

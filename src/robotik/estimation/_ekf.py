@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 from robotik._validation import check_scalar
 
 from ._base import FilterBase, measurement_or_nan
-from ._checks import check_covariance, check_model_output
+from ._checks import check_covariance, check_innovation, check_model_output
 from ._linalg import mm, tr
 from ._linear import Correction, JosephForm, Prediction, innovation_update
 from ._residuals import numerical_jacobian
@@ -219,11 +219,12 @@ class ExtendedKalmanFilter(FilterBase):
                              f"{z_pred.shape}")
         check_model_output(z_pred, "h(x)")  # NaN here would pass for a dropped sample
         y = np.asarray(self.residual(z_, z_pred), dtype=np.float64)
+        missing = check_innovation(y, z_, m, "residual(z, h(x))")
         joseph = None
         if R is None:  # the filter's own sensor: reuse the Joseph form's work arrays
             joseph = self._joseph
             if joseph is None or not joseph.fits(H, R_, self._P):
                 joseph = self._joseph = JosephForm(H, R_, self._P.shape[:-2], fixed_H=False)
-        result = innovation_update(self._x, self._P, y, H, R_, joseph=joseph)
+        result = innovation_update(self._x, self._P, y, H, R_, missing=missing, joseph=joseph)
         self._record_correction(result, z_)
         return result

@@ -286,9 +286,9 @@ class KalmanFilter(FilterBase):
                 zf = np.asarray(z, dtype=np.float64)
             except (TypeError, ValueError):
                 return None
-            return zf if zf.shape == self._zshape and all_finite(zf) else None
+            return zf if zf.shape == self._zshape and zf.size and all_finite(zf) else None
         values = single(z, self._zshape)
-        if values is None:
+        if not values:  # (also m = 0: no measurement, recorded as a skip)
             return None
         return z if type(z) is np.ndarray and z.dtype == np.float64 else np.array(values)
 

@@ -65,8 +65,10 @@ def mm(X: FloatArray, Y: FloatArray) -> FloatArray:
     if Y.ndim == 2:
         if X.ndim == 2:
             out = X.dot(Y)
-        else:
+        elif Y.shape[0]:
             out = X.reshape(-1, X.shape[-1]).dot(Y).reshape(*X.shape[:-1], Y.shape[-1])
+        else:  # an empty inner axis (no measurement, m = 0): reshape(-1, 0) is ambiguous
+            out = X @ Y
         result: FloatArray = out
         return result
     return X @ Y
@@ -120,6 +122,11 @@ _S_HINT = ("the innovation covariance S = H P H^T + R", "(e.g. R = 0 and a state
            "measurement already determines exactly); make R positive definite")
 
 
+#: relative pivot d_j / S_jj of S = L D L^T below which S counts as singular: with entries
+#: rounded to a few eps the computed pivot has no correct digit left (cond(S) > ~1e13)
+_PIVOT = 64 * float(np.finfo(np.float64).eps)
+
+
 def _singular(what: tuple[str, str]) -> SingularityError:
     return SingularityError(f"{what[0][0].upper()}{what[0][1:]} is singular {what[1]}")
 
@@ -154,7 +161,7 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
             if s11 > 0:
                 l21 = s21 / s11
                 d = s22 - l21 * s21
-                if d > 0:
+                if d > _PIVOT * s22:
                     flat = []  # (a flat list converts quicker than a list of rows)
                     for b1, b2 in B.tolist():
                         x2 = (b2 - l21 * b1) / d
@@ -162,9 +169,13 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
                         flat.append(x2)
                     out = np.array(flat).reshape(B.shape)
                     return out
+                if d >= -_PIVOT * s22:  # singular to rounding: a gain of rounding errors
+                    raise _singular(_S_HINT)
         else:  # LU of S scaled to a unit diagonal
             diag = S.diagonal()
-            if min(diag.tolist()) > 0:  # (a Python min: numpy's reductions cost microseconds)
+            # (a Python min: numpy's reductions cost microseconds; m = 0, no measurement:
+            # the LU solve below returns the empty gain)
+            if m and min(diag.tolist()) > 0:
                 _, _, Yt, info = _dgesv(S / diag, B.T)
                 if info != 0:
                     raise _singular(_S_HINT)
@@ -183,10 +194,11 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
         s11 = S[..., 0, 0]
         if (s11 > 0).all():
             # L = [[1, 0], [l21, 1]], D = diag(s11, d); X S = B for the columns x1, x2 of X
-            s21 = S[..., 1, 0]
+            s21, s22 = S[..., 1, 0], S[..., 1, 1]
             l21 = s21 / s11
-            d = S[..., 1, 1] - l21 * s21
-            if (d > 0).all():
+            d = s22 - l21 * s21
+            tol = _PIVOT * s22
+            if (d > tol).all():
                 b1, b2 = B[..., 0], B[..., 1]
                 x2 = b2 - l21[..., None] * b1
                 x2 /= d[..., None]
@@ -196,7 +208,9 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
                 out[..., 0] = x1
                 out[..., 1] = x2
                 return out
-    if B.ndim > 2 and m <= 4:
+            if (np.abs(d) <= tol).any():  # singular to rounding (as for one filter above)
+                raise _singular(_S_HINT)
+    if B.ndim > 2 and 0 < m <= 4:
         return tr(solve_spd(S, tr(B)))
     # Y (D^-1 S) = B with D = diag(S), then K = Y D^-1; (D^-1 S)^T = S D^-1 (S symmetric)
     scale = S.diagonal(axis1=-2, axis2=-1)[..., None, :]
@@ -215,14 +229,14 @@ def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
     stack. Falls back to an LU solve when S is not positive definite (or m > 4), and raises
     :class:`robotik.errors.SingularityError` when S is singular.
     """
-    if S.ndim == 2 and B.ndim == 2:
+    if S.ndim == 2 and B.ndim == 2 and S.size:
         _, X, info = _dposv(S, B)
         if info == 0:
             solution: FloatArray = X
             return solution
         return _lu_solve(S, B, what)
     m = S.shape[-1]
-    if m > 4:
+    if m > 4 or m == 0:  # (m = 0: no measurement, an empty solution)
         return _lu_solve(S, B, what)
     shape = np.broadcast_shapes(S.shape[:-2], B.shape[:-2])
     # S = L D L^T entry by entry (L unit lower triangular), each entry an array over the batch

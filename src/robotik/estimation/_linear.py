@@ -183,7 +183,8 @@ def gain_update(
     which is positive semi-definite for any gain.
     """
     K = solve_right_spd(PHt, S)
-    x = x + (K.dot(y) if K.ndim == 2 else mv(K, y))
+    # (K.dot for one filter; mv also for a stack of y with one K: a batch of x, one P)
+    x = x + (K.dot(y) if y.ndim == 1 and K.ndim == 2 else mv(K, y))
     if joseph is None or not joseph.fits(H, R, P):
         joseph = JosephForm(H, R, np.broadcast_shapes(P.shape[:-2], K.shape[:-2]))
     return K, x, joseph.covariance(K, H, P)

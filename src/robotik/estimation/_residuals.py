@@ -111,12 +111,25 @@ def bearing_mean(points: ArrayLike, weights: ArrayLike) -> FloatArray:
     -------
     mean : ndarray, shape (..., 2 k)
         Weighted mean of the ranges and :math:`\\operatorname{atan2}(\\sum w \\sin\\phi,
-        \\sum w \\cos\\phi)` of the bearings.
+        \\sum w \\cos\\phi)` of the bearings (with negative weights, the direction of
+        that resultant taken towards the point of the largest weight magnitude, see Notes).
 
     Raises
     ------
     ValueError
         If the points are not (..., N, 2 k) or the weights not (N,).
+
+    Notes
+    -----
+    With positive weights the resultant :math:`\\sum_i w_i e^{j\\phi_i}` points to the
+    circular mean. A negative weight (Merwe's central weight for alpha < 1) can turn it
+    around: for sigma points :math:`\\phi_0, \\phi_0 \\pm a_i` the resultant is
+    :math:`e^{j\\phi_0} \\sum_i w_i \\cos a_i`, and :math:`\\sum_i w_i \\cos a_i
+    \\approx 1 - \\sigma_\\phi^2/2` turns negative for a bearing spread
+    :math:`\\sigma_\\phi > \\sqrt 2` rad, which would put the mean at
+    :math:`\\phi_0 + \\pi`. So where some weight is negative, the resultant's sign is
+    chosen to point towards the bearing of the point with the largest :math:`|w_i|` (the
+    central sigma point): the mean stays on the resultant's line, on the points' side.
 
     Examples
     --------
@@ -134,11 +147,21 @@ def bearing_mean(points: ArrayLike, weights: ArrayLike) -> FloatArray:
     if w.shape != X.shape[-2:-1]:
         raise ValueError(f"Expected weights with shape ({X.shape[-2]},) like the points, got "
                          f"shape {w.shape}")
-    mean = np.einsum("n,...nk->...k", w, X)
-    phi = X[..., 1::2]
-    s = np.einsum("n,...nk->...k", w, np.sin(phi))
-    c = np.einsum("n,...nk->...k", w, np.cos(phi))
-    mean[..., 1::2] = np.arctan2(s, c)
+    if X.shape[-2] == 0:
+        raise ValueError(f"Expected points with at least one vector, got shape {X.shape}")
+    # everything relative to the point of the largest weight magnitude, ref: the same sums
+    # for weights summing to 1, without the cancellation of a large negative weight
+    k = int(np.argmax(np.abs(w)))
+    ref = X[..., k, :]
+    D = X - ref[..., None, :]
+    mean = ref + np.einsum("n,...nk->...k", w, D)
+    dphi = D[..., 1::2]
+    s = np.einsum("n,...nk->...k", w, np.sin(dphi))
+    c = np.einsum("n,...nk->...k", w, np.cos(dphi))
+    if (w < 0).any():  # the resultant may point away from the points (see Notes)
+        away = c < 0
+        s, c = np.where(away, -s, s), np.where(away, -c, c)
+    mean[..., 1::2] = wrap_angle(ref[..., 1::2] + np.arctan2(s, c))
     result: FloatArray = mean
     return result
 

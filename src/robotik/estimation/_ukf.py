@@ -8,10 +8,10 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import all_finite, check_scalar
+from robotik._validation import check_scalar
 
 from ._base import FilterBase, measurement_or_nan
-from ._checks import check_covariance, check_model_output, check_state
+from ._checks import check_covariance, check_innovation, check_model_output, check_state
 from ._linalg import solve_spd
 from ._linear import Correction, Prediction, mask_missing
 
@@ -121,15 +121,24 @@ def _points(x: FloatArray, P: FloatArray, Wm: FloatArray, n: int) -> FloatArray:
     try:
         L = np.linalg.cholesky(c * P)
     except np.linalg.LinAlgError:
-        raise ValueError("Expected P positive definite for the sigma points, Cholesky "
-                         "failed") from None
+        low = float(np.min(np.linalg.eigvalsh(P)))
+        raise ValueError(f"Expected P positive definite for the sigma points, got smallest "
+                         f"eigenvalue {low:.3g} (Cholesky failed)") from None
     cols = L.swapaxes(-1, -2)  # row i = column i of L
     xc = x[..., None, :]
     return np.concatenate([xc, xc + cols, xc - cols], axis=-2)
 
 
 def _weighted_mean(points: FloatArray, Wm: FloatArray) -> FloatArray:
-    result: FloatArray = np.einsum("n,...nk->...k", Wm, points)
+    """``sum_i Wm_i points_i`` as ``points_0 + sum_{i>0} Wm_i (points_i - points_0)``.
+
+    Equal for weights summing to 1 (Merwe's do), but without the cancellation of the direct
+    sum: for alpha = 1e-3 the central weight is about -1e6, and the direct sum loses six
+    digits of the mean (a state of size 50 moved by 1e-9 per step with f = identity).
+    """
+    ref = points[..., 0, :]
+    result: FloatArray = ref + np.einsum("n,...nk->...k", Wm[1:],
+                                         points[..., 1:, :] - ref[..., None, :])
     return result
 
 
@@ -346,14 +355,17 @@ class UnscentedKalmanFilter(FilterBase):
         z_hat = (_weighted_mean(Z, self.Wm) if self.z_mean is None
                  else np.asarray(self.z_mean(Z, self.Wm), dtype=np.float64))
         res = self.residual
-        dZ = Z - z_hat[..., None, :] if res is None else np.asarray(res(Z, z_hat[..., None, :]))
+        dZ = Z - z_hat[..., None, :]
+        if res is not None:
+            dZ = check_model_output(np.asarray(res(Z, z_hat[..., None, :]), dtype=np.float64),
+                                    "residual(h(sigma points), z_mean)")
         dX = X - self._x[..., None, :]
         S = _weighted_cov(dZ, dZ, self.Wc) + R_
         Pxz = _weighted_cov(dX, dZ, self.Wc)
         y = z_ - z_hat if res is None else np.asarray(res(z_, z_hat), dtype=np.float64)
         Sm, ym, Pxzm = S, y, Pxz
-        missing = None if all_finite(y) else np.isnan(y)  # (one sum in the usual case)
-        if missing is not None and missing.any():
+        missing = check_innovation(y, z_, m, "z - z_mean" if res is None else "residual(z, z_mean)")
+        if isinstance(missing, np.ndarray) and missing.any():
             no_H = np.zeros((m, self._n))  # the UKF has no H; only y, S, Pxz are masked
             _, ym, Sm, _, Pxzm = mask_missing(missing, no_H, y, S, R_, Pxz)
         K = solve_spd(Sm, np.ascontiguousarray(Pxzm.swapaxes(-1, -2))).swapaxes(-1, -2)
