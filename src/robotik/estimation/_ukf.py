@@ -355,8 +355,9 @@ class UnscentedKalmanFilter(FilterBase):
         z_hat = (_weighted_mean(Z, self.Wm) if self.z_mean is None
                  else np.asarray(self.z_mean(Z, self.Wm), dtype=np.float64))
         res = self.residual
-        dZ = Z - z_hat[..., None, :]
-        if res is not None:
+        if res is None:
+            dZ = Z - z_hat[..., None, :]
+        else:
             dZ = check_model_output(np.asarray(res(Z, z_hat[..., None, :]), dtype=np.float64),
                                     "residual(h(sigma points), z_mean)")
         dX = X - self._x[..., None, :]
