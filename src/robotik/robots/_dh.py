@@ -31,12 +31,15 @@ The chain's *joint frame* i is the frame in which joint i moves (about its z axi
 Inertials (mass, centre of mass, inertia about the COM) are given per link in that link's
 *DH frame* i, as textbooks and robot vendors publish them. For modified DH this is the joint
 frame; for standard DH they are re-expressed in joint frame i with ``post_i``
-(``c_J = post_i c_F``, ``I_J = R I_F R^T`` with ``R`` the rotation of ``post_i``).
+(``c_J = post_i c_F``, ``I_J = R I_F R^T`` with ``R`` the rotation of ``post_i``). Given
+masses without centres of mass, each centre of mass is the origin of DH frame i.
 """
 
 from __future__ import annotations
 
 import html
+import math
+import warnings
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -45,6 +48,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
+from robotik.errors import DegreesWarning
 from robotik.kinematics import Chain
 
 __all__ = [
@@ -288,6 +292,14 @@ class DHTable:
 def parse_joint_types(joint_types: str | Sequence[str] | None, n: int) -> str:
     """Normalise joint types to a string of ``"R"``/``"P"`` of length ``n``.
 
+    ``joint_types`` is a string (``"RRPR"``, any case) or a sequence of one-letter strings
+    (``["R", "R", "P", "R"]``); ``None`` means all revolute.
+
+    Raises
+    ------
+    ValueError
+        Unless there are exactly ``n`` letters R or P (one per joint).
+
     Examples
     --------
     >>> parse_joint_types("rrpr", 4)
@@ -297,7 +309,13 @@ def parse_joint_types(joint_types: str | Sequence[str] | None, n: int) -> str:
     """
     if joint_types is None:
         return "R" * n
-    text = "".join(str(t) for t in joint_types).upper()
+    items = (list(joint_types) if isinstance(joint_types, str | Sequence | np.ndarray)
+             else None)
+    if items is None or any(not isinstance(t, str) or len(t) != 1 for t in items):
+        raise ValueError(
+            f"Expected joint_types as a string of {n} letters R (revolute) or P (prismatic), "
+            f"or a sequence of {n} such letters, got {joint_types!r}")
+    text = "".join(items).upper()
     if len(text) != n or any(t not in "RP" for t in text):
         raise ValueError(
             f"Expected joint_types with {n} letters R (revolute) or P (prismatic), "
@@ -333,7 +351,7 @@ def chain_from_dh(
     masses : array_like, shape (n,), optional
         Link masses in kg.
     coms : array_like, shape (n, 3), optional
-        Centre of mass of link i in DH frame i (m).
+        Centre of mass of link i in DH frame i (m); the origin of DH frame i by default.
     inertias : array_like, shape (n, 3, 3), optional
         Inertia tensor of link i about its centre of mass, axes of DH frame i (kg m^2).
     viscous, coulomb : array_like, shape (n,), optional
@@ -370,6 +388,10 @@ def chain_from_dh(
         flange = post[-1] if n else np.eye(4)
     offsets = np.where(prismatic, d, theta)
     coms_a = None if coms is None else check_array(coms, "coms", (n, 3), batch=False)
+    if coms_a is None and masses is not None:
+        # no coms: each link's centre of mass is the origin of its DH frame i, which for
+        # standard DH is not the joint frame's origin (it is moved there with post_i below)
+        coms_a = np.zeros((n, 3))
     inertias_a = None if inertias is None else check_array(
         inertias, "inertias", (n, 3, 3), batch=False)
     if coms_a is not None:
@@ -408,8 +430,11 @@ def robot_fields_from_dh(
     opw_parameters: object = None,
 ) -> dict[str, Any]:
     """The :class:`~robotik.robots.SerialRobot` fields of a DH table (constructor helper)."""
+    if isinstance(joint_names, str):
+        raise TypeError(f"Expected joint_names as a sequence of str, got {joint_names!r}")
     table_rows = check_array(rows, "rows", (None, 4), batch=False, what="DH table")
     table = DHTable(convention, table_rows, parse_joint_types(joint_types, len(table_rows)))
+    _warn_if_degrees(table)
     names = tuple(joint_names) or tuple(f"joint{i + 1}" for i in range(table.n_joints))
     chain = chain_from_dh(table, base=base, tool=tool, masses=masses, coms=coms,
                           inertias=inertias, viscous=viscous, coulomb=coulomb, lower=lower,
@@ -417,3 +442,22 @@ def robot_fields_from_dh(
                           effort_limits=effort_limits, names=names)
     return {"chain": chain, "name": name, "joint_names": tuple(joint_names), "dh": table,
             "opw_parameters": opw_parameters}
+
+
+def _warn_if_degrees(table: DHTable) -> None:
+    """Warn (:class:`~robotik.errors.DegreesWarning`) if an angle column of the table holds
+    a value larger than 2 pi: a DH angle (twist or offset) given in degrees by mistake.
+
+    The warning points at the caller of ``SerialRobot.from_modified_dh`` /
+    ``from_standard_dh``.
+    """
+    names = _COLUMNS[table.convention]
+    big = [(i, k) for k in _ANGLE_COLUMNS[table.convention]
+           for i in range(table.n_joints) if abs(float(table.rows[i, k])) > 2.0 * math.pi]
+    if not big:
+        return
+    what = ", ".join(f"{names[k]} = {table.rows[i, k]:.4g} in row {i + 1}"
+                     for i, k in sorted(big)[:3])
+    warnings.warn(f"rows: {what} looks like degrees (larger than 2 pi = 6.283); DH angles "
+                  f"are in radians: pass np.radians of the angle columns", DegreesWarning,
+                  stacklevel=4)

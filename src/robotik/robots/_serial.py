@@ -194,7 +194,10 @@ class SerialRobot:
 
         A new ``chain`` brings its own limits unless limits are given too; everything derived
         from the chain (OPW parameters, generated kernels, combined inertias) lives on it,
-        so nothing of the old robot carries over.
+        so nothing of the old robot carries over. The DH table is kept while the new chain
+        has the same joint geometry (placements, axes, joint types, offsets, flange; base,
+        tool, inertials, friction and limits may differ), else it is dropped (``dh=None``)
+        unless a new one is given.
         ``visuals`` stay with their bodies while the number of joints stays (else they are
         dropped).
         """
@@ -206,6 +209,8 @@ class SerialRobot:
                             f"{', '.join(fields)}")
         values: dict[str, Any] = {"chain": self.chain, "name": self.name,
                                   "joint_names": self.joint_names, "dh": self.dh}
+        if "chain" in changes and not _same_dh_geometry(self.chain, changes["chain"]):
+            values["dh"] = None  # the DH table no longer describes the new chain
         if changes.get("chain", self.chain).n_joints == self.n_joints:
             values["visuals"] = self.visuals
         values.update(changes)
@@ -318,6 +323,11 @@ class SerialRobot:
         ValueError
             For rows not of shape (n, 4), wrong joint types or inconsistent array shapes.
 
+        Warns
+        -----
+        DegreesWarning
+            If an angle column holds a value larger than 2 pi (degrees given by mistake).
+
         Examples
         --------
         >>> r = SerialRobot.from_modified_dh([[0, 0, 0, 0], [0, 0.5, 0, 0]], name="2R")
@@ -355,7 +365,8 @@ class SerialRobot:
             ``T_world_{DH frame 0}`` and ``T_{DH frame n}_TCP``.
         masses, coms, inertias : array_like, optional
             Link inertials in DH frame i (as UR and most vendors publish them); they are
-            re-expressed in joint frame i (= DH frame i-1 turned by joint i).
+            re-expressed in joint frame i (= DH frame i-1 turned by joint i). Without
+            ``coms``, each centre of mass is the origin of DH frame i.
         viscous, coulomb, opw_parameters
             As in :meth:`from_modified_dh`.
 
@@ -368,6 +379,11 @@ class SerialRobot:
         ------
         ValueError
             For rows not of shape (n, 4), wrong joint types or inconsistent array shapes.
+
+        Warns
+        -----
+        DegreesWarning
+            If an angle column holds a value larger than 2 pi (degrees given by mistake).
 
         Examples
         --------
@@ -741,6 +757,14 @@ class SerialRobot:
 
     def _repr_html_(self) -> str:
         return _describe.robot_html(self)
+
+
+def _same_dh_geometry(old: Chain, new: object) -> bool:
+    """Whether ``new`` is a chain with the joint geometry that ``old``'s DH table describes."""
+    if not isinstance(new, Chain) or new.n_joints != old.n_joints:
+        return False
+    return all(np.array_equal(getattr(old, key), getattr(new, key))
+               for key in ("placements", "axes", "prismatic", "offsets", "flange"))
 
 
 def _check_opw_parameters(chain: Chain, given: object, name: str) -> None:
