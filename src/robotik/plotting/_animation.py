@@ -33,7 +33,14 @@ from robotik.plotting._robot import (
     link_frames_of,
     update_robot,
 )
-from robotik.plotting._style import axes_2d, axes_3d, label_axes, outside_legend, set_axes_equal
+from robotik.plotting._style import (
+    axes_2d,
+    axes_3d,
+    include_points,
+    label_axes,
+    outside_legend,
+    set_axes_equal,
+)
 
 __all__ = ["RobotAnimation", "VehicleAnimation", "animate_robot", "animate_vehicle",
            "offline_player_html", "save_animation"]
@@ -198,7 +205,8 @@ def animate_robot(
     t : array_like, shape (k,), optional
         Time stamps (s) shown in a corner.
     ax : mpl_toolkits.mplot3d.Axes3D, optional
-        Axes to draw on; a new 3-D figure when None.
+        Axes to draw on; a new 3-D figure when None. Its limits are widened to the whole
+        motion, keeping in view what was drawn there before (a target, an obstacle).
     frames : bool
         Also animate the joint frames.
     trace : bool
@@ -245,6 +253,7 @@ def animate_robot(
     F = link_frames_of(robot, q)  # (k, n + 2, 4, 4)
     style = _style_for(robot, "0.35", 3.0, 1.0, None)
     a3: Any = axes_3d(ax)
+    fresh = not a3.has_data()
     fig = a3.get_figure()
     art = _draw_robot(a3, chain, F[0], style, frames, None)
     tcp = F[:, -1, :3, 3]
@@ -255,8 +264,10 @@ def animate_robot(
     time_text = None
     if ta is not None:
         time_text = a3.text2D(0.02, 0.95, f"t = {ta[0]:.2f} s", transform=a3.transAxes)
-    set_axes_equal(a3, F[..., :3, 3].reshape(-1, 3))
-    label_axes(a3)
+    # the whole motion, and on given axes also what was drawn there before (a target)
+    include_points(a3, F[..., :3, 3].reshape(-1, 3), fresh=fresh)
+    if fresh:
+        label_axes(a3)
 
     def step(i: int) -> list[Any]:
         update_robot(art, chain, F[i], style.joint_half, style.tcp_length, style.frame_length)
@@ -336,15 +347,19 @@ def animate_vehicle(
         raise ValueError(f"Expected poses with shape (k, 3), got shape {P.shape}")
     k = P.shape[0]
     ms = _check_interval(interval)
+    # checked before a figure is made: a bad call leaves no empty figure
+    pts = None if path is None else path_points(path)
+    extent = None if grid is None else grid_extent(grid)
+    if size is not None:
+        check_scalar(size, "size", positive=True)
     ax = axes_2d(ax)
     fig = ax.get_figure()
     extent_points = [P[:, :2]]
-    if grid is not None:
+    if grid is not None and extent is not None:
         plot_grid(grid, ax=ax)
-        x0, x1, y0, y1 = grid_extent(grid)
+        x0, x1, y0, y1 = extent
         extent_points.append(np.array([[x0, y0], [x1, y1]]))
-    if path is not None:
-        pts = path_points(path)
+    if pts is not None:
         ax.plot(pts[:, 0], pts[:, 1], "--", color="tab:blue", linewidth=1.0,
                 label="planned path")
         extent_points.append(pts)

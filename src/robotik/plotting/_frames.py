@@ -66,6 +66,11 @@ def _check_transform(T: ArrayLike, name: str = "T") -> FloatArray:
     return Ta
 
 
+def _check_not_empty(A: FloatArray, name: str) -> None:
+    if A.size == 0:
+        raise ValueError(f"Expected {name} with at least one frame, got shape {A.shape}")
+
+
 def _labels(label: str | Sequence[str] | None, count: int) -> list[str]:
     if label is None:
         return []
@@ -85,14 +90,16 @@ def _draw_triads(ax: Axes | None, R: FloatArray, origin: FloatArray, length: flo
     check_scalar(linewidth, "linewidth", positive=True)
     if not 0.0 <= check_scalar(alpha, "alpha") <= 1.0:
         raise ValueError(f"Expected alpha in [0, 1], got {alpha}")
-    a3: Any = axes_3d(ax)
-    fresh = not a3.has_data()
     tips = origin[..., :, None] + length * R  # (..., 3, 3): column j = tip of axis j
     o = origin.reshape(-1, 3)
     t = tips.reshape(-1, 3, 3)
     cols = tuple(colors) if colors is not None else AXIS_COLORS
     if len(cols) != 3:
         raise ValueError(f"Expected three colours (x, y, z), got {len(cols)}")
+    names = _labels(label, o.shape[0])
+    # everything is checked before a figure is made: a bad call leaves no empty figure
+    a3: Any = axes_3d(ax)
+    fresh = not a3.has_data()
     collections = []
     for j, name in enumerate("xyz"):
         segments = np.stack([o, t[:, :, j]], axis=1)  # (k, 2, 3)
@@ -101,7 +108,7 @@ def _draw_triads(ax: Axes | None, R: FloatArray, origin: FloatArray, length: flo
         a3.add_collection3d(coll)
         collections.append(coll)
     texts = []
-    for k, text in enumerate(_labels(label, o.shape[0])):
+    for k, text in enumerate(names):
         # a little off the origin, opposite to the mean axis direction, so axes stay readable
         away = o[k] - 0.15 * length * R.reshape(-1, 3, 3)[k].sum(axis=1)
         texts.append(a3.text(away[0], away[1], away[2], text, ha="center", va="center",
@@ -150,8 +157,8 @@ def plot_frame(
     ------
     ValueError
         If ``T`` is not of shape (..., 4, 4), not finite, or its last row is not
-        ``[0, 0, 0, 1]``; if ``length`` or ``linewidth`` is not positive or ``alpha`` not in
-        [0, 1]; if the labels do not match.
+        ``[0, 0, 0, 1]``, or an empty batch; if ``length`` or ``linewidth`` is not positive
+        or ``alpha`` not in [0, 1]; if the labels or colours do not match.
 
     Notes
     -----
@@ -169,6 +176,7 @@ def plot_frame(
     >>> plt.close("all")
     """
     Ta = _check_transform(T)
+    _check_not_empty(Ta, "T")
     ell = check_scalar(length, "length", positive=True)
     return _draw_triads(ax, Ta[..., :3, :3], Ta[..., :3, 3], ell, label, linewidth, alpha,
                         colors)
@@ -211,7 +219,8 @@ def plot_rotation(
     Raises
     ------
     ValueError
-        If ``R`` is not of shape (..., 3, 3) or not finite, or ``length`` is not positive.
+        If ``R`` is not of shape (..., 3, 3), not finite or an empty batch, or ``length`` is
+        not positive.
 
     Examples
     --------
@@ -224,6 +233,7 @@ def plot_rotation(
     >>> plt.close("all")
     """
     Ra = check_array(R, "R", (3, 3), what="rotation matrix")
+    _check_not_empty(Ra, "R")
     ell = check_scalar(length, "length", positive=True)
     origin = np.zeros((*Ra.shape[:-2], 3))
     # directions, not positions: the axes carry no unit

@@ -215,14 +215,20 @@ def plot_grid(
     """
     occ, _, _ = _check_grid(grid)
     extent = grid_extent(grid)
-    ax = axes_2d(ax)
-    occupancy = ax.imshow(occ.astype(float), origin="lower", extent=extent, cmap="gray_r",
-                          vmin=0.0, vmax=1.0, interpolation="nearest", zorder=1)
-    cost_image, bar = None, None
+    # everything is checked before a figure is made: a bad call leaves no empty figure
+    C = None
     if cost is not None:
         C = check_array(cost, "cost", occ.shape, batch=False, finite=False)
         if np.any(np.isnan(C)):
             raise ValueError("Expected cost without NaN (use inf for unreachable cells)")
+    path_xy = None if path is None else path_points(path, grid)
+    start_xy = None if start is None else _world_from_grid(grid, start, "start")
+    goal_xy = None if goal is None else _world_from_grid(grid, goal, "goal")
+    ax = axes_2d(ax)
+    occupancy = ax.imshow(occ.astype(float), origin="lower", extent=extent, cmap="gray_r",
+                          vmin=0.0, vmax=1.0, interpolation="nearest", zorder=1)
+    cost_image, bar = None, None
+    if C is not None:
         masked = np.ma.masked_invalid(C)
         cost_image = ax.imshow(masked, origin="lower", extent=extent, cmap=cmap,
                                interpolation="nearest", zorder=2)
@@ -236,11 +242,9 @@ def plot_grid(
                                      if has_layout(ax) else {"location": "right",
                                                              "shrink": 0.85})
             bar = ax.figure.colorbar(cost_image, ax=ax, label="cost to goal (cells)", **where)
-    path_line = None if path is None else draw_path(ax, path, grid, path_label)
-    start_mk = None if start is None else draw_marker(
-        ax, _world_from_grid(grid, start, "start"), "start")
-    goal_mk = None if goal is None else draw_marker(
-        ax, _world_from_grid(grid, goal, "goal"), "goal")
+    path_line = None if path_xy is None else draw_path(ax, path_xy, None, path_label)
+    start_mk = None if start_xy is None else draw_marker(ax, start_xy, "start")
+    goal_mk = None if goal_xy is None else draw_marker(ax, goal_xy, "goal")
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")

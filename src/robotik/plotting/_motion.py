@@ -11,8 +11,9 @@ import numpy as np
 from matplotlib.axes import Axes
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
+from numpy.typing import NDArray
 
-from robotik.plotting._style import outside_legend
+from robotik.plotting._style import axes_2d, outside_legend
 
 __all__ = ["DriveReportArtists", "TrackingArtists", "plot_drive_report", "plot_tracking"]
 
@@ -66,6 +67,25 @@ def _joints(joints: Sequence[int] | None, n: int) -> list[int]:
     return out
 
 
+def _envelope_curve(motor: Any) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The peak-torque curve (speeds >= 0, torques) that ``motor.available_torque`` uses.
+
+    Up to ``w_end = min(last envelope speed, max_speed)`` (an envelope may run past the
+    speed limit, where no torque is available), then straight down to zero torque.
+    """
+    if motor.envelope is None:
+        w = np.array([0.0, motor.max_speed])
+        M = np.array([motor.peak_torque, motor.peak_torque])
+    else:
+        speeds = np.asarray(motor.envelope[0], dtype=float)
+        torques = np.asarray(motor.envelope[1], dtype=float)
+        w_end = min(float(speeds[-1]), float(motor.max_speed))
+        inside = speeds < w_end
+        w = np.append(speeds[inside], w_end)
+        M = np.append(torques[inside], np.interp(w_end, speeds, torques))
+    return np.append(w, w[-1]), np.append(M, 0.0)
+
+
 def plot_drive_report(report: Any, *, joints: Sequence[int] | None = None,
                       ax: Any = None) -> DriveReportArtists:
     """Operating points over each motor's torque-speed envelope, and torque over time.
@@ -110,18 +130,15 @@ def plot_drive_report(report: Any, *, joints: Sequence[int] | None = None,
         axs = np.asarray(ax, dtype=object).reshape(2, -1)
         if axs.shape[1] != k:
             raise ValueError(f"Expected ax with shape (2, {k}), got {np.shape(ax)}")
+        for a in axs.flat:
+            axes_2d(a)  # a clear error for a 3-D (or no) axes
         fig = axs[0, 0].figure
     points, envelopes = [], []
     for c, j in enumerate(cols):
         m = report.drives[j].motor
         w, M = report.speed[:, j], report.torque[:, j]
         top, bottom = axs[0, c], axs[1, c]
-        if m.envelope is None:
-            ew = np.array([0.0, m.max_speed, m.max_speed])
-            em = np.array([m.peak_torque, m.peak_torque, 0.0])
-        else:
-            ew = np.append(m.envelope[0], m.envelope[0][-1])
-            em = np.append(m.envelope[1], 0.0)
+        ew, em = _envelope_curve(m)
         (env,) = top.plot(np.concatenate([-ew[::-1], ew]), np.concatenate([em[::-1], em]),
                           color="k", label="envelope (peak)")
         top.plot(np.concatenate([-ew[::-1], ew]), -np.concatenate([em[::-1], em]), color="k")
@@ -196,6 +213,8 @@ def plot_tracking(study: Any, *, joints: Sequence[int] | None = None,
         ax_list = tuple(ax)
         if len(ax_list) != len(rows):
             raise ValueError(f"Expected ax as {len(rows)} Axes, got {len(ax_list)}")
+        for a in ax_list:
+            axes_2d(a)  # a clear error for a 3-D (or no) axes
         fig = ax_list[0].figure
     lines: dict[str, tuple[Line2D, ...]] = {}
     for name, r in study.results.items():

@@ -63,12 +63,13 @@ def _closed(p: FloatArray) -> FloatArray:
 def _delta_geometry(robot: Any, pose: ArrayLike) -> tuple[dict[str, FloatArray], FloatArray]:
     P = np.asarray(pose, dtype=float)
     if P.shape == (4, 4):
-        T = _check_transform(P, "pose")
-        p = T[:3, 3]
+        p = _check_transform(P, "pose")[:3, 3]
     else:
         p = check_array(pose, "pose", (3,), batch=False, what="effector position")
-        T = np.eye(4)
-        T[:3, 3] = p
+    # the parallelograms keep the effector parallel to the base: only the translation of a
+    # (4, 4) pose counts, so the triad is drawn base-aligned whatever rotation it carries
+    T = np.eye(4)
+    T[:3, 3] = p
     theta = np.asarray(robot.inverse_kinematics(p), dtype=float)
     points = {"base": np.asarray(robot.base_joints, dtype=float),
               "platform": np.asarray(robot.effector_joints(p), dtype=float),
@@ -113,7 +114,8 @@ def plot_parallel(
         a Stewart platform by its ``base_points`` and ``platform_points``.
     pose : array_like
         Delta: the effector position ``p`` (3,) in the base frame (or a (4, 4) transform
-        whose translation is used); the actuator angles are ``robot.inverse_kinematics(p)``.
+        whose translation is used; its rotation is ignored, since the effector stays
+        parallel to the base); the actuator angles are ``robot.inverse_kinematics(p)``.
         Stewart: the platform pose ``T_base_platform`` (4, 4).
     ax : mpl_toolkits.mplot3d.Axes3D, optional
         Axes to draw on; a new 3-D figure when None.
@@ -168,6 +170,8 @@ def plot_parallel(
         radius = 0.5 * float(np.max(np.linalg.norm(np.asarray(robot.platform_points), axis=-1)))
     else:
         raise ValueError(f"Expected a DeltaRobot or StewartPlatform, got {type(robot).__name__}")
+    length = radius if frame_length is None else check_scalar(frame_length, "frame_length",
+                                                              positive=True)
     a3: Any = axes_3d(ax)
     fresh = not a3.has_data()
     b, pl = points["base"], points["platform"]
@@ -189,8 +193,6 @@ def plot_parallel(
     a3.add_collection3d(legs)
     a3.plot(*b.T, "o", color="0.1", markersize=4)
     a3.plot(*pl.T, "o", color="tab:orange", markersize=4)
-    length = radius if frame_length is None else check_scalar(frame_length, "frame_length",
-                                                              positive=True)
     frame = _draw_triads(a3, T[:3, :3], T[:3, 3], length, None, 1.5, 1.0, None)
     drawn = [b, pl, T[None, :3, 3]] + ([points["elbows"]] if "elbows" in points else [])
     include_points(a3, np.concatenate(drawn), fresh=fresh)

@@ -23,6 +23,7 @@ from robotik.plotting._maps import (
     _world_from_grid,
     draw_marker,
     draw_path,
+    path_points,
     plot_grid,
 )
 from robotik.plotting._style import (
@@ -182,6 +183,10 @@ def plot_roadmap(
         raise ValueError(f"Expected a PRM (grid, nodes, edges), got {type(prm).__name__}")
     nodes = _world_from_grid(grid, np.asarray(prm.nodes, dtype=float).reshape(-1, 2), "nodes")
     edges = np.asarray(prm.edges, dtype=np.int64).reshape(-1, 2)
+    # checked before a figure is made: a bad call leaves no empty figure
+    path_xy = None if path is None else path_points(path, grid)
+    start_xy = None if start is None else _world_from_grid(grid, start, "start")
+    goal_xy = None if goal is None else _world_from_grid(grid, goal, "goal")
     ax = axes_2d(ax)
     grid_art = plot_grid(grid, ax=ax) if show_grid else None
     coll = LineCollection(list(nodes[edges]), colors="tab:blue", linewidths=0.6, alpha=0.6,
@@ -189,9 +194,9 @@ def plot_roadmap(
     ax.add_collection(coll)
     (node_line,) = ax.plot(nodes[:, 0], nodes[:, 1], ".", color="tab:blue", markersize=3,
                            zorder=5)
-    path_line = draw_path(ax, path, grid) if path is not None else None
-    s = None if start is None else draw_marker(ax, _world_from_grid(grid, start, "start"), "start")
-    g = None if goal is None else draw_marker(ax, _world_from_grid(grid, goal, "goal"), "goal")
+    path_line = draw_path(ax, path_xy, None) if path_xy is not None else None
+    s = None if start_xy is None else draw_marker(ax, start_xy, "start")
+    g = None if goal_xy is None else draw_marker(ax, goal_xy, "goal")
     _finish_map(ax, nodes, show_grid)
     return RoadmapArtists(grid_art, coll, node_line, path_line, s, g, ax)
 
@@ -256,6 +261,13 @@ def plot_tree(
     poses = check_array(tree.poses, "tree.poses", (3,))
     m = check_count(samples, "samples", 2)
     curves = np.asarray(tree.edge_points(m), dtype=float).reshape(-1, m, 2)
+    # checked before a figure is made: a bad call leaves no empty figure
+    path_xy = None if path is None else path_points(path)
+    gp = None
+    if goal is not None:
+        gp = check_array(goal, "goal", (None,), batch=False)
+        if gp.shape[0] not in (2, 3):
+            raise ValueError(f"Expected goal with shape (2,) or (3,), got shape {gp.shape}")
     ax = axes_2d(ax)
     grid_art = plot_grid(grid, ax=ax) if (show_grid and grid is not None) else None
     coll = LineCollection(list(curves), colors="tab:blue", linewidths=0.7, alpha=0.7,
@@ -263,14 +275,9 @@ def plot_tree(
     ax.add_collection(coll)
     (node_line,) = ax.plot(poses[:, 0], poses[:, 1], ".", color="tab:blue", markersize=2.5,
                            zorder=5)
-    path_line = draw_path(ax, path, None) if path is not None else None
+    path_line = draw_path(ax, path_xy, None) if path_xy is not None else None
     s = draw_marker(ax, poses[0, :2], "start")
-    g = None
-    if goal is not None:
-        gp = check_array(goal, "goal", (None,), batch=False)
-        if gp.shape[0] not in (2, 3):
-            raise ValueError(f"Expected goal with shape (2,) or (3,), got shape {gp.shape}")
-        g = draw_marker(ax, gp[:2], "goal")
+    g = None if gp is None else draw_marker(ax, gp[:2], "goal")
     _finish_map(ax, np.concatenate([poses[:, :2], curves.reshape(-1, 2)]),
                 grid_art is not None)
     return TreeArtists(grid_art, coll, node_line, path_line, s, g, ax)

@@ -314,7 +314,8 @@ def plot_robot(
     Raises
     ------
     ValueError
-        If ``q`` does not have n columns or is not finite, or ``robot`` is not a robot.
+        If ``q`` does not have n columns, is not finite or an empty batch, or ``robot`` is
+        not a robot.
 
     Examples
     --------
@@ -333,6 +334,9 @@ def plot_robot(
     """
     chain = _chain_of(robot)
     F = link_frames_of(robot, q)
+    if F.size == 0:
+        raise ValueError(f"Expected q with at least one configuration of shape (..., "
+                         f"{chain.n_joints}), got shape {(*F.shape[:-3], chain.n_joints)}")
     style = _style_for(robot, color, linewidth, alpha, tcp_length)
     a3: Any = axes_3d(ax)
     fresh = not a3.has_data()

@@ -15,7 +15,7 @@ from matplotlib.lines import Line2D
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_scalar
-from robotik.plotting._style import outside_legend
+from robotik.plotting._style import axes_2d, outside_legend
 
 __all__ = ["FilterArtists", "TrajectoryArtists", "plot_filter", "plot_trajectory"]
 
@@ -78,6 +78,8 @@ def _rows_of_axes(ax: Axes | Sequence[Axes] | None, rows: int, figsize: tuple[fl
     if len(axes) != rows or not all(isinstance(a, Axes) for a in axes):
         raise ValueError(f"Expected ax to be {rows} matplotlib Axes (one per row), "
                          f"got {len(axes)}")
+    for a in axes:
+        axes_2d(a)  # signals over time need 2-D axes: a clear error for a 3-D one
     fig = cast(Figure, axes[0].figure)
     return fig, axes
 
@@ -154,7 +156,8 @@ def plot_trajectory(
         One axes per row; a new figure when None.
     robot : SerialRobot, optional
         Supplies joint names, the joint limits (dashed lines) and the units (rad, or m when
-        every joint is prismatic).
+        every joint is prismatic; with both kinds, e.g. a SCARA, the axes say rad and
+        each curve's legend entry names its own unit, "(m)" for a prismatic joint).
     labels : sequence of str, optional
         Curve names (default: the robot's joint names, else ``q1 ... qn``).
     unit : str
@@ -175,7 +178,8 @@ def plot_trajectory(
     Raises
     ------
     ValueError
-        If the shapes do not match ``t`` or each other, or ``t`` decreases.
+        If the shapes do not match ``t`` or each other, ``t`` decreases, or ``ax`` is not
+        one 2-D axes per row.
 
     Examples
     --------
@@ -209,6 +213,7 @@ def plot_trajectory(
     for name, arr in (("qd", qda), ("qdd", qdda)):
         if arr is not None and arr.shape[1] != n:
             raise ValueError(f"Expected {name} with {n} columns like q, got shape {arr.shape}")
+    mixed = False
     if robot is not None:
         if getattr(robot, "n_joints", n) != n:
             raise ValueError(f"Expected q with {robot.n_joints} columns for this robot, "
@@ -217,12 +222,19 @@ def plot_trajectory(
             labels = list(robot.joint_names)
         if limits is None:
             limits = (robot.lower, robot.upper)
-        prismatic = np.asarray(getattr(getattr(robot, "chain", None), "prismatic", [False]))
-        if prismatic.size and np.all(prismatic) and unit == "rad":
-            unit = "m"
+        prismatic = np.asarray(getattr(getattr(robot, "chain", None), "prismatic", [False]),
+                               dtype=bool)
+        if unit == "rad" and prismatic.size == n and np.any(prismatic):
+            # all prismatic: metres; mixed (e.g. a SCARA): the axes keep rad and each
+            # prismatic curve says m in the legend
+            mixed = not np.all(prismatic)
+            unit = "rad" if mixed else "m"
     names = list(labels) if labels is not None else [f"q{j + 1}" for j in range(n)]
     if len(names) != n:
         raise ValueError(f"Expected {n} labels, got {len(names)}")
+    if mixed:
+        names = [f"{name} ({'m' if p else 'rad'})" for name, p in zip(names, prismatic,
+                                                                       strict=True)]
     bounds = None if limits is None else _check_limits(limits, n)
     rows = [("q", qa, unit)]
     if qda is not None:
@@ -241,7 +253,7 @@ def plot_trajectory(
         a.grid(True, alpha=0.3)
         all_lines.append(tuple(row))
     limit_lines = []
-    if bounds is not None:
+    if bounds is not None and qa.size:  # no samples: no data range to place limits in
         lower, upper = bounds
         span = float(np.ptp(qa)) if qa.size else 1.0
         for j in range(n):
@@ -310,8 +322,8 @@ def plot_filter(
     Raises
     ------
     ValueError
-        On mismatched shapes, a negative variance, bad indices, or ``error=True`` without
-        ``x_true``.
+        On mismatched shapes, a negative variance, bad indices, ``error=True`` without
+        ``x_true``, or ``ax`` not one 2-D axes per panel.
 
     Examples
     --------
