@@ -107,6 +107,11 @@ def with_payload(chain: ChainLike, mass: float, com: ArrayLike = (0.0, 0.0, 0.0)
         m = m_n + m_p, \\quad c = \\frac{m_n c_n + m_p c_p}{m}, \\quad
         I = \\sum_k R_k I_k R_k^T + m_k (\\lVert d_k\\rVert^2 E - d_k d_k^T), \\; d_k = c_k - c.
 
+    The payload becomes part of the last link: it stays where it was attached when the tool
+    is changed afterwards (``with_payload(...)`` then ``with_tool(T2)`` keeps it at the old
+    TCP). Attach it after setting the tool, and start again from the robot without payload
+    to remove it.
+
     Examples
     --------
     >>> import numpy as np
