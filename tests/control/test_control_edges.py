@@ -204,3 +204,31 @@ def test_a_motor_that_is_only_too_slow_fails_on_speed_with_a_finite_margin() -> 
     assert report.margin[0] == pytest.approx(1.0 - 375.0 / 100.0)
     fast = Drive(Motor(1.0, 3.0, 1000.0, rotor_inertia=1e-4), 1000.0, 0.9)
     assert size_drives(AXIS, move, fast).margin[0] == pytest.approx(1.0 - 375.0 / 1000.0)
+
+
+def test_tracking_study_shows_a_prismatic_joints_error_in_mm() -> None:
+    # a SCARA's third joint slides: its error is in m, shown x 1e3 as mm, not as mrad
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from robotik.control import pd, tracking_study
+    from robotik.models import scara
+    from robotik.trajectories import quintic
+
+    robot = scara()
+    ref = quintic(np.zeros(4), [0.3, -0.2, 0.05, 0.1], 0.3)
+    Md = np.diag(robot.mass_matrix(np.zeros(4)))
+    study = tracking_study(robot, ref, {"PD": pd(ref, kp=400.0 * Md, kd=40.0 * Md)})
+    assert study.prismatic == (False, False, True, False)
+    assert [study.unit(j) for j in range(4)] == ["mrad", "mrad", "mm", "mrad"]
+    assert "(mrad or mm)" in study.table()
+    art = study.plot()
+    assert [a.get_ylabel() for a in art.axes] == ["e1 (mrad)", "e2 (mrad)", "e3 (mm)",
+                                                  "e4 (mrad)"]
+    rms_mm = 1e3 * study.results["PD"].rms_error[2]
+    assert art.lines["PD"][2].get_label() == f"PD (RMS {rms_mm:.3g} mm)"
+    np.testing.assert_allclose(art.lines["PD"][2].get_ydata(),
+                               1e3 * study.results["PD"].error[:, 2])
+    plt.close(art.figure)

@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik.dynamics import simulate
+from robotik.kinematics import as_chain
 from robotik.trajectories import JointTrajectory
 
 __all__ = ["TrackingResult", "TrackingStudy", "tracking_study"]
@@ -51,16 +52,28 @@ class TrackingResult:
 
 @dataclass(frozen=True, eq=False)
 class TrackingStudy:
-    """What :func:`tracking_study` found: one :class:`TrackingResult` per controller."""
+    """What :func:`tracking_study` found: one :class:`TrackingResult` per controller.
+
+    ``prismatic`` flags the robot's prismatic joints (their errors are in m, shown in mm;
+    revolute errors are in rad, shown in mrad); empty means all revolute.
+    """
 
     trajectory: JointTrajectory
     results: dict[str, TrackingResult]
+    prismatic: tuple[bool, ...] = ()
+
+    def unit(self, joint: int) -> str:
+        """The unit the error of ``joint`` is shown in: ``"mm"`` or ``"mrad"`` (x 1e3)."""
+        return "mm" if self.prismatic and self.prismatic[joint] else "mrad"
 
     def table(self) -> str:
-        """RMS and maximum error per controller (in mrad), one row each."""
+        """RMS and maximum error per controller (in mrad, mm for prismatic joints), one row
+        each."""
         width = max(12, *(len(k) for k in self.results))
+        units = sorted({self.unit(j) for j in range(self.trajectory.n_joints)}, reverse=True)
+        label = "(" + " or ".join(units) + ")"
         rows = [f"{'controller':<{width}}  {'RMS error':>10}  {'max error':>10}  saturated",
-                f"{'':<{width}}  {'(mrad)':>10}  {'(mrad)':>10}"]
+                f"{'':<{width}}  {label:>10}  {label:>10}"]
         for name, r in self.results.items():
             rows.append(f"{name:<{width}}  {1e3 * r.rms:>10.4g}  "
                         f"{1e3 * float(r.max_error.max()):>10.4g}  {100 * r.saturated:7.1f} %")
@@ -153,4 +166,5 @@ def tracking_study(robot: Any, trajectory: JointTrajectory, controllers: Mapping
                                        rms_error=np.sqrt(np.mean(error**2, axis=0)),
                                        max_error=np.abs(error).max(axis=0),
                                        saturated=saturated)
-    return TrackingStudy(trajectory=trajectory, results=results)
+    prismatic = tuple(bool(p) for p in as_chain(robot).prismatic)
+    return TrackingStudy(trajectory=trajectory, results=results, prismatic=prismatic)

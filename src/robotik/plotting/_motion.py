@@ -217,15 +217,16 @@ def plot_tracking(study: Any, *, joints: Sequence[int] | None = None,
             axes_2d(a)  # a clear error for a 3-D (or no) axes
         fig = ax_list[0].figure
     lines: dict[str, tuple[Line2D, ...]] = {}
+    unit = getattr(study, "unit", lambda j: "mrad")  # mm for prismatic joints (x 1e3 both)
     for name, r in study.results.items():
         row = []
         for a, j in zip(ax_list, rows, strict=True):
             (line,) = a.plot(r.simulation.t, 1e3 * r.error[:, j],
-                             label=f"{name} (RMS {1e3 * r.rms_error[j]:.3g} mrad)")
+                             label=f"{name} (RMS {1e3 * r.rms_error[j]:.3g} {unit(j)})")
             row.append(line)
         lines[name] = tuple(row)
     for a, j in zip(ax_list, rows, strict=True):
-        a.set_ylabel(f"e{j + 1} (mrad)")
+        a.set_ylabel(f"e{j + 1} ({unit(j)})")
         a.grid(True, alpha=0.3)
         outside_legend(a)
     ax_list[-1].set_xlabel("t (s)")
