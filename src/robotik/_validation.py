@@ -106,6 +106,9 @@ def check_array(
         arr = np.asarray(x, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"Expected {name} to be a numeric array, got {type(x).__name__}") from exc
+    if arr is not x and isinstance(x, np.ndarray | np.generic) and x.dtype.kind == "c":
+        # numpy only warns (ComplexWarning) and drops the imaginary part
+        raise ValueError(f"Expected {name} to be a real numeric array, got dtype {x.dtype}")
     tail = tuple(tail)
     k = len(tail)
     ok = arr.ndim >= k if batch else arr.ndim == k

@@ -31,17 +31,28 @@ FloatArray = NDArray[np.float64]
 #: The axis returned where the rotation angle is 0 and every axis is correct.
 DEFAULT_AXIS = (0.0, 0.0, 1.0)
 
+#: Below this length the squares of an axis's entries lose accuracy (they reach 1e-300).
+_TINY = 1e-150
+
 
 def unit_axis(axis: ArrayLike, name: str = "axis") -> FloatArray:
     """``axis / |axis|`` after checking shape (..., 3), finiteness and nonzero length."""
     arr = as_float_array(axis, name, (3,), what="axis")
-    norm = np.sqrt(np.einsum("...i,...i->...", arr, arr))
-    if np.any(norm <= 1e-300):
-        raise ValueError(f"Expected {name} with nonzero length, got an axis of length 0")
+    with np.errstate(over="ignore", under="ignore"):
+        norm = np.sqrt(np.einsum("...i,...i->...", arr, arr))
     if not np.all(np.isfinite(norm)):
         raise ValueError(f"Expected {name} with a finite length, got an axis whose length "
                          f"overflows float64")
+    if norm.size and not float(norm.min()) > _TINY:
+        # the squares of a short axis underflow (|k|^2 below 1e-300 is 0 or subnormal,
+        # and k / |k| would be off by up to 1e-5): divide by the largest entry first
+        scale = np.max(np.abs(arr), axis=-1)
+        if np.any(scale == 0.0):
+            raise ValueError(f"Expected {name} with nonzero length, got an axis of length 0")
+        arr = arr / scale[..., None]
+        norm = np.sqrt(np.einsum("...i,...i->...", arr, arr))
     return np.asarray(arr / norm[..., None])
+
 
 
 def matrix_from_axis_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
@@ -116,7 +127,7 @@ def axis_and_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
     if k.ndim == 1 and theta.ndim == 0:
         x, y, z = k.tolist()
         norm = math.sqrt(x * x + y * y + z * z)
-        if 1e-300 < norm < math.inf:  # else unit_axis raises
+        if _TINY < norm < math.inf:  # else unit_axis rescales or raises
             return [x / norm, y / norm, z / norm], float(theta), None
     k = unit_axis(k)
     try:

@@ -137,11 +137,27 @@ def normalize_quaternion(q: ArrayLike) -> FloatArray:
     >>> normalize_quaternion([0.7071, 0.7071, 0.0, 0.0]).round(6)
     array([0.7071, 0.7071, 0.    , 0.    ])
     """
-    arr = as_float_array(q, "q", (4,), what="quaternion (w, x, y, z)")
+    arr, _ = _rescaled(as_float_array(q, "q", (4,), what="quaternion (w, x, y, z)"))
     norm = np.sqrt(_norm_sq(arr))
-    if np.any(norm <= 1e-300):
-        raise ValueError("Expected q (quaternion) with nonzero norm, got norm 0")
     return np.asarray(arr / np.asarray(norm)[..., None])
+
+
+def _rescaled(arr: FloatArray) -> tuple[FloatArray, Any]:
+    """``(arr / s, s)``, ``s`` per quaternion such that ``|arr / s|^2`` neither under- nor
+    overflows (``s = 1`` unless a norm is below 1e-150 or above 1e150); raises on norm 0.
+
+    Without it ``|q|^2`` of q = (1e200, 0, 0, 0) is inf (normalize gave the zero
+    quaternion) and of q = (1e-160, 0, 0, 0) subnormal (normalize gave norm 1.0000056).
+    """
+    with np.errstate(over="ignore", under="ignore"):
+        n2 = np.asarray(_norm_sq(arr))
+    if n2.size and 1e-300 < float(n2.min()) and float(n2.max()) < 1e300:
+        return arr, 1.0
+    scale = np.max(np.abs(arr), axis=-1)
+    if np.any(scale == 0.0):
+        raise ValueError("Expected q (quaternion) with nonzero norm, got norm 0")
+    scale = np.where((n2 > 1e-300) & (n2 < 1e300), 1.0, scale)
+    return np.asarray(arr / scale[..., None]), scale
 
 
 def quaternion_conjugate(q: ArrayLike) -> FloatArray:
@@ -194,10 +210,9 @@ def quaternion_inverse(q: ArrayLike) -> FloatArray:
     >>> quaternion_inverse([2.0, 0.0, 0.0, 0.0])
     array([ 0.5, -0. , -0. , -0. ])
     """
-    arr = as_float_array(q, "q", (4,), what="quaternion (w, x, y, z)")
-    n2 = np.asarray(_norm_sq(arr))
-    if np.any(n2 <= 1e-300):
-        raise ValueError("Expected q (quaternion) with nonzero norm, got norm 0")
+    arr, scale = _rescaled(as_float_array(q, "q", (4,), what="quaternion (w, x, y, z)"))
+    # conj(q) / |q|^2 = conj(q / s) / (|q / s|^2 s), so neither square leaves float64
+    n2 = np.asarray(_norm_sq(arr) * scale)
     return np.asarray(quaternion_conjugate(arr) / n2[..., None])
 
 

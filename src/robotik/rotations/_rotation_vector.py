@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+from typing import NoReturn
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -111,8 +114,21 @@ def matrix_from_rotation_vector(rotation_vector: ArrayLike) -> FloatArray:
     """
     values = single(rotation_vector, (3,))
     if values is not None:
-        return assemble(rotation_vector_kernel(FLOAT, *values), None, (3, 3))
+        try:
+            return assemble(rotation_vector_kernel(FLOAT, *values), None, (3, 3))
+        except ValueError:  # math.sin(inf): |v|^2 overflowed ("math domain error")
+            _raise_too_long(np.asarray(values))
     v = as_float_array(rotation_vector, "rotation_vector", (3,), what="rotation vector")
     batch = v.shape[:-1]
     out = run_batch(lambda ops, c: rotation_vector_kernel(ops, *c), [v], batch, 9)
+    if out.size and not math.isfinite(float(out[..., 0].sum())):  # |v|^2 overflowed: NaN
+        _raise_too_long(v)
     return out.reshape(*batch, 3, 3)
+
+
+def _raise_too_long(v: FloatArray) -> NoReturn:
+    longest = float(np.max(np.abs(v)))
+    raise ValueError(
+        f"Expected rotation_vector with length below 1e154 (its squared length must fit "
+        f"float64), got an entry of magnitude {longest:.3g}"
+    )
