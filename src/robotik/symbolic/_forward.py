@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from fractions import Fraction
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -14,6 +16,7 @@ if TYPE_CHECKING:
 __all__ = ["chain_of", "joint_frames", "joint_symbols", "number", "symbolic_forward_kinematics"]
 
 _TOL = 1e-12
+_MAX_DENOMINATOR = 24
 
 
 def joint_symbols(n: int) -> tuple[Any, ...]:
@@ -49,15 +52,26 @@ def joint_symbols(n: int) -> tuple[Any, ...]:
 
 
 def _number(x: float) -> Any:
-    """A float as an exact sympy number: 0, +-1, multiples of pi, or a rational."""
+    """A float as an exact sympy number.
+
+    Within ``1e-12`` (relative above 1) of 0, of a fraction ``p/k`` with ``k <= 24``, or of
+    such a fraction times pi, sqrt(2), sqrt(3) or sqrt(6) (the entries of rotations by
+    multiples of 30 and 45 deg), that short form; otherwise the exact decimal of the float's repr
+    (``0.4318 -> 2159/5000``), never an approximation.
+    """
     import sympy as sp
 
+    if not math.isfinite(x):
+        raise ValueError(f"Expected a finite number, got {x!r}")
     if abs(x) < _TOL:
         return sp.Integer(0)
-    value = sp.nsimplify(x, [sp.pi], tolerance=_TOL, rational=False)
-    if value.atoms(sp.Float):  # no short form: the exact decimal of the float's repr
-        value = sp.Rational(repr(float(x)))
-    return value
+    tol = _TOL * max(1.0, abs(x))
+    for unit, value in ((sp.Integer(1), 1.0), (sp.pi, math.pi), (sp.sqrt(2), math.sqrt(2)),
+                        (sp.sqrt(3), math.sqrt(3)), (sp.sqrt(6), math.sqrt(6))):
+        fraction = Fraction(x / value).limit_denominator(_MAX_DENOMINATOR)
+        if abs(float(fraction) * value - x) <= tol:
+            return sp.Rational(fraction.numerator, fraction.denominator) * unit
+    return sp.Rational(repr(float(x)))
 
 
 number = _number
@@ -114,8 +128,10 @@ def symbolic_forward_kinematics(robot: SerialRobot | Chain, *, simplify: bool = 
     ----------
     robot : SerialRobot or Chain
         Any serial robot (DH or URDF built); its constant placements, base, flange and tool
-        are turned into exact sympy numbers (entries within 1e-12 of 0, +-1, a multiple of
-        pi or a short rational are recognised, so ``cos(pi/2)`` becomes 0).
+        are turned into exact sympy numbers (entries within 1e-12 of 0, of a fraction with
+        denominator <= 24, or of such a fraction times pi, sqrt(2), sqrt(3) or sqrt(6) are
+        recognised, so ``cos(pi/2)`` becomes 0; any other entry is the exact decimal of its
+        repr, ``0.4318 -> 2159/5000``).
     simplify : bool
         Apply ``sympy.trigsimp`` to every entry (sums of angles collapse, e.g.
         ``cos(q2)cos(q3) - sin(q2)sin(q3) -> cos(q2 + q3)``). A 6R arm takes a few seconds.

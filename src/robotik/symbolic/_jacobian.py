@@ -192,12 +192,13 @@ def jacobian_determinant(robot: SerialRobot | Chain, *, factor: bool = True,
     :math:`\\det J = \\det[J_{v,1..3}] \\cdot \\det[z_4\\, z_5\\, z_6]`, and with
     :math:`z_2 \\parallel z_3`,
     :math:`(z_2 \\times a) \\times (z_2 \\times b) = z_2\\,(z_2 \\cdot (a \\times b))` splits
-    the first determinant once more:
+    the first determinant once more (:math:`z_3 = \\pm z_2`; writing :math:`z_3` in the
+    elbow factor keeps the sign right for antiparallel axes):
 
     .. math::
 
         \\det J = \\underbrace{z_2 \\cdot (z_1 \\times (p_w - p_1))}_{\\text{shoulder}}
-        \\cdot \\underbrace{z_2 \\cdot ((p_3 - p_2) \\times (p_w - p_3))}_{\\text{elbow}}
+        \\cdot \\underbrace{z_3 \\cdot ((p_3 - p_2) \\times (p_w - p_3))}_{\\text{elbow}}
         \\cdot \\underbrace{\\det[z_4\\; z_5\\; z_6]}_{\\text{wrist}} .
 
     The shoulder factor vanishes when the wrist centre is on axis 1, the elbow factor when
@@ -230,7 +231,7 @@ def jacobian_determinant(robot: SerialRobot | Chain, *, factor: bool = True,
     pw = p[4]
     _check_shape(z, p, q)
     factors = {"shoulder": z[1].dot(z[0].cross(pw - p[0])),
-               "elbow": z[1].dot((p[2] - p[1]).cross(pw - p[2])),
+               "elbow": z[2].dot((p[2] - p[1]).cross(pw - p[2])),  # z3 = -z2 flips it
                "wrist": sp.Matrix.hstack(zw[3], zw[4], zw[5]).det()}
     if simplify:
         factors = {k: sp.trigsimp(sp.expand(v)) for k, v in factors.items()}

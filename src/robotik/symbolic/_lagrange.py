@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from robotik._validation import check_array
 from robotik.symbolic._forward import chain_of, joint_frames, joint_symbols, number
 from robotik.symbolic._jacobian import _axes_and_origins, _float_form
 
@@ -134,6 +135,8 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
     ------
     TypeError
         For anything that is neither a robot, a Chain nor a linear drive.
+    ValueError
+        If ``gravity`` does not have shape (3,) or is not finite.
 
     Notes
     -----
@@ -177,12 +180,12 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
     q, qd = joint_symbols(n), joint_velocity_symbols(n)
     frames, _ = joint_frames(chain, q)
     axes, _ = _axes_and_origins(chain, frames)
-    g = sp.Matrix([number(float(v)) for v in np.asarray(gravity, dtype=float)])
+    g = sp.Matrix([number(float(v)) for v in check_array(gravity, "gravity", (3,), batch=False)])
     M = sp.zeros(n, n)
     V = sp.Integer(0)
     for i, T in enumerate(frames):
         m = number(float(chain.masses[i]))
-        if m == 0:
+        if m == 0 and not np.any(chain.inertias[i]):  # a massless link can still spin
             continue
         R = T[:3, :3]
         c = T[:3, :3] * sp.Matrix([number(float(v)) for v in chain.coms[i]]) + T[:3, 3]
