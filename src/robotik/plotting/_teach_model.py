@@ -29,7 +29,6 @@ from robotik.kinematics import (
     singularities,
 )
 from robotik.rotations import matrix_from_euler
-from robotik.rotations._checks import check_rotation_matrix
 from robotik.rotations._euler import euler_and_lock
 
 __all__ = ["EULER_EXTRINSIC", "EULER_SEQ", "NEAR_SINGULARITY", "TeachModel", "teach_model"]
@@ -189,8 +188,7 @@ def _euler_deg(R: FloatArray) -> tuple[FloatArray, bool]:
     """Course Euler angles (deg) and whether R is at gimbal lock (then alpha carries all)."""
     # the lock comes back as a flag: catching the warning is not thread-safe (the viewer's
     # play thread and the main thread both make read-outs)
-    angles, locked = euler_and_lock(check_rotation_matrix(R), EULER_SEQ,
-                                    extrinsic=EULER_EXTRINSIC)
+    angles, locked = euler_and_lock(R, EULER_SEQ, extrinsic=EULER_EXTRINSIC)
     return np.rad2deg(angles), locked
 
 

@@ -451,11 +451,11 @@ def _euler(arr: FloatArray, item_ndim: int, entries: Any, seq: str, extrinsic: A
     return out
 
 
-def euler_and_lock(R: FloatArray, seq: str, *, extrinsic: bool) -> tuple[FloatArray, bool]:
-    """Euler angles of one checked rotation matrix and whether it is at gimbal lock,
-    without a warning (for read-outs that show the lock themselves; catching the warning
-    with ``warnings.catch_warnings`` is not thread-safe)."""
-    out, n_lock, _ = _euler_locks(R, 2, _identity, seq, extrinsic)
+def euler_and_lock(R: ArrayLike, seq: str, *, extrinsic: bool) -> tuple[FloatArray, bool]:
+    """Euler angles of one rotation matrix (checked as by :func:`euler_from_matrix`) and
+    whether it is at gimbal lock, without a warning (for read-outs that show the lock
+    themselves; catching the warning with ``warnings.catch_warnings`` is not thread-safe)."""
+    out, n_lock, _ = _euler_locks(check_rotation_matrix(R), 2, _identity, seq, extrinsic)
     return out, bool(n_lock)
 
 
