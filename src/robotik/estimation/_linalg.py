@@ -131,6 +131,27 @@ def _singular(what: tuple[str, str]) -> SingularityError:
     return SingularityError(f"{what[0][0].upper()}{what[0][1:]} is singular {what[1]}")
 
 
+def _rounding_singular(S: FloatArray) -> bool:
+    """Whether S (..., m, m), symmetric with a positive diagonal, is singular to rounding.
+
+    The test is on the correlation matrix :math:`C = D^{-1/2} S D^{-1/2}` (unit diagonal):
+    the squared diagonal of its Cholesky factor are the relative pivots :math:`d_j / S_{jj}`
+    of the square-root-free factorization, and a pivot of rounding size (``_PIVOT``) leaves
+    the solution no correct digit. Where the factorization fails (C not positive definite),
+    an eigenvalue of C above ``-m _PIVOT`` means a positive semi-definite S of lower rank,
+    indefinite only by rounding (the usual case: R = 0 and redundant measurements); a
+    clearly indefinite S is left to the caller's LU solve (False).
+    """
+    scale = np.sqrt(S.diagonal(axis1=-2, axis2=-1))
+    C = S / (scale[..., :, None] * scale[..., None, :])
+    try:
+        L = np.linalg.cholesky(C)
+    except np.linalg.LinAlgError:
+        lowest = np.linalg.eigvalsh(C)[..., 0]
+        return bool((lowest >= -S.shape[-1] * _PIVOT).any())
+    return bool((L.diagonal(axis1=-2, axis2=-1) ** 2 <= _PIVOT).any())
+
+
 def _lu_solve(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> FloatArray:
     try:
         return np.asarray(np.linalg.solve(S, B), dtype=np.float64)
@@ -147,7 +168,9 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     the same formulas); for a stack with m = 3, 4 :func:`solve_spd`; otherwise an LU solve of
     S scaled to a unit diagonal, the diagonal divided out last (LAPACK's triangular solves
     multiply by reciprocals, which a division avoids).
-    Raises :class:`robotik.errors.SingularityError` for a singular S.
+    Raises :class:`robotik.errors.SingularityError` for a singular S, also for one singular
+    only to rounding (for m >= 2: a relative pivot of rounding size; e.g. R = 0 with more
+    measurement components than states), whose gain would have no correct digit.
     """
     m = S.shape[-1]
     out: FloatArray
@@ -176,8 +199,11 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
             # (a Python min: numpy's reductions cost microseconds; m = 0, no measurement:
             # the LU solve below returns the empty gain)
             if m and min(diag.tolist()) > 0:
-                _, _, Yt, info = _dgesv(S / diag, B.T)
-                if info != 0:
+                lu, _, Yt, info = _dgesv(S / diag, B.T)
+                pivots = [abs(u) for u in lu.diagonal().tolist()]
+                # (the columns scaled to a unit diagonal: pivots of rounding size relative
+                # to the largest leave the gain no correct digit, as in the m = 2 test)
+                if info != 0 or min(pivots) <= _PIVOT * max(pivots):
                     raise _singular(_S_HINT)
                 out = Yt.T / diag
                 result: FloatArray = out
@@ -217,6 +243,8 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     if not (scale > 0).all():
         result = _lu_solve(S, tr(B)).swapaxes(-1, -2)
         return result
+    if m and _rounding_singular(S):
+        raise _singular(_S_HINT)
     out = _lu_solve(S / scale, tr(B)).swapaxes(-1, -2) / scale
     return out
 
@@ -226,17 +254,27 @@ def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
 
     One 2-D system: a Cholesky solve (LAPACK ``dposv``). A stack with m <= 4: the
     square-root-free Cholesky factorization :math:`S = L D L^T`, entry by entry on the whole
-    stack. Falls back to an LU solve when S is not positive definite (or m > 4), and raises
-    :class:`robotik.errors.SingularityError` when S is singular.
+    stack. Raises :class:`robotik.errors.SingularityError` when S is singular, also when
+    only to rounding (a relative pivot of rounding size, or an S indefinite only by
+    rounding, see :func:`_rounding_singular`); a clearly indefinite S (and m > 4 on a stack)
+    is solved by LU.
     """
     if S.ndim == 2 and B.ndim == 2 and S.size:
-        _, X, info = _dposv(S, B)
+        factor, X, info = _dposv(S, B)
         if info == 0:
+            # pivots d_j / S_jj = c_jj^2 / S_jj of rounding size: no correct digit left
+            if min((c * c / s for c, s in zip(factor.diagonal().tolist(),
+                                               S.diagonal().tolist(), strict=True))) <= _PIVOT:
+                raise _singular(what)
             solution: FloatArray = X
             return solution
+        if min(S.diagonal().tolist()) > 0 and _rounding_singular(S):
+            raise _singular(what)
         return _lu_solve(S, B, what)
     m = S.shape[-1]
     if m > 4 or m == 0:  # (m = 0: no measurement, an empty solution)
+        if m and (S.diagonal(axis1=-2, axis2=-1) > 0).all() and _rounding_singular(S):
+            raise _singular(what)
         return _lu_solve(S, B, what)
     shape = np.broadcast_shapes(S.shape[:-2], B.shape[:-2])
     # S = L D L^T entry by entry (L unit lower triangular), each entry an array over the batch
@@ -244,7 +282,9 @@ def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
     D: list[FloatArray] = []
     for j in range(m):
         d = S[..., j, j] - sum((L[j][k] ** 2 * D[k] for k in range(j)), start=np.zeros(()))
-        if not (d > 0).all():
+        if not (d > _PIVOT * S[..., j, j]).all():
+            if (S.diagonal(axis1=-2, axis2=-1) > 0).all() and _rounding_singular(S):
+                raise _singular(what)
             return _lu_solve(np.broadcast_to(S, (*shape, m, m)),
                              np.broadcast_to(B, (*shape, *B.shape[-2:])), what)
         D.append(d)
