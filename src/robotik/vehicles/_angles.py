@@ -13,6 +13,10 @@ from robotik._validation import all_finite
 __all__ = ["wrap_angle"]
 
 _TWO_PI = 2.0 * math.pi
+#: arrays up to this size are searched for a modulo that rounded to 2 pi as a Python list
+#: (see :func:`wrapped`), longer ones with numpy
+_SHORT = 32
+_NUMPY = (np.ndarray, np.generic)
 
 
 def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
@@ -26,13 +30,14 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
     Returns
     -------
     wrapped : ndarray, shape (...)
-        ``angle + 2 pi k`` with the integer ``k`` that puts it in (-pi, pi]; a 0-d array for a
-        scalar input.
+        ``angle + 2 pi k`` with the integer ``k`` that puts it in (-pi, pi]; a numpy float64
+        scalar for a scalar input.
 
     Raises
     ------
     ValueError
-        If an angle is infinite (it has no direction; ``np.mod`` would give NaN).
+        If an angle is infinite (it has no direction; ``np.mod`` would give NaN), or if
+        ``angle`` is complex (numpy would drop the imaginary part).
 
     Notes
     -----
@@ -40,7 +45,12 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
 
         \\operatorname{wrap}(\\alpha) = \\pi - \\bigl((\\pi - \\alpha) \\bmod 2\\pi\\bigr)
 
-    so that exactly ``pi`` stays ``pi`` and ``-pi`` maps to ``pi``. NaN stays NaN.
+    so that exactly ``pi`` stays ``pi`` and ``-pi`` maps to ``pi``. The modulo can round up
+    to ``2 pi`` for an angle a hair above ``pi`` (``np.nextafter(np.pi, 4)``), which would give
+    ``-pi``; that result is mapped to ``pi`` too, so the interval holds for every finite
+    angle. The absolute error grows like ``|angle| * 1e-16`` (the rounding of ``pi - angle``);
+    above ``2**55`` (about 3.6e16) neighbouring floats lie more than ``2 pi`` apart and the
+    result, though in (-pi, pi], carries no information. NaN stays NaN.
 
     Examples
     --------
@@ -48,7 +58,14 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
     >>> wrap_angle([0.0, 3 * np.pi / 2, -np.pi, np.pi, 7.0]).round(4)
     array([ 0.    , -1.5708,  3.1416,  3.1416,  0.7168])
     """
-    a = np.asarray(angle, dtype=np.float64)
+    if isinstance(angle, _NUMPY) and angle.dtype.kind == "c":
+        raise ValueError(f"Expected angle to be a real numeric array, got dtype {angle.dtype}")
+    try:
+        a = np.asarray(angle, dtype=np.float64)
+    except (TypeError, ValueError) as exc:  # (a Python complex, text, a ragged list)
+        raise ValueError(
+            f"Expected angle to be a real numeric array, got {type(angle).__name__}"
+        ) from exc
     if not all_finite(a) and np.isinf(a).any():
         raise ValueError("Expected finite angles (or NaN for missing ones), got inf")
     return wrapped(a)  # type: ignore[no-any-return]
@@ -57,5 +74,22 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
 def wrapped(a: Any) -> Any:
     """``pi - ((pi - a) mod 2 pi)``: :func:`wrap_angle` without the checks, on a float or an
     array (the same formula for both: Python's ``%`` and ``np.mod`` take the sign of the
-    divisor)."""
-    return math.pi - (math.pi - a) % _TWO_PI
+    divisor).
+
+    The modulo lies in [0, 2 pi] after rounding (a tiny negative ``pi - a`` plus ``2 pi``
+    rounds to ``2 pi``), which would give ``-pi``; a modulo equal to ``2 pi`` is taken as 0
+    instead, so the result is in (-pi, pi]. The fix costs a comparison on a float; a short
+    array is searched as a Python list (cheaper than a numpy pass) and fixed in place only if
+    it holds ``2 pi``, a long one is fixed in place with a mask.
+
+    Examples
+    --------
+    >>> wrapped(float(np.nextafter(np.pi, 4.0)))  # (pi - a) % 2 pi rounds to 2 pi here
+    3.141592653589793
+    """
+    m = (math.pi - a) % _TWO_PI
+    if type(m) is not np.ndarray:  # a float (or a numpy scalar, which stays one)
+        return math.pi - m * (m != _TWO_PI)
+    if m.size > _SHORT or _TWO_PI in (m if m.ndim == 1 else m.ravel()).tolist():
+        np.putmask(m, m == _TWO_PI, 0.0)
+    return math.pi - m

@@ -43,10 +43,14 @@ def dsinc(ops: Ops, a: Column) -> Column:
     (-0.301168678940, 0.0)
     """
     small = ops.abs(a) < _SMALL
+    # each branch gets only the arguments it is used for: ``a * a`` (the series) and
+    # ``safe * safe`` overflowed for |a| > 1.3e154 (a RuntimeWarning on a batch, though the
+    # result ~ cos(a) / a is finite), so the exact form divides by ``safe`` twice instead
     safe = ops.where(small, 1.0, a)
-    exact = (safe * ops.cos(safe) - ops.sin(safe)) / (safe * safe)
-    a2 = a * a
-    series = a * (_C1 + a2 * (_C2 + a2 * (_C3 + a2 * (_C4 + a2 * (_C5 + a2 * (_C6 + a2 * _C7))))))
+    exact = (safe * ops.cos(safe) - ops.sin(safe)) / safe / safe
+    t = ops.where(small, a, 0.0)
+    t2 = t * t
+    series = t * (_C1 + t2 * (_C2 + t2 * (_C3 + t2 * (_C4 + t2 * (_C5 + t2 * (_C6 + t2 * _C7))))))
     return ops.where(small, series, exact)
 
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -34,12 +35,44 @@ def _range_bearing(ops: Ops, x: Column, y: Column, theta: Column, mx: Column, my
 
 def _jacobian(ops: Ops, x: Column, y: Column, theta: Column, mx: Column, my: Column
               ) -> list[Column]:
-    """The 6 entries (row-major) of ``d (r, phi) / d (x, y, theta)``; ``ops`` unused (the
-    same signature as :func:`_range_bearing`)."""
+    """The 6 entries (row-major) of ``d (r, phi) / d (x, y, theta)``.
+
+    With the unit vector ``u = (dx, dy) / r`` and ``r = hypot(dx, dy)`` (never the squares:
+    ``dx^2 + dy^2`` underflows for offsets below 1e-154 and overflows above 1e154, which gave
+    a spurious "range 0" or a silently zero row), the entries are ``-u``, 0 and ``u_y / r``,
+    ``-u_x / r``, -1.
+    """
     dx, dy = mx - x, my - y
-    q = dx * dx + dy * dy
-    r = q**0.5
-    return [-dx / r, -dy / r, 0.0, dy / q, -dx / q, -1.0]
+    r = ops.hypot(dx, dy)
+    ux, uy = dx / r, dy / r
+    return [-ux, -uy, 0.0, uy / r, -ux / r, -1.0]
+
+
+def _ranges_ok(r: FloatArray) -> bool:
+    """Whether every range is in (0, inf): not at the sensor, and not an overflowed offset.
+
+    (The inputs are finite, so a range is never NaN.) A few ranges are compared as Python
+    floats, which is cheaper than numpy's comparison and reduction.
+    """
+    if r.size <= 2 * _FEW:
+        values = r.ravel().tolist()
+        return not values or (0.0 < min(values) and max(values) < math.inf)
+    return bool(((r > 0.0) & (r < math.inf)).all())
+
+
+def _range_error(state: ArrayLike, landmarks: ArrayLike) -> ValueError:
+    """The error for a failed measurement or Jacobian, naming the offending range (the
+    arguments are validated and broadcastable; only the error path computes this)."""
+    x, m = np.asarray(state, dtype=np.float64), np.asarray(landmarks, dtype=np.float64)
+    with np.errstate(over="ignore"):
+        r = np.hypot(m[..., 0] - x[..., 0], m[..., 1] - x[..., 1])
+    if (r == 0.0).any():
+        return ValueError(_AT_SENSOR)
+    if np.isinf(r).any():
+        return ValueError("Expected landmark offsets from the sensor position within the "
+                          "float64 range, got range inf (the coordinate difference overflows)")
+    return ValueError(f"Expected landmarks away from the sensor position, got range "
+                      f"{r.min():.3g}, whose bearing derivative 1/range overflows float64")
 
 
 def _measure(kernel: Callable[..., list[Column]], state: ArrayLike, landmarks: ArrayLike,
@@ -67,7 +100,7 @@ def _measure(kernel: Callable[..., list[Column]], state: ArrayLike, landmarks: A
             f"got {x.shape} and {m.shape}; for a batch of states and m landmarks pass "
             f"state[..., None, :]"
         ) from None
-    with np.errstate(divide="ignore", invalid="ignore"):  # (range 0: the caller raises)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # (the caller raises)
         entries = kernel(ARRAY, x[..., 0], x[..., 1], x[..., 2], m[..., 0], m[..., 1])
     out = np.empty((*batch, n_out))
     for i, e in enumerate(entries):
@@ -95,8 +128,9 @@ def range_bearing(state: ArrayLike, landmarks: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        On wrong trailing shapes, non-broadcastable batches or non-finite values, and if a
-        landmark coincides with the sensor position (range 0: the bearing is undefined).
+        On wrong trailing shapes, non-broadcastable batches or non-finite values, if a
+        landmark coincides with the sensor position (range 0: the bearing is undefined), and
+        if a coordinate difference overflows float64 (a range of inf, never returned).
 
     Notes
     -----
@@ -115,8 +149,8 @@ def range_bearing(state: ArrayLike, landmarks: ArrayLike) -> FloatArray:
            [ 2.    ,  0.    ]])
     """
     z, batch = _measure(_range_bearing, state, landmarks, 2)
-    if not (z[..., 0] > 0.0).all():
-        raise ValueError(_AT_SENSOR)
+    if not _ranges_ok(z[..., 0]):
+        raise _range_error(state, landmarks)
     return z.reshape(*batch, 2)
 
 
@@ -138,7 +172,8 @@ def range_bearing_jacobian(state: ArrayLike, landmarks: ArrayLike) -> FloatArray
     Raises
     ------
     ValueError
-        If a landmark coincides with the sensor position (range 0: the bearing is undefined).
+        As :func:`range_bearing`, and if the range is so small (below about 5.6e-309, a
+        subnormal) that the bearing row ``1 / r`` overflows float64.
 
     Notes
     -----
@@ -146,6 +181,9 @@ def range_bearing_jacobian(state: ArrayLike, landmarks: ArrayLike) -> FloatArray
 
         H = \\begin{bmatrix} -\\Delta x / r & -\\Delta y / r & 0 \\\\
                              \\Delta y / r^2 & -\\Delta x / r^2 & -1 \\end{bmatrix}
+
+    computed as ``(Delta y / r) / r`` with ``r = hypot(Delta x, Delta y)``, never from the
+    squares (which underflow below ranges of 1e-154 and overflow above 1e154).
 
     Examples
     --------
@@ -155,7 +193,7 @@ def range_bearing_jacobian(state: ArrayLike, landmarks: ArrayLike) -> FloatArray
            [ 0. , -0.5, -1. ]])
     """
     H, batch = _measure(_jacobian, state, landmarks, 6)
-    # (inputs are finite: a non-finite entry means q = 0, a landmark at the sensor position)
+    # (inputs are finite: a non-finite entry means r = 0, an overflowing 1/r or offset)
     if not all_finite(H):
-        raise ValueError(_AT_SENSOR)
+        raise _range_error(state, landmarks)
     return H.reshape(*batch, 2, 3)
