@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import bisect
+import math
 from typing import Any
 
 import numpy as np
@@ -48,6 +49,12 @@ def _limits(tau_max: ArrayLike | None, n: int) -> FloatArray | None:
     return np.array(np.broadcast_to(lim.reshape(-1), (n,)), dtype=np.float64)
 
 
+def _read_only(value: FloatArray) -> FloatArray:
+    out = np.array(value, dtype=np.float64)
+    out.setflags(write=False)
+    return out
+
+
 def _check_reference(trajectory: Any) -> JointTrajectory:
     if not isinstance(trajectory, JointTrajectory):
         raise TypeError(f"Expected trajectory to be a JointTrajectory, got "
@@ -86,10 +93,16 @@ class Controller:
     model : SerialRobot or None
         The dynamics model the controller compensates with (None for plain PD).
     kp, ki, kd : ndarray, shape (n, n)
-        The gains (``ki`` zero except for PID). ``kp`` and ``kd`` are read-only arrays:
-        assign a new gain (a scalar, shape (n,) or (n, n)) to change one.
+        The gains (``ki`` zero except for PID). They are read-only arrays: assign a new
+        gain (a scalar, shape (n,) or (n, n), checked as by the factory functions) to
+        change one.
     tau_max : ndarray, shape (n,), or None
-        Actuator saturation: the torque is clipped to ``[-tau_max, tau_max]``.
+        Actuator saturation: the torque is clipped to ``[-tau_max, tau_max]``. Assign a
+        scalar or shape (n,) (> 0, checked) or None to change it.
+
+    Calling it with a non-finite ``q`` or ``qd`` raises a ValueError (naming the time):
+    a NaN would otherwise come back as the torque, and a PID's error integral would keep
+    it for the rest of the run.
     """
 
     def __init__(self, law: str, trajectory: JointTrajectory, kp: FloatArray, kd: FloatArray,
@@ -99,9 +112,9 @@ class Controller:
         self.trajectory = trajectory
         self._set_gains(kp, kd)
         n = trajectory.n_joints
-        self.ki = np.zeros((n, n)) if ki is None else ki
+        self._ki = _read_only(np.zeros((n, n)) if ki is None else ki)
         self.model = model
-        self.tau_max = tau_max
+        self._tau_max = None if tau_max is None else _read_only(tau_max)
         self._integral = np.zeros(n)
         self._t_last: float | None = None
         self._history_t: list[float] = []  # call times and the integral after each call
@@ -140,6 +153,25 @@ class Controller:
         self._set_gains(self._kp, _gain(value, "kd", self.n_joints))
 
     @property
+    def ki(self) -> FloatArray:
+        """Integral gain, shape (n, n) (read-only; assign a new matrix to change it)."""
+        return self._ki
+
+    @ki.setter
+    def ki(self, value: ArrayLike) -> None:
+        self._ki = _read_only(_gain(value, "ki", self.n_joints))
+
+    @property
+    def tau_max(self) -> FloatArray | None:
+        """Actuator saturation, shape (n,), or None (read-only; assign to change it)."""
+        return self._tau_max
+
+    @tau_max.setter
+    def tau_max(self, value: ArrayLike | None) -> None:
+        limits = _limits(value, self.n_joints)
+        self._tau_max = None if limits is None else _read_only(limits)
+
+    @property
     def n_joints(self) -> int:
         """Number of joints n."""
         return self.trajectory.n_joints
@@ -166,6 +198,11 @@ class Controller:
         if qa.shape != (n,) or va.shape != (n,):
             raise ValueError(f"Expected q and qd with shape ({n},), got {qa.shape} and "
                              f"{va.shape}")
+        # (a sum of Python floats: a tenth of the cost of np.isfinite on both arrays)
+        if not math.isfinite(sum(qa.tolist()) + sum(va.tolist())) and not (
+                np.isfinite(qa).all() and np.isfinite(va).all()):
+            raise ValueError(f"Expected q and qd with finite entries, got q = {qa.tolist()}, "
+                             f"qd = {va.tolist()} at t = {float(t):.6g} s")
         q_ref, qd_ref, qdd_ref = self.trajectory.sample(float(t))
         e = q_ref - qa
         ed = qd_ref - va
@@ -188,12 +225,19 @@ class Controller:
             elif law == "pid_feedforward":
                 tau = tau + self.model.inverse_dynamics(q_ref, qd_ref, qdd_ref)
                 step = self._integrate(float(t), e)
-                tau = tau + self.ki @ self._integral
-        if self.tau_max is not None:
-            clipped = np.clip(tau, -self.tau_max, self.tau_max)
-            if law == "pid_feedforward" and np.any(clipped != tau):
-                self._integral = self._integral - step  # no wind-up while saturated
-                self._history_i[-1] = self._integral
+                tau = tau + self._ki @ self._integral
+        limit = self._tau_max
+        if limit is not None:
+            clipped = np.clip(tau, -limit, limit)
+            if law == "pid_feedforward":
+                saturated = clipped != tau
+                if saturated.any():
+                    # no wind-up: hold the integral of each error that feeds a saturated
+                    # torque (with a diagonal ki, the saturated joints' own), let the rest
+                    # integrate on
+                    hold = (self._ki[saturated] != 0.0).any(axis=0)
+                    self._integral = self._integral - np.where(hold, step, 0.0)
+                    self._history_i[-1] = self._integral
             tau = clipped
         out = np.asarray(tau, dtype=np.float64)
         return out.reshape(()) if scalar else out
@@ -343,7 +387,9 @@ def pid_feedforward(robot: Any, trajectory: JointTrajectory, kp: ArrayLike, ki: 
     model : SerialRobot, optional
         A different model for the feed-forward (wrong payload or friction).
     tau_max : float or array_like, shape (n,), optional
-        Actuator saturation (N m); while saturated the integrator holds (no wind-up).
+        Actuator saturation (N m). No wind-up: while a joint's torque is clipped, the
+        integral of each error that feeds it holds (with a diagonal ``ki`` that joint's
+        own; the other joints' integrals go on).
 
     Returns
     -------

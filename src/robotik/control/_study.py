@@ -30,9 +30,11 @@ class TrackingResult:
     error : ndarray, shape (N, n)
         ``q_ref(t) - q(t)`` (rad or m).
     rms_error : ndarray, shape (n,)
-        Root-mean-square error per joint.
+        Root-mean-square error per joint (rad or m), the plain mean over the simulation's
+        samples: :func:`~robotik.dynamics.simulate` steps on an equal grid, so this is the
+        time RMS with every sample, the two ends included, weighted by one step.
     max_error : ndarray, shape (n,)
-        Largest absolute error per joint.
+        Largest absolute error per joint (rad or m).
     saturated : float
         Fraction of the samples at which some joint's torque sits at its limit.
     """

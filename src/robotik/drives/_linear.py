@@ -102,8 +102,11 @@ class LinearDrive:
         a = \\frac{1}{m}\\left(F - f_v v - f_c \\operatorname{sign}(v) - g\\right).
 
     At ``v = 0`` the Coulomb force is set-valued (any value in ``[-f_c, f_c]``): the drive
-    sticks while ``|F - g| <= f_c``. :meth:`acceleration` uses ``sign(0) = 0``;
-    :meth:`simulate` resolves sticking exactly.
+    sticks while ``|F - g| <= f_c``. :meth:`force` and :meth:`acceleration` use
+    ``sign(0) = 0`` (the middle of that range: at the first and last sample of a move
+    from rest to rest, ``force`` leaves out the ``f_c`` that breaking away or the last
+    instant of sliding needs; the samples next to them include it); :meth:`simulate`
+    resolves sticking exactly.
 
     Examples
     --------
@@ -141,7 +144,8 @@ class LinearDrive:
         Returns
         -------
         ndarray, shape (...)
-            Force (N).
+            Force (N); at ``v = 0`` without the Coulomb term (``sign(0) = 0``, see the class
+            Notes).
 
         Examples
         --------
@@ -272,8 +276,13 @@ class LinearDrive:
             grid = np.linspace(t0, t1, 501)
         else:
             grid = check_array(t_eval, "t_eval", (None,), batch=False)
+            if grid.size == 0:
+                raise ValueError("Expected t_eval with at least one time, got none")
             if np.any(np.diff(grid) < 0) or grid[0] < t0 or grid[-1] > t1:
-                raise ValueError("Expected t_eval sorted and within t_span")
+                raise ValueError(f"Expected t_eval sorted and within t_span = ({t0:.6g}, "
+                                 f"{t1:.6g}), got times from {float(grid.min()):.6g} to "
+                                 f"{float(grid.max()):.6g} s"
+                                 + ("" if np.all(np.diff(grid) >= 0) else ", not sorted"))
         F: Callable[[float, float, float], float]
         if callable(force):
             F = _finite_force(force)

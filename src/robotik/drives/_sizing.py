@@ -135,8 +135,12 @@ class Drive:
         \\text{ (motoring)} \\\\ \\tau \\eta / i & \\text{otherwise (the load drives)}
         \\end{cases}
 
-    so the rotor inertia reflected to the joint is :math:`i^2 J_M` and the gear losses
-    always cost the motor torque.
+    so the rotor inertia reflected to the joint is :math:`i^2 J_M`, and the gear losses
+    always cost power: motoring, the motor supplies more than the load takes (its gear
+    term :math:`|\\tau| / (i \\eta) \\ge |\\tau| / i`); while the load drives, the friction
+    in the gear holds part of the load and the motor brakes less
+    (:math:`|\\tau| \\eta / i \\le |\\tau| / i`). At rest (:math:`\\dot q = 0`) a holding
+    torque counts as motoring (the safe side).
 
     Examples
     --------
@@ -190,7 +194,10 @@ class DriveReport:
     peak_speed : ndarray, shape (n,)
         Largest absolute motor speed (rad/s).
     peak_power : ndarray, shape (n,)
-        Largest mechanical motor power ``M omega`` (W).
+        Largest mechanical motor power ``M omega`` (W), signed: the motoring peak. Power fed
+        back while braking is negative and not counted here (its peak is
+        ``-(torque * speed).min(axis=0)``); a motion that only brakes (lowering a load) has
+        ``peak_power <= 0``.
     energy : ndarray, shape (n,)
         Mechanical energy the motor delivers, ``integral of max(M omega, 0) dt`` (J; energy
         fed back while braking is not credited).
@@ -338,8 +345,8 @@ def _evaluate(t: FloatArray, qd: FloatArray, qdd: FloatArray, tau: FloatArray,
     if T > 0:
         rms = np.sqrt(np.trapezoid(torque**2, t, axis=0) / T)
         energy = np.trapezoid(np.maximum(power, 0.0), t, axis=0)
-    else:
-        rms, energy = np.abs(torque[0]), np.zeros(n)
+    else:  # one instant (one sample, or all at the same time): the samples' RMS
+        rms, energy = np.sqrt(np.mean(torque**2, axis=0)), np.zeros(n)
     peak = np.abs(torque).max(axis=0)
     w_peak = np.abs(speed).max(axis=0)
     reserves = np.empty((n, len(CRITERIA)))
@@ -399,7 +406,9 @@ def size_drives(robot_or_linear_drive: Any, trajectory: Any, drives: Any, *,
     -----
     Each sample's joint torque is reflected to the motor (see :class:`Drive`), including
     the rotor inertia. The thermal check uses the RMS torque over the motion,
-    :math:`M_{rms} = \\sqrt{\\frac1T \\int_0^T M^2 dt} \\le M_N`; the peak check
+    :math:`M_{rms} = \\sqrt{\\frac1T \\int_0^T M^2 dt} \\le M_N`, time-weighted with the
+    trapezoidal rule over the samples (unequal steps count by their length; for a motion
+    of a single instant, the RMS of its samples); the peak check
     :math:`\\max|M| \\le M_{max}`; the speed :math:`\\max|\\omega_M| \\le \\omega_{max}`; and
     every operating point :math:`(\\omega_M, M)` must lie under the torque-speed envelope.
     The margin is the smallest reserve :math:`1 - \\text{value}/\\text{limit}`. For a
