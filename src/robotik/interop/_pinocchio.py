@@ -35,6 +35,21 @@ def _se3(T: np.ndarray) -> Any:
     return pin.SE3(np.array(T[:3, :3]), np.array(T[:3, 3]))
 
 
+#: names Pinocchio or :func:`to_pinocchio` give to other joints and frames of the model
+_RESERVED_NAMES = ("universe", "base", "flange", "tcp")
+
+
+def _check_joint_names(names: tuple[str, ...]) -> None:
+    """Raise unless no joint is called like Pinocchio's root joint or an added frame."""
+    for i, name in enumerate(names):
+        if str(name) in _RESERVED_NAMES:
+            raise ValueError(
+                f"Expected joint names other than 'universe', 'base', 'flange' and 'tcp' (the "
+                f"names of Pinocchio's root joint and of the frames to_pinocchio adds), got "
+                f"joint {i + 1} named {str(name)!r}; rename it with "
+                f"robot.replace(joint_names=...)")
+
+
 def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
     """Build a Pinocchio model of a serial robot.
 
@@ -52,11 +67,26 @@ def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
     tool_frame_id : int
         The id of the ``"tcp"`` frame: ``data.oMf[tool_frame_id]`` is ``T_world_TCP``.
 
+    Raises
+    ------
+    ValueError
+        If a joint is named ``"universe"``, ``"base"``, ``"flange"`` or ``"tcp"``: Pinocchio's
+        root joint and the frames added here have these names, so ``model.getJointId`` or
+        ``model.getFrameId`` would find the wrong one (or fail on two frames of one name).
+
     Notes
     -----
     Pinocchio has no joint offsets: ``motion_i(q_i + offset_i) = motion_i(offset_i)
     motion_i(q_i)`` for a joint about or along a fixed axis, so the offset is folded into
     the joint placement and Pinocchio's configuration equals robotik's q.
+
+    Coulomb friction ``f_c`` becomes Pinocchio's dry-friction range
+    ``lowerDryFrictionLimit = -f_c``, ``upperDryFrictionLimit = f_c`` (``model.friction``
+    reads the upper one), as Pinocchio's URDF parser does with ``<dynamics friction=...>``;
+    viscous friction becomes ``model.damping``. Gravity is Pinocchio's default
+    ``(0, 0, -9.81)``, robotik's default too. A robot without joints gives a model whose
+    ``"flange"`` and ``"tcp"`` frames sit on the universe at ``base @ flange`` and
+    ``base @ flange @ tool``.
 
     Examples
     --------
@@ -72,6 +102,7 @@ def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
     """
     chain = robot.chain
     names = robot.joint_names
+    _check_joint_names(names)
     model = pin.Model()
     model.name = str(robot.name)
     # the offsets folded into the placements: placement_i @ motion_i(offset_i)
@@ -91,11 +122,18 @@ def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
         model.addJointFrame(joint_id)
         parent = joint_id
     model.damping = np.array(chain.viscous, dtype=float)
-    model.friction = np.array(chain.coulomb, dtype=float)
-    model.addFrame(pin.Frame("base", 0, 0, _se3(chain.base), pin.FrameType.OP_FRAME))
-    last_frame = model.getFrameId(str(names[-1])) if chain.n_joints else 0
-    flange = model.addFrame(pin.Frame("flange", parent, last_frame, _se3(chain.flange),
+    # a symmetric dry-friction range, as Pinocchio's URDF parser builds it (setting only
+    # model.friction would leave the lower limit at 0)
+    model.lowerDryFrictionLimit = -np.array(chain.coulomb, dtype=float)
+    model.upperDryFrictionLimit = np.array(chain.coulomb, dtype=float)
+    base = model.addFrame(pin.Frame("base", 0, 0, _se3(chain.base), pin.FrameType.OP_FRAME))
+    if chain.n_joints:
+        last_frame = model.getFrameId(str(names[-1]), pin.FrameType.JOINT)
+        flange_placement = chain.flange
+    else:  # no joint frame carries the base: the flange sits on the universe
+        last_frame, flange_placement = base, chain.base @ chain.flange
+    flange = model.addFrame(pin.Frame("flange", parent, last_frame, _se3(flange_placement),
                                       pin.FrameType.OP_FRAME))
-    tcp = model.addFrame(pin.Frame("tcp", parent, flange, _se3(chain.flange @ chain.tool),
+    tcp = model.addFrame(pin.Frame("tcp", parent, flange, _se3(flange_placement @ chain.tool),
                                    pin.FrameType.OP_FRAME))
     return model, int(tcp)

@@ -8,11 +8,14 @@ joint by joint, so the robot's joint frames become Pinocchio's joint frames exac
 - its placement in joint i-1 is ``placement_i @ motion_i(offset_i)`` (the offset folded in),
   and joint 1's placement in the universe also contains the robot's ``base``;
 - joint limits, speed and effort limits, viscous (``model.damping``) and Coulomb
-  (``model.friction``) coefficients are copied;
+  coefficients are copied; Coulomb friction ``f_c`` becomes the dry-friction range
+  ``[-f_c, f_c]`` (``lowerDryFrictionLimit``, ``upperDryFrictionLimit`` = ``model.friction``),
+  as Pinocchio's URDF parser builds it;
 - link i's inertia (mass, centre of mass and tensor about it, in joint frame i) is appended
   to joint i;
 - frames ``"base"`` (fixed on the universe), one ``JOINT`` frame per joint, ``"flange"``
-  and ``"tcp"`` (``OP_FRAME`` on the last joint) are added.
+  and ``"tcp"`` (``OP_FRAME`` on the last joint) are added, so no joint may be named
+  ``"universe"``, ``"base"``, ``"flange"`` or ``"tcp"`` (``ValueError``).
 
 So ``data.oMi[i]`` equals ``robot.link_frames(q)[i]`` and ``data.oMf[tool_frame_id]`` equals
 ``robot.forward_kinematics(q)``, with Pinocchio's ``q`` equal to robotik's ``q``.

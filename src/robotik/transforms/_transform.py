@@ -59,8 +59,8 @@ def check_transform(T: ArrayLike, *, atol: float = ATOL, name: str = "T") -> Flo
     Raises
     ------
     ValueError
-        On a wrong shape, NaN/inf, a bottom row other than (0, 0, 0, 1), or a rotation
-        block that is not a rotation matrix.
+        On a wrong shape, NaN/inf, a bottom row other than (0, 0, 0, 1), a rotation
+        block that is not a rotation matrix, or an ``atol`` that is NaN or negative.
 
     Examples
     --------
@@ -90,7 +90,14 @@ def check_transform(T: ArrayLike, *, atol: float = ATOL, name: str = "T") -> Flo
 
 
 def _check_bottom_row(arr: FloatArray, atol: float, name: str) -> None:
-    """Raise unless every bottom row of ``arr`` (..., 4, 4) is (0, 0, 0, 1) within ``atol``."""
+    """Raise unless every bottom row of ``arr`` (..., 4, 4) is (0, 0, 0, 1) within ``atol``.
+
+    Every path that refuses a transform passes here first, so ``atol`` is checked here:
+    a NaN or negative ``atol`` refuses every transform, and the message says so instead of
+    blaming a bottom row (0, 0, 0, 1). The fast paths that accept a transform need no
+    check: no comparison with such an ``atol`` is true.
+    """
+    _check_atol(atol)
     bottom = arr[..., 3, :]
     dev = np.abs(bottom - _BOTTOM)
     if dev.size and not float(np.max(dev)) <= atol:
@@ -98,6 +105,12 @@ def _check_bottom_row(arr: FloatArray, atol: float, name: str) -> None:
         raise ValueError(
             f"Expected {name} with bottom row (0, 0, 0, 1), got {np.array2string(worst)}"
         )
+
+
+def _check_atol(atol: float) -> None:
+    """Raise unless ``atol`` is a tolerance >= 0 (NaN, negative numbers refuse everything)."""
+    if not atol >= 0.0:
+        raise ValueError(f"Expected atol to be a tolerance >= 0, got {atol!r}")
 
 
 def _transform_defects(c: list[Any]) -> list[Any]:
@@ -128,7 +141,8 @@ def transform_from(R: ArrayLike, p: ArrayLike, *, atol: float = ATOL) -> FloatAr
     Raises
     ------
     ValueError
-        On wrong or non-broadcastable shapes, NaN/inf, or a non-rotation ``R``.
+        On wrong or non-broadcastable shapes, NaN/inf, a non-rotation ``R``, or an ``atol``
+        that is NaN or negative.
 
     Notes
     -----
@@ -142,6 +156,7 @@ def transform_from(R: ArrayLike, p: ArrayLike, *, atol: float = ATOL) -> FloatAr
            [0., 0., 1., 3.],
            [0., 0., 0., 1.]])
     """
+    _check_atol(atol)
     Ra = check_rotation_matrix(R, atol=atol)
     pa = as_float_array(p, "p", (3,), what="translation")
     try:
@@ -229,7 +244,7 @@ def invert_transform(T: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     Raises
     ------
     ValueError
-        If ``T`` is not a rigid homogeneous transform.
+        If ``T`` is not a rigid homogeneous transform, or ``atol`` is NaN or negative.
 
     Notes
     -----
@@ -279,8 +294,9 @@ def apply_transform(T: ArrayLike, points: ArrayLike, *, atol: float = ATOL) -> F
     Raises
     ------
     ValueError
-        On wrong or non-broadcastable shapes, NaN/inf, or a bottom row other than
-        (0, 0, 0, 1) (which the formula would silently ignore).
+        On wrong or non-broadcastable shapes, NaN/inf, a bottom row other than
+        (0, 0, 0, 1) (which the formula would silently ignore), or an ``atol`` that is NaN
+        or negative.
 
     Notes
     -----
@@ -356,8 +372,8 @@ def compose(*Ts: ArrayLike, atol: float = ATOL) -> FloatArray:
     Raises
     ------
     ValueError
-        If a factor is not a rigid homogeneous transform, or the batch shapes do not
-        broadcast.
+        If a factor is not a rigid homogeneous transform, the batch shapes do not
+        broadcast, or ``atol`` is NaN or negative.
 
     Examples
     --------
@@ -365,6 +381,7 @@ def compose(*Ts: ArrayLike, atol: float = ATOL) -> FloatArray:
     >>> translation_of(T).round(12) + 0.0
     array([0. , 0. , 1.5])
     """
+    _check_atol(atol)
     return matrix_chain(Ts, lambda T, name: check_transform(T, atol=atol, name=name), 4, "Ts")
 
 
