@@ -23,6 +23,8 @@ __all__ = ["cartesian_line"]
 #: default path resolution: one pose per millimetre or per half degree, at least 21
 _STEP_LENGTH = 1e-3
 _STEP_ANGLE = math.radians(0.5)
+#: line lengths up to this (relative to the positions, at least 1 m) are rounding: no line
+_LENGTH_TOL = 1e-12
 
 
 def cartesian_line(robot: Any, T0: ArrayLike, T1: ArrayLike, *, v_max: float, a_max: float,
@@ -71,6 +73,10 @@ def cartesian_line(robot: Any, T0: ArrayLike, T1: ArrayLike, *, v_max: float, a_
 
     Notes
     -----
+    A line shorter than :math:`10^{-12}` of the positions' size (at least 1 m), the rounding
+    left by a rotation about the TCP computed as :math:`T(p) R T(-p) T_0`, counts as no
+    line: the move is a pure rotation (or, without a rotation, the same pose).
+
     The position runs along :math:`p(s) = (1 - s) p_0 + s p_1`, the orientation along
     :math:`\\operatorname{slerp}(\\epsilon_0, \\epsilon_1, s)`, so the TCP speed is
     :math:`L \\dot s` and the angular speed :math:`\\theta \\dot s` (:math:`L` the length,
@@ -101,6 +107,11 @@ def cartesian_line(robot: Any, T0: ArrayLike, T1: ArrayLike, *, v_max: float, a_
     v = check_scalar(v_max, "v_max", positive=True)
     a = check_scalar(a_max, "a_max", positive=True)
     L = float(np.linalg.norm(B[:3, 3] - A[:3, 3]))
+    # a length at the rounding level of the positions is no line: a rotation about the TCP
+    # built as T(p) R T(-p) T0 leaves L = 1e-17 m, which timed by v_max / L turned 1 rad in
+    # 9 ns (joint speeds of 4e8 rad/s) instead of asking for omega_max and alpha_max
+    if L <= _LENGTH_TOL * max(1.0, float(np.abs(A[:3, 3]).max()), float(np.abs(B[:3, 3]).max())):
+        L = 0.0
     e0 = quaternion_from_matrix(A[:3, :3], atol=1e-6)
     e1 = quaternion_from_matrix(B[:3, :3], atol=1e-6)
     # the rotation angle, accurate also for tiny angles (acos of a dot near 1 is not):

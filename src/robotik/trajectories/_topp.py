@@ -31,6 +31,20 @@ def _interval(c: FloatArray, d: FloatArray, lo: float, hi: float) -> tuple[float
     return lo, hi
 
 
+def _without_rests(geometry: JointTrajectory) -> JointTrajectory | None:
+    """The path without its segments of constant q (a dwell in s), or None if all are."""
+    c = geometry.coefficients
+    rest = ~np.any(c[:, 1:, :] != 0.0, axis=(1, 2))
+    if not rest.any():
+        return geometry
+    if rest.all():
+        return None
+    keep = ~rest
+    breaks = np.concatenate([[geometry.breaks[0]],
+                             geometry.breaks[0] + np.cumsum(np.diff(geometry.breaks)[keep])])
+    return JointTrajectory(breaks, c[keep], name=geometry.name)
+
+
 def _limits_from(robot_or_limits: Any, qd_max: Any, qdd_max: Any) -> tuple[Any, Any]:
     if robot_or_limits is None:
         return qd_max, qdd_max
@@ -81,8 +95,8 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     ------
     ValueError
         On bad limits or shapes, a negative ``sd_start`` or ``sd_end``, a path of zero
-        length, or a path that cannot be followed from ``sd_start`` to ``sd_end`` within
-        the limits.
+        length (q constant on every segment), or a path that cannot be followed from
+        ``sd_start`` to ``sd_end`` within the limits.
 
     Notes
     -----
@@ -103,8 +117,19 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     time-optimal path parameterization based on reachability analysis*, IEEE T-RO 2018;
     the same discretisation as toppra's default). The time of interval i is
     :math:`2\\Delta s_i / (\\sqrt{x_i} + \\sqrt{x_{i+1}})`. The limits hold at the grid
-    points; between them they can be exceeded by a discretisation error that falls with
-    ``n_grid``.
+    points; between them they can be exceeded by a discretisation error. It falls with
+    ``n_grid`` where :math:`q'` is regular (random waypoints, a joint with a tight speed
+    limit where its :math:`|q'_j|` changes fast: 25 % over at ``n_grid = 100``, 1 % at
+    1000), but stays near 2 % next to a point with :math:`q' = 0` (the ends of a quintic
+    path) whatever ``n_grid``; toppra's timings show the same errors.
+
+    Segments of a JointTrajectory path on which q is constant (a dwell in s) take no time:
+    they are left out. Where the path stands still between two pieces that move
+    (:math:`q' = q'' = 0` for every joint, as where two rest-to-rest quintics meet), the
+    timing stops (:math:`\\dot s = 0`): that point's own limits leave :math:`x` free, and
+    the acceleration next to it came out 2.2 times the limit for every ``n_grid`` (toppra's
+    too). Two pieces that continue in the same direction could be passed without a stop:
+    give waypoints (one spline) to get that faster motion.
 
     Examples
     --------
@@ -134,7 +159,21 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     s0, s1 = float(geometry.breaks[0]), float(geometry.breaks[-1])
     if not s1 > s0:
         raise ValueError("Expected a path with a parameter range of positive length")
+    q_rest = geometry.sample(s0)[0]
+    moved = _without_rests(geometry)  # a dwell in s is no motion: it takes no time
+    if moved is None:
+        raise ValueError(f"Expected a path that moves, got one of zero length (it stays at "
+                         f"q = {np.round(q_rest, 12).tolist()})")
+    geometry = moved
+    s0, s1 = float(geometry.breaks[0]), float(geometry.breaks[-1])
     grid = np.unique(np.concatenate([np.linspace(s0, s1, N + 1), geometry.breaks]))
+    # every segment gets a grid point inside it (a rest-to-rest piece that spans a whole grid
+    # interval would otherwise be seen only where it stands still)
+    b = geometry.breaks
+    lone = ((np.searchsorted(grid, b[1:], side="left")
+             - np.searchsorted(grid, b[:-1], side="right")) == 0) & (np.diff(b) > 0)
+    if lone.any():
+        grid = np.unique(np.concatenate([grid, 0.5 * (b[:-1] + b[1:])[lone]]))
     _, dq, ddq = geometry.sample(grid)
     ds = np.diff(grid)
     M = grid.size
@@ -142,7 +181,12 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     moving = np.abs(dq) > 1e-12
     if not moving.any():
         raise ValueError(f"Expected a path that moves, got one of zero length (it stays at "
-                         f"q = {np.round(geometry.sample(s0)[0], 12).tolist()})")
+                         f"q = {np.round(q_rest, 12).tolist()})")
+    # where the path stands still (q' = q'' = 0 for every joint: two rest-to-rest pieces
+    # meet) its own limits leave x free, and the acceleration next to it came out 2.2 times
+    # the limit whatever n_grid (toppra's too): the timing stops there, as at a path end
+    still = np.asarray(~moving.any(axis=1) & ~(np.abs(ddq) > 1e-12).any(axis=1))
+    still[[0, -1]] = False
     with np.errstate(divide="ignore", invalid="ignore"):
         alpha = np.where(moving, amax / np.abs(dq), np.inf)
         r = np.where(moving, ddq / np.where(moving, dq, 1.0), 0.0)
@@ -174,6 +218,7 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     feas_lo = np.maximum(0.0, np.where(finite & (pair_c < 0), bound, -np.inf).max(axis=1))
     blocked = (finite & (pair_c == 0.0) & (pair_d < 0.0)).any(axis=1)  # (never: alpha > 0)
     feas_lo[blocked], feas_hi[blocked] = 1.0, 0.0
+    feas_hi[still] = np.minimum(feas_hi[still], 0.0)
     # backward pass: controllable sets K_i = [k_lo, k_hi]
     k_lo, k_hi = np.zeros(M), np.zeros(M)
     k_lo[-1] = k_hi[-1] = x_end

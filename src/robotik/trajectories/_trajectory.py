@@ -27,6 +27,12 @@ def _read_only(a: ArrayLike) -> FloatArray:
     return arr
 
 
+def _refuse_bool(t: Any) -> None:
+    """Times given as bools (a bool scalar or a bool array) are a mistake, not 0 and 1 s."""
+    if isinstance(t, (bool, np.bool_)) or getattr(t, "dtype", None) == np.bool_:
+        raise ValueError(f"Expected t as times in s, got bools: {t!r}")
+
+
 def derivative_coefficients(c: FloatArray, order: int) -> FloatArray:
     """Coefficients (ascending powers) of the ``order``-th derivative, same layout as ``c``.
 
@@ -251,7 +257,8 @@ class JointTrajectory:
         Raises
         ------
         ValueError
-            If ``t`` is not a scalar or 1-D, or has NaN.
+            If ``t`` is not a scalar or 1-D, has NaN or inf, or is a bool (numpy would read
+            True as 1 s).
 
         Examples
         --------
@@ -262,6 +269,7 @@ class JointTrajectory:
         """
         if isinstance(t, (float, int)) and not isinstance(t, bool):
             return self._sample_scalar(float(t))
+        _refuse_bool(t)
         ta = check_array(t, "t", finite=True)
         if ta.ndim == 0:
             return self._sample_scalar(float(ta))
@@ -288,6 +296,7 @@ class JointTrajectory:
         if not self.jerk_defined:
             raise ValueError(f"The jerk of this {self.name or 'trajectory'} is not defined: "
                              "its acceleration steps at a segment boundary")
+        _refuse_bool(t)
         ta = check_array(t, "t", finite=True)
         if ta.ndim > 1:
             raise ValueError(f"Expected t as a scalar or with shape (m,), got shape {ta.shape}")

@@ -147,7 +147,8 @@ def spline(times: ArrayLike, points: ArrayLike, *,
     Raises
     ------
     ValueError
-        On bad shapes, NaN, times that do not increase, or an unknown ``bc_type``.
+        On bad shapes, NaN, times that do not increase, an unknown ``bc_type``, or
+        ``"periodic"`` with first and last points that differ by more than rounding.
 
     Notes
     -----
@@ -171,8 +172,10 @@ def spline(times: ArrayLike, points: ArrayLike, *,
         raise ValueError("Expected strictly increasing times")
     if bc_type not in _BC_TYPES:
         raise ValueError(f"Expected bc_type in {_BC_TYPES}, got {bc_type!r}")
-    if bc_type == "periodic" and not np.allclose(P[0], P[-1]):
-        raise ValueError("Expected points[0] == points[-1] for bc_type='periodic'")
+    # scipy's own tolerance: within np.allclose's 1e-8 it raised its message, not this one
+    if bc_type == "periodic" and not np.allclose(P[0], P[-1], rtol=1e-15, atol=1e-15):
+        raise ValueError(f"Expected points[0] == points[-1] for bc_type='periodic' (to "
+                         f"rounding), got {P[0].tolist()} and {P[-1].tolist()}")
     cs = CubicSpline(t, P, axis=0, bc_type=bc_type)
     coefficients = np.transpose(cs.c[::-1], (1, 0, 2))  # (m - 1, 4, n), ascending powers
     return JointTrajectory(t, coefficients, name=f"{bc_type} spline")
