@@ -1,4 +1,9 @@
-"""Command line: ``python -m robotik tour`` (the guided tour) and ``... exercises`` (coursework)."""
+"""Command line: ``python -m robotik tour [CHAPTER ...]`` (the guided tour) and ``...
+exercises`` (coursework).
+
+``python -m robotik tour motion dh`` and ``python -m robotik tour --chapter motion --chapter
+dh`` run the same chapters (positional names first, then the ``--chapter`` ones).
+"""
 
 from __future__ import annotations
 
@@ -28,8 +33,11 @@ def build_parser() -> argparse.ArgumentParser:
         description="Guided run through the formula sheet.\n\nchapters:\n" + chapters,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    # no choices= on the positional: argparse rejects an empty nargs="*" list against them
+    tour.add_argument("names", nargs="*", metavar="CHAPTER",
+                      help="run only these chapters (same as --chapter); see the list above")
     tour.add_argument("--chapter", action="append", choices=list(CHAPTERS), metavar="NAME",
-                      help="run only this chapter (repeatable); see the list below")
+                      help="run only this chapter (repeatable); see the list above")
     tour.add_argument("--plots", type=Path, metavar="DIR", help="write the figures as PNG to DIR")
     add_command(sub)
     return parser
@@ -71,7 +79,12 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.command == "exercises":
         return run_command(args, sys.stdout)
-    run_tour(sys.stdout, chapters=args.chapter, plots_dir=args.plots)
+    chapters = [*args.names, *(args.chapter or [])]
+    unknown = [name for name in chapters if name not in CHAPTERS]
+    if unknown:
+        parser.error(f"argument CHAPTER: invalid choice: {unknown[0]!r} (choose from "
+                     f"{', '.join(CHAPTERS)})")
+    run_tour(sys.stdout, chapters=chapters or None, plots_dir=args.plots)
     return 0
 
 

@@ -9,7 +9,9 @@ from importlib import resources
 from pathlib import Path
 from typing import Any
 
-__all__ = ["CHAPTERS", "Chapter", "get_chapter", "read_seed"]
+import numpy as np
+
+__all__ = ["CHAPTERS", "Chapter", "check_seed", "get_chapter", "read_seed"]
 
 
 @dataclass(frozen=True)
@@ -54,21 +56,46 @@ class Chapter:
     def make_variant(self, seed: int | None) -> dict[str, Any]:
         """The chapter's data for ``seed`` (None: the data of the printed task).
 
+        Raises
+        ------
+        ValueError
+            For a seed that is not None or an integer >= 0 (numpy's generators take no
+            negative seeds).
+
         Examples
         --------
         >>> get_chapter("dh").make_variant(3) == get_chapter("dh").make_variant(3)
         True
+        >>> get_chapter("dh").make_variant(-1)
+        Traceback (most recent call last):
+        ...
+        ValueError: Expected seed None or an integer >= 0, got -1
         """
+        check_seed(seed)
         module = importlib.import_module(f"{self.package}.variant")
         data: dict[str, Any] = module.make_variant(seed)
         return data
 
     def exercises(self) -> list[tuple[str, str]]:
-        """(function name, first docstring line) of each "your turn" function of the task."""
+        """(function name, docstring summary) of each "your turn" function of the task.
+
+        The summary is the docstring's first paragraph on one line (a summary may wrap).
+
+        Examples
+        --------
+        >>> get_chapter("parallel").exercises()[2][1][-24:]
+        'three arms can reach it.'
+        """
         module = importlib.import_module(f"{self.package}.task.{self.name}")
         # in the order of the file (exercise 1 first), not the sorted __all__
         names = [n for n in vars(module) if n in module.__all__]
-        return [(n, (getattr(module, n).__doc__ or "").strip().splitlines()[0]) for n in names]
+        return [(n, _summary(getattr(module, n).__doc__)) for n in names]
+
+
+def _summary(doc: str | None) -> str:
+    """The first paragraph of a docstring, its lines joined by single spaces."""
+    paragraph = (doc or "").strip().split("\n\n", 1)[0]
+    return " ".join(line.strip() for line in paragraph.splitlines())
 
 
 CHAPTERS: dict[str, Chapter] = {
@@ -84,6 +111,14 @@ CHAPTERS: dict[str, Chapter] = {
         Chapter("mobile", "Mobile robots"),
     )
 }
+
+
+def check_seed(seed: Any) -> None:
+    """Raise ValueError unless ``seed`` is None or an integer >= 0 (not a bool)."""
+    if seed is None:
+        return
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer) or seed < 0:
+        raise ValueError(f"Expected seed None or an integer >= 0, got {seed!r}")
 
 
 def get_chapter(name: str) -> Chapter:

@@ -11,6 +11,17 @@ from ._workspace import check, format_variant, list_chapters, start
 __all__ = ["add_command", "run_command"]
 
 
+def _seed(text: str) -> int:
+    """An argparse type: a variant seed, an integer >= 0."""
+    try:
+        seed = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {text!r}") from None
+    if seed < 0:
+        raise argparse.ArgumentTypeError(f"expected an integer >= 0, got {seed}")
+    return seed
+
+
 def add_command(sub: Any) -> argparse.ArgumentParser:
     """Add the ``exercises`` command to the subparsers ``sub`` of the main parser."""
     parser: argparse.ArgumentParser = sub.add_parser(
@@ -24,7 +35,7 @@ def add_command(sub: Any) -> argparse.ArgumentParser:
                          help="one of: " + ", ".join(CHAPTERS))
     p_start.add_argument("dir", nargs="?", default=".", metavar="DIR",
                          help="where to create the chapter folder (default: here)")
-    p_start.add_argument("--seed", type=int, default=None,
+    p_start.add_argument("--seed", type=_seed, default=None,
                          help="your variant (from your instructor)")
     p_start.add_argument("--force", action="store_true", help="overwrite an existing task")
     p_check = cmds.add_parser("check", help="grade the exercises and print the feedback")
@@ -33,7 +44,8 @@ def add_command(sub: Any) -> argparse.ArgumentParser:
     p_var = cmds.add_parser("variant", help="print the data of a student's variant")
     p_var.add_argument("chapter", choices=list(CHAPTERS), metavar="CHAPTER",
                        help="one of: " + ", ".join(CHAPTERS))
-    p_var.add_argument("--seed", type=int, required=True, help="the student's seed")
+    p_var.add_argument("--seed", type=_seed, required=True,
+                       help="the student's seed (an integer >= 0)")
     return parser
 
 

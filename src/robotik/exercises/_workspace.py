@@ -92,7 +92,7 @@ def start(name: str, folder: str | os.PathLike[str] | None = None, *, seed: int 
     Raises
     ------
     ValueError
-        For an unknown chapter.
+        For an unknown chapter or a seed that is not an integer >= 0 (nothing is written).
     FileExistsError
         When the task file exists already and ``force`` is False.
 
@@ -104,19 +104,20 @@ def start(name: str, folder: str | os.PathLike[str] | None = None, *, seed: int 
     ['README.md', 'exercise.json', 'ik.py']
     """
     chapter = get_chapter(name)
+    data = format_variant(chapter, seed)        # a bad seed fails before any file is written
     target = Path(folder if folder is not None else ".") / chapter.name
-    target.mkdir(parents=True, exist_ok=True)
     task = target / chapter.filename
     if task.exists() and not force:
         raise FileExistsError(f"{task} exists already (your work?); pass --force to "
                               "overwrite it")
+    target.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(chapter.task_path(), task)
     (target / "exercise.json").write_text(json.dumps({"chapter": chapter.name, "seed": seed},
                                                      indent=1) + "\n")
     readme = (f"# {chapter.title}\n\n{_task_text(chapter)}\n\n"
               f"Fill in the functions in `{chapter.filename}`, then grade them with\n\n"
               f"    python -m robotik exercises check {target}\n\n"
-              f"```text\n{format_variant(chapter, seed)}\n```\n")
+              f"```text\n{data}\n```\n")
     (target / "README.md").write_text(readme, encoding="utf-8")
     return target
 

@@ -71,7 +71,7 @@ def run(ctx: Any) -> None:
         e = rms(est - truth)
         ctx.print(f"  {name:<28}{e[0]:>14.3f}{e[1]:>16.3f}")
     predicted = np.sqrt(result.P[-1, 0, 0, 0])
-    ctx.print(f"  {'filter says (sqrt P_11)':<28}{predicted:>14.3f}"
+    ctx.print(f"  {'filter says (sqrt diag P)':<28}{predicted:>14.3f}"
               f"{np.sqrt(result.P[-1, 0, 1, 1]):>16.3f}")
 
     lag_lp = np.median([measure_lag(truth[start:, i, 0], lp[start:, i], dt, max_lag=2.0)
@@ -89,7 +89,15 @@ def run(ctx: Any) -> None:
     inside = np.mean((mean_nees >= low) & (mean_nees <= high))
     ctx.print(f"Consistency: mean NEES over {runs} runs inside the 95 % band "
               f"[{low:.2f}, {high:.2f}] at {100 * inside:.0f} % of the steps.")
-    ctx.print(f"Steady-state gain K = {np.round(result.K[-1, 0, :, 0], 4).tolist()}")
+    # the gain does not depend on the measured values: one filter that sees every sample
+    # settles to the steady state (the Riccati fixed point); the tracks above, with every
+    # tenth sample dropped, never get there (their P grows at each gap)
+    steady = KalmanFilter(A, H, Q, R, x0=np.zeros(2), P0=np.diag([1.0, 4.0])).run(
+        np.zeros((steps, 1)))
+    after_gap = int(np.flatnonzero(np.isnan(zs[:, 0, 0]))[-1]) + 1
+    ctx.print(f"Steady-state gain (a measurement every step) K = "
+              f"{np.round(steady.K[-1, :, 0], 4).tolist()}; just after a dropped sample "
+              f"K = {np.round(result.K[after_gap, 0, :, 0], 4).tolist()}.")
 
     if ctx.plots_dir is not None:
         from robotik.plotting import plot_filter

@@ -12,6 +12,16 @@ from robotik.models import irb1100
 from robotik.trajectories import cubic, quintic, scurve, trapezoidal
 
 
+def _jerk(traj: Any) -> str:
+    """How the jerk of a rest-to-rest profile behaves: an acceleration that steps (inside,
+    or from and to rest at the ends, as the cubic's 6 D / T^2) is a jerk impulse."""
+    if traj.qddd is None:
+        return "impulses (a steps)"
+    if max(float(np.abs(traj.qdd[0]).max()), float(np.abs(traj.qdd[-1]).max())) > 1e-9:
+        return "impulses at the ends (a jumps from 0)"
+    return "finite"
+
+
 def run(ctx: Any) -> None:
     """Print the profiles of one move, an IRB 1100 drive check and a controller comparison."""
     ctx.heading("Motion: trajectories, drive sizing (Auslegung von Antrieben), control")
@@ -26,8 +36,7 @@ def run(ctx: Any) -> None:
     ctx.print(f"  {'profile':<20}{'T (s)':>7}{'peak v':>9}{'peak a':>9}  jerk")
     for name, traj in shapes.items():
         ctx.print(f"  {name:<20}{traj.duration:>7.3f}{np.abs(traj.qd).max():>9.3f}"
-                  f"{np.abs(traj.qdd).max():>9.3f}  "
-                  f"{'finite' if traj.qddd is not None else 'steps (impulses)'}")
+                  f"{np.abs(traj.qdd).max():>9.3f}  {_jerk(traj)}")
 
     robot = irb1100()
     move = scurve(np.deg2rad([-60, -20, 20, 0, 30, 0]), np.deg2rad([60, 40, -40, 90, 60, 90]),

@@ -45,8 +45,30 @@ def test_ex1_both_elbow_configurations(student: ModuleType, variant: dict[str, A
     if got.ndim == 1:
         raise AssertionError(f"planar_ik returned one solution of shape {got.shape}; return "
                              "all solutions as an array of shape (k, 2), one row each")
-    assert_ik_solutions_equal(got, _expected(x, y, l1, l2), atol=1e-9,
-                              labels=["q2 > 0", "q2 < 0: the other elbow configuration"])
+    expected = _expected(x, y, l1, l2)
+    try:
+        assert_ik_solutions_equal(got, expected, atol=1e-9,
+                                  labels=["q2 > 0", "q2 < 0: the other elbow configuration"])
+    except AssertionError as err:
+        raise AssertionError(f"{err}{_likely_mistake(got, expected)}") from None
+
+
+def _same_set(got: np.ndarray, expected: np.ndarray) -> bool:
+    try:
+        assert_ik_solutions_equal(got, expected, atol=1e-6)
+    except (AssertionError, ValueError):
+        return False
+    return True
+
+
+def _likely_mistake(got: np.ndarray, expected: np.ndarray) -> str:
+    """The hint for solutions in degrees, or one column (not one row) per solution."""
+    if got.shape == expected.shape and _same_set(np.deg2rad(got), expected):
+        return "; likely mistake: the angles are in degrees; robotik uses radians"
+    if got.shape == expected.T.shape and _same_set(got.T, expected):
+        return ("; likely mistake: one column per solution; return one row (q1, q2) per "
+                "solution, shape (k, 2)")
+    return ""
 
 
 def test_ex2_unreachable_goal(student: ModuleType, variant: dict[str, Any]) -> None:
@@ -68,9 +90,20 @@ def test_ex2_unreachable_goal(student: ModuleType, variant: dict[str, Any]) -> N
 def test_ex2_stretched_arm(student: ModuleType, variant: dict[str, Any]) -> None:
     l1, l2 = variant["lengths"]
     got = _rows(student.planar_ik(0.0, l1 + l2, l1, l2))
+    c2 = ((l1 + l2) ** 2 - l1 * l1 - l2 * l2) / (2.0 * l1 * l2)
+    if len(got) == 0 and c2 != 1.0:
+        raise AssertionError(
+            f"at the stretched arm (0, l1 + l2) planar_ik returned no solution, but the goal "
+            f"is reachable with q2 = 0: in floating point cos q2 = (x^2 + y^2 - l1^2 - l2^2) "
+            f"/ (2 l1 l2) comes out as 1 {c2 - 1.0:+.2g} here, and a strict |cos q2| > 1 "
+            "(or arccos of it) turns the round-off into 'out of reach': allow a small "
+            "tolerance (1e-12) and clip to [-1, 1]")
     if len(got) == 2 and np.allclose(got[0], got[1], atol=1e-6):
+        rounding = "" if c2 == 1.0 else (
+            f" (cos q2 comes out as 1 {c2 - 1.0:+.2g} from round-off: treat |cos q2| within "
+            "1e-12 of 1 as the stretched arm)")
         raise AssertionError("at the stretched arm (Strecklage, q2 = 0) both configurations "
-                             "are the same pose: return it once, not twice")
+                             f"are the same pose: return it once, not twice{rounding}")
     assert_ik_solutions_equal(got, [[np.pi / 2, 0.0]], atol=1e-6,
                               labels=["stretched arm, q2 = 0"])
 

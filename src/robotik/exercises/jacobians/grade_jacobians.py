@@ -39,7 +39,8 @@ def test_ex2_tool_velocity(student: ModuleType, variant: dict[str, Any]) -> None
 def test_ex3_wrist_singular(student: ModuleType, variant: dict[str, Any]) -> None:
     robot = irb1100()
     q = np.asarray(variant["q"], dtype=float)
-    for q5 in (0.0, np.pi, 1e-9, 0.3, -1.2, np.pi / 2):
+    # 1e-3 rad and 180 deg - 1e-3 rad: near the lock but not in it (tolerance 1e-6 rad)
+    for q5 in (0.0, np.pi, 1e-9, 0.3, -1.2, np.pi / 2, 1e-3, np.pi - 1e-3):
         qq = q.copy()
         qq[4] = q5
         expected = any(s.kind == "wrist" for s in robot.singularities(qq))
@@ -52,5 +53,6 @@ def test_ex3_wrist_singular(student: ModuleType, variant: dict[str, Any]) -> Non
                     f"Jacobian's rank drops; wrist_singular returned {got!r}")
             raise AssertionError(
                 f"at q5 = {np.rad2deg(q5):.3g} deg the wrist is not singular (sin q5 = "
-                f"{np.sin(q5):.3g}); wrist_singular returned {got!r}. A test on det(J) alone "
-                "cannot tell the wrist from the elbow or shoulder singularity")
+                f"{np.sin(q5):.3g}, the tolerance is 1e-6 rad); wrist_singular returned "
+                f"{got!r}. A test on det(J) alone cannot tell the wrist from the elbow or "
+                "shoulder singularity")

@@ -6,6 +6,8 @@ from typing import Any
 
 import numpy as np
 
+from robotik.mobile import OccupancyGrid, distance_transform
+
 __all__ = ["make_variant"]
 
 
@@ -13,8 +15,15 @@ def _ascii(occupied: np.ndarray) -> list[str]:
     return ["".join("#" if v else "." for v in row) for row in occupied]
 
 
+def _connected(occupied: np.ndarray, start: tuple[int, int], goal: tuple[int, int]) -> bool:
+    """Whether a robot can drive from start to goal (8 neighbours, no corner cutting)."""
+    return bool(np.isfinite(distance_transform(OccupancyGrid(occupied), goal)[start]))
+
+
 def make_variant(seed: int | None) -> dict[str, Any]:
     """A map (rows of '.' free and '#' obstacle), start and goal cells, a weighted graph.
+
+    The goal can always be reached from the start (exercise 3 grades a path).
 
     Examples
     --------
@@ -36,6 +45,10 @@ def make_variant(seed: int | None) -> dict[str, Any]:
     occ[8, 11:] = occ[6:, 13] = False
     occ[4, :] = False                          # a corridor so that start and goal connect
     occ[:, 6] = False
+    if not _connected(occ, start, goal):
+        # the corners alone do not reach the corridor (about 1 seed in 90): open the edge
+        # columns down to it, so that exercise 3 has a path to grade
+        occ[:5, 0] = occ[4:, 13] = False
     names = "ABCDEFG"
     graph: dict[str, dict[str, float]] = {n: {} for n in names}
     for u in names:

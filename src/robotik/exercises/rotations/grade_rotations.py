@@ -43,8 +43,16 @@ def test_ex2_zyz_at_gimbal_lock(student: ModuleType, variant: dict[str, Any]) ->
                 f"at gimbal lock (beta = {np.rad2deg(beta):.0f} deg) the answer is "
                 f"{answer.tolist()}: sin(beta) = 0 and the sheet's formula divides by it. "
                 "Only alpha + gamma (beta = 0) or alpha - gamma (beta = 180 deg) is "
-                "determined: choose gamma = 0 and take alpha from r21 and r11")
-        assert_euler_equivalent(answer, angles, "ZYZ", extrinsic=False, atol=1e-9)
+                "determined: choose gamma = 0 and take alpha = atan2(-r12, r22), which "
+                "holds at both (atan2(r21, r11) only at beta = 0)")
+        # R = Rz(alpha - gamma) Ry(pi) at beta = pi: r11 = -cos, r21 = -sin of alpha - gamma
+        from_first_column = [np.arctan2(R[1, 0], R[0, 0]), beta, 0.0]
+        assert_euler_equivalent(
+            answer, angles, "ZYZ", extrinsic=False, atol=1e-9,
+            mistakes={"at beta = 180 deg, R = Rz(alpha - gamma) Ry(180 deg) has r11 = "
+                      "-cos(alpha - gamma) and r21 = -sin(alpha - gamma), so alpha = "
+                      "atan2(r21, r11) is off by 180 deg; alpha = atan2(-r12, r22) holds at "
+                      "beta = 0 and at beta = 180 deg": from_first_column})
 
 
 def test_ex3_rotate_about_axis(student: ModuleType, variant: dict[str, Any]) -> None:
