@@ -5,6 +5,7 @@ from __future__ import annotations
 import ast
 import json
 import os
+import pprint
 import shutil
 import subprocess
 import sys
@@ -36,12 +37,27 @@ def list_chapters(stream: TextIO) -> None:
             stream.write(f"    {k}. {name}: {summary}\n")
 
 
-def _fmt(value: Any) -> str:
+def _fmt(value: Any, indent: int = 8) -> str:
+    """A variant's value as text, continuation lines indented by ``indent`` spaces.
+
+    Integer data (the grid cells of the mobile chapter) print as integers, ``[8, 13]``,
+    floats rounded to 4 digits, a list of map rows (strings of equal length) one row a line,
+    a dict (a graph) one entry a line where it does not fit on one.
+    """
+    pad = "\n" + " " * indent
+    if (isinstance(value, list) and len(value) > 1 and all(isinstance(v, str) for v in value)
+            and len({len(v) for v in value}) == 1):
+        return "[" + ("," + pad + " ").join(repr(v) for v in value) + "]"
+    if isinstance(value, dict):
+        return pprint.pformat(value, width=max(88 - indent, 40),
+                              sort_dicts=False).replace("\n", pad)
     arr = np.asarray(value)
-    if arr.dtype.kind in "fiu" and arr.ndim > 0:
-        text = np.array2string(arr.astype(float), precision=4, suppress_small=True,
+    if arr.dtype.kind in "iu" and arr.ndim > 0:
+        return repr(arr.tolist())
+    if arr.dtype.kind == "f" and arr.ndim > 0:
+        text = np.array2string(arr, precision=4, suppress_small=True,
                                separator=", ", max_line_width=88)
-        return text.replace("\n", "\n" + " " * 8)
+        return text.replace("\n", pad)
     return repr(value)
 
 
@@ -57,7 +73,7 @@ def format_variant(chapter: Chapter, seed: int | None) -> str:
     which = "the printed task" if seed is None else f"seed {seed}"
     lines = [f"Data of the chapter {chapter.name!r} ({which}):"]
     for key, value in data.items():
-        lines.append(f"  {key} = {_fmt(value)}")
+        lines.append(f"  {key} = {_fmt(value, len(key) + 5)}")
     return "\n".join(lines)
 
 

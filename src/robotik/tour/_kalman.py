@@ -18,12 +18,18 @@ from robotik.estimation import (
 )
 
 
-def _track(rng: np.random.Generator, steps: int, runs: int, dt: float, sigma_a: float,
-           sigma_z: float) -> tuple[np.ndarray, np.ndarray]:
-    """``runs`` constant-velocity tracks (steps, runs, 2) and their position measurements."""
+def _track(rng: np.random.Generator, steps: int, dt: float, sigma_a: float, sigma_z: float,
+           x0: np.ndarray, P0: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Constant-velocity tracks (steps, runs, 2) and their position measurements.
+
+    Each run's true initial state is drawn from N(x0[i], P0), the prior the filter is given,
+    so that the filter's error is consistent with its P from the first step on (a start
+    fixed for every run would make the early NEES too small).
+    """
     A = np.array([[1.0, dt], [0.0, 1.0]])
     Gamma = np.array([0.5 * dt**2, dt])
-    x = np.tile([0.0, 1.0], (runs, 1))
+    runs = x0.shape[0]
+    x = x0 + rng.standard_normal((runs, 2)) @ np.linalg.cholesky(P0).T
     truth, zs = [], []
     for _ in range(steps):
         x = x @ A.T + rng.normal(0.0, sigma_a, (runs, 1)) * Gamma
@@ -46,11 +52,16 @@ def run(ctx: Any) -> None:
     ctx.print(f"acceleration noise {sigma_a} m/s^2 -> Q = white_noise_acceleration(dt, "
               f"{sigma_a}, 2), sensor {sigma_z} m -> R = diag(std^2).")
     ctx.print("Note (ERRATA): the sheet prints z_k = H x_(k-1); the model is z_k = H x_k.")
-    ctx.print(f"{runs} independent tracks are filtered as one batch of filters.")
+    ctx.print(f"{runs} independent tracks are filtered as one batch of filters; each starts at "
+              "a draw from the")
+    ctx.print("filter's prior x0 = (0 m, 1 m/s), P0 = diag(0.5^2, 0.5^2).")
 
-    truth, zs = _track(rng, steps, runs, dt, sigma_a, sigma_z)
+    # the prior: about 1 m/s, 0.5 m and 0.5 m/s standard deviation; each track starts at a
+    # draw from it, so the NEES below tests the filter from the first step on
+    x0, P0 = np.tile([0.0, 1.0], (runs, 1)), np.diag([0.25, 0.25])
+    truth, zs = _track(rng, steps, dt, sigma_a, sigma_z, x0, P0)
     zs[5::10] = np.nan  # every tenth sample dropped: the correction is skipped
-    kf = KalmanFilter(A, H, Q, R, x0=np.zeros((runs, 2)), P0=np.diag([1.0, 4.0]))
+    kf = KalmanFilter(A, H, Q, R, x0=x0, P0=P0)
     result = kf.run(zs)
     smooth = rts_smoother(result, A)
 
@@ -92,7 +103,7 @@ def run(ctx: Any) -> None:
     # the gain does not depend on the measured values: one filter that sees every sample
     # settles to the steady state (the Riccati fixed point); the tracks above, with every
     # tenth sample dropped, never get there (their P grows at each gap)
-    steady = KalmanFilter(A, H, Q, R, x0=np.zeros(2), P0=np.diag([1.0, 4.0])).run(
+    steady = KalmanFilter(A, H, Q, R, x0=x0[0], P0=P0).run(
         np.zeros((steps, 1)))
     after_gap = int(np.flatnonzero(np.isnan(zs[:, 0, 0]))[-1]) + 1
     ctx.print(f"Steady-state gain (a measurement every step) K = "

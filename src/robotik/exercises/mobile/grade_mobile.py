@@ -56,17 +56,45 @@ def test_ex1_distance_transform(student: ModuleType, variant: dict[str, Any]) ->
          robotik_distance_transform(grid, goal, corner_cutting=True)})
 
 
-def test_ex2_dijkstra(student: ModuleType, variant: dict[str, Any]) -> None:
-    graph, source = variant["graph"], variant["source"]
-    expected, _ = robotik_dijkstra(graph, source)
-    answer = student.dijkstra(graph, source)
+_INF_FORMS = "float('inf'), math.inf or np.inf"
+
+
+def _distances(answer: Any) -> dict[Any, float]:
+    """The student's {node: distance} as floats; a value that is no number is named."""
     try:
-        got = {node: float(d) for node, d in dict(answer).items()}
+        items = dict(answer).items()
     except (TypeError, ValueError):
         raise AssertionError(f"dijkstra should return a dict {{node: distance}} of numbers, "
                              f"got {answer!r}") from None
-    for node, d in expected.items():
+    got: dict[Any, float] = {}
+    for node, d in items:
+        try:
+            if isinstance(d, (str, bytes)):
+                raise TypeError
+            got[node] = float(d)
+        except (TypeError, ValueError):
+            raise AssertionError(
+                f"the distance of node {node!r} is {d!r}, not a number: dijkstra returns "
+                f"{{node: distance}} with numbers, inf ({_INF_FORMS}) for a node that "
+                "cannot be reached") from None
+    return got
+
+
+def test_ex2_dijkstra(student: ModuleType, variant: dict[str, Any]) -> None:
+    graph, source = variant["graph"], variant["source"]
+    expected, _ = robotik_dijkstra(graph, source)
+    got = _distances(student.dijkstra(graph, source))
+    # every node of the graph, those only named as a neighbour too, in the graph's order
+    nodes = list(dict.fromkeys([*graph, *(v for nbrs in graph.values() for v in nbrs),
+                                *expected]))
+    for node in nodes:
+        d = expected.get(node, math.inf)
         if node not in got:
+            if math.isinf(d):
+                raise AssertionError(
+                    f"node {node!r} is missing in the result: it cannot be reached from "
+                    f"{source!r} (edges are directed), and the task asks for every node, "
+                    f"with distance inf ({_INF_FORMS}) for such a node")
             raise AssertionError(f"node {node!r} (distance {d:.4g}) is missing in the result")
         if math.isinf(d):
             if got[node] != math.inf:
@@ -77,11 +105,53 @@ def test_ex2_dijkstra(student: ModuleType, variant: dict[str, Any]) -> None:
                 f"distance to {node!r} is {got[node]}, expected {d:.4g}: a shorter way goes "
                 "over more edges; a node's distance is final only when it is taken from the "
                 "queue with the smallest distance")
-    nodes = set(graph) | {v for nbrs in graph.values() for v in nbrs}
-    for node in nodes - set(expected):
-        if got.get(node, math.inf) != math.inf:
-            raise AssertionError(f"node {node!r} cannot be reached from {source!r} (edges are "
-                                 f"directed), so its distance is inf, not {got[node]}")
+
+
+def _cell_text(cell: np.ndarray) -> str:
+    """A cell as the task writes it, ``(2, 4)``; a waypoint that is not a cell as floats."""
+    if np.all(cell == np.round(cell)):
+        return f"({int(cell[0])}, {int(cell[1])})"
+    return f"({cell[0]:g}, {cell[1]:g})"
+
+
+def _check_steps(occ: np.ndarray, cells: np.ndarray) -> None:
+    """Every waypoint a free cell of the map and every step one of the task's moves.
+
+    The task's moves: to one of the 8 neighbouring cells, a diagonal one only when both
+    cells beside it are free. The first waypoint or step that breaks a rule is named
+    (step i goes from ``path[i]`` to ``path[i + 1]``).
+    """
+    rows, cols = occ.shape
+    for k, cell in enumerate(cells):
+        if np.any(np.abs(cell - np.round(cell)) > 1e-9):
+            raise AssertionError(f"waypoint {k} {_cell_text(cell)} is not a cell: a path "
+                                 "lists (row, col) cells with whole-number indices")
+        r, c = (int(v) for v in np.round(cell))
+        if not (0 <= r < rows and 0 <= c < cols):
+            raise AssertionError(f"waypoint {k} {_cell_text(cell)} lies outside the "
+                                 f"{rows}x{cols} map")
+    ij = np.round(cells).astype(int)
+    grid = OccupancyGrid(occ)
+    for k in range(len(ij) - 1):
+        (r0, c0), (r1, c1) = ij[k].tolist(), ij[k + 1].tolist()
+        dr, dc = r1 - r0, c1 - c0
+        step = f"step {k} from {_cell_text(cells[k])} to {_cell_text(cells[k + 1])}"
+        if dr == 0 and dc == 0:
+            raise AssertionError(f"{step} stays in the same cell: every step moves to a "
+                                 "neighbouring cell (list each cell once)")
+        if max(abs(dr), abs(dc)) > 1:
+            crosses = not bool(np.all(grid.segment_free(cells[k], cells[k + 1])))
+            raise AssertionError(
+                f"{step} is not to a neighbouring cell: each step changes row and column "
+                "by at most 1 (8 neighbours); list every cell on the way"
+                + ("; the jump also crosses an obstacle" if crosses else ""))
+        if occ[r1, c1]:
+            raise AssertionError(f"{step} enters an obstacle cell")
+        if dr and dc and (occ[r0 + dr, c0] or occ[r0, c0 + dc]):
+            side = (r0 + dr, c0) if occ[r0 + dr, c0] else (r0, c0 + dc)
+            raise AssertionError(
+                f"{step} cuts the corner of the obstacle at {side}: a diagonal step needs "
+                "both cells beside it free")
 
 
 def test_ex3_plan(student: ModuleType, variant: dict[str, Any]) -> None:
@@ -92,6 +162,16 @@ def test_ex3_plan(student: ModuleType, variant: dict[str, Any]) -> None:
         raise AssertionError(f"plan returned None, but the goal {goal} can be reached from "
                              f"{start}")
     cells = answer_array(getattr(path, "cells", path), "the path from plan", "(k, 2)")
+    if cells.ndim != 2 or cells.shape[1] != 2:
+        raise AssertionError(f"the path from plan should have shape (k, 2) (row, col) "
+                             f"cells, got shape {cells.shape}")
+    if len(cells) < 2 or not np.all(np.isfinite(cells)):
+        assert_path_valid(OccupancyGrid(occ), cells, start, goal)   # names the problem
+    for end, cell, want in (("starts", cells[0], start), ("ends", cells[-1], goal)):
+        if not np.max(np.abs(cell - np.asarray(want, dtype=float))) <= 1e-9:
+            raise AssertionError(f"the path {end} at {_cell_text(cell)}, not at "
+                                 f"{'start' if end == 'starts' else 'goal'} {want}")
+    _check_steps(occ, cells)
     assert_path_valid(OccupancyGrid(occ), cells, start, goal)
 
 

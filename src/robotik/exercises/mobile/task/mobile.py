@@ -12,9 +12,10 @@ robot moves to its 8 neighbours, a diagonal step only when both cells beside it 
    ``source`` to every node of a weighted graph given as ``{node: {neighbour: weight}}``,
    as a dict ``{node: distance}`` (``inf`` for nodes that cannot be reached).
 3. *Plan, or say that there is no way.* ``plan(occupied, start, goal)``: a path from start
-   to goal as an array of (row, col) cells, shape (k, 2), each step to a neighbour as above
-   (follow the gradient of the distance transform). If the goal cannot be reached, return
-   ``None``: never a path through a wall.
+   to goal as an array of (row, col) cells, shape (k, 2), start first and goal last, each
+   step to one of the 8 neighbouring cells as above (no jump over several cells, no
+   diagonal past the corner of an obstacle): follow the gradient of the distance
+   transform. If the goal cannot be reached, return ``None``: never a path through a wall.
 """
 
 from __future__ import annotations
