@@ -115,6 +115,10 @@ CASES: dict[str, tuple[Callable[..., Any], list[Any]]] = {
     "transforms.invert_transform": (transforms.invert_transform, [POSE]),
     "transforms.compose": (transforms.compose, [POSE, POSE]),
     "transforms.apply_transform": (transforms.apply_transform, [POSE, P_AB]),
+    "transforms.twist_from_transform": (transforms.twist_from_transform, [POSE]),
+    "transforms.transform_from_twist": (
+        transforms.transform_from_twist, [np.array([0.1, -0.2, 0.3, 0.4, -0.5, 0.6])]),
+    "transforms.adjoint": (transforms.adjoint, [POSE]),
     # kinematics
     "kinematics.forward_kinematics": (lambda q: kinematics.forward_kinematics(ROBOT, q), [Q]),
     "kinematics.link_frames": (lambda q: kinematics.link_frames(ROBOT, q), [Q]),

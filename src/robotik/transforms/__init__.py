@@ -2,6 +2,8 @@
 
 ``T_a_b`` (shape (..., 4, 4)) maps points in frame b to frame a, so subscripts cancel:
 ``T_a_c = T_a_b @ T_b_c``. Every function takes one transform or a batch over leading axes.
+Twists ``xi = [v; w]`` (shape (..., 6)) are linear first, angular second: the SE(3)
+exponential and logarithm are ``transform_from_twist`` and ``twist_from_transform``.
 
 Examples
 --------
@@ -27,8 +29,10 @@ from robotik.transforms._transform import (
     transform_from,
     translation_of,
 )
+from robotik.transforms._twist import adjoint, transform_from_twist, twist_from_transform
 
 __all__ = [
+    "adjoint",
     "apply_transform",
     "check_pose",
     "check_transform",
@@ -42,5 +46,7 @@ __all__ = [
     "trans_y",
     "trans_z",
     "transform_from",
+    "transform_from_twist",
     "translation_of",
+    "twist_from_transform",
 ]
