@@ -132,18 +132,21 @@ def toppra_duration(waypoints, vlim, alim, gridpoints=None) -> float:
 
 
 def test_time_optimal_matches_toppra(rng) -> None:
+    """Within 1 % of toppra, on its own grid and on the same grid. On the same grid robotik's
+    duration is >= toppra's (minus 1e-9 relative), not equal to it: toppra imposes the
+    limits at the grid points only and exceeds them in between (its speed by 1 % and more
+    at n_grid = 1000), robotik keeps them on the whole path, which costs it ~3e-5 here (it
+    agreed with toppra to 2e-5 when it too imposed them at the grid points only)."""
     for _ in range(3):
         wp = rng.uniform(-1, 1, (5, 6))
         vlim, alim = rng.uniform(0.5, 2.0, 6), rng.uniform(1.0, 5.0, 6)
         ours = time_optimal(None, wp, qd_max=vlim, qdd_max=alim)
         # the issue's target: within 1 % of toppra with its own grid
         assert ours.duration == pytest.approx(toppra_duration(wp, vlim, alim), rel=0.01)
-        # on the same grid the same discretisation (limits at both ends of each interval)
-        # agrees to the accuracy of toppra's LP solver (was 6e-4 with the limits at the
-        # start of each interval only)
         grid = np.unique(np.concatenate([np.linspace(0, 1, 1001), np.linspace(0, 1, 5)]))
-        assert ours.duration == pytest.approx(toppra_duration(wp, vlim, alim, grid),
-                                              rel=2e-5)
+        same_grid = toppra_duration(wp, vlim, alim, grid)
+        assert ours.duration >= same_grid * (1 - 1e-9)
+        assert ours.duration == pytest.approx(same_grid, rel=0.01)
         q, qd, _ = ours.sample([0.0, ours.duration])
         np.testing.assert_allclose(q, wp[[0, -1]], atol=1e-12)
         np.testing.assert_allclose(qd, 0.0, atol=1e-12)

@@ -11,7 +11,7 @@ from numpy.typing import ArrayLike, NDArray
 from robotik._validation import check_array, check_count, check_scalar
 
 from ._pieces import check_limit, compose
-from ._trajectory import JointTrajectory
+from ._trajectory import JointTrajectory, taylor_shift
 from ._via import spline
 
 __all__ = ["time_optimal"]
@@ -19,16 +19,188 @@ __all__ = ["time_optimal"]
 FloatArray = NDArray[np.float64]
 
 
-def _interval(c: FloatArray, d: FloatArray, lo: float, hi: float) -> tuple[float, float]:
-    """The x in [lo, hi] with c x <= d for every row."""
-    for ci, di in zip(c.tolist(), d.tolist(), strict=True):
-        if ci > 0:
-            hi = min(hi, di / ci)
-        elif ci < 0:
-            lo = max(lo, di / ci)
-        elif di < 0:
-            return 1.0, 0.0
-    return lo, hi
+def _bernstein(m: int, pieces: int) -> FloatArray:
+    """W with b = W a: the Bernstein coefficients (degree m) of sum_j a_j t^j on each of
+    ``pieces`` equal parts of [0, 1], stacked: shape (pieces (m + 1), m + 1)."""
+    B = np.zeros((m + 1, m + 1))
+    for k in range(m + 1):
+        for j in range(k + 1):
+            B[k, j] = math.comb(k, j) / math.comb(m, j)
+    G = np.zeros((pieces, m + 1, m + 1))  # t = (p + tau) / pieces: powers of t in tau
+    for r in range(m + 1):
+        for j in range(r, m + 1):
+            G[:, r, j] = math.comb(j, r) * np.arange(pieces, dtype=float) ** (j - r) / pieces**j
+    return (B @ G).reshape(pieces * (m + 1), m + 1)
+
+
+def _on_intervals(geometry: JointTrajectory, grid: FloatArray,
+                  pieces: int) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """On each grid interval, in powers of t = (s - s_i) / ds_i: q'(s), and the Bernstein
+    coefficients on ``pieces`` equal parts of it of q''(s) and of q'(s) + 2 (s - s_i) q''(s);
+    shapes (M - 1, d, n) and (M - 1, pieces d, n)."""
+    b = geometry.breaks
+    seg = np.clip(np.searchsorted(b, grid[:-1], side="right") - 1, 0,
+                  geometry.n_segments - 1)
+    ds = np.diff(grid)
+    c = taylor_shift(geometry.coefficients[seg], grid[:-1] - b[seg])  # powers of s - s_i
+    d = c.shape[1] - 1
+    c = c * (ds[:, None] ** np.arange(d + 1))[:, :, None]  # powers of t
+    p = np.arange(1.0, d + 1.0)
+    dq = c[:, 1:] * (p / ds[:, None])[:, :, None]
+    slope = c[:, 1:] * (p * (2.0 * p - 1.0) / ds[:, None])[:, :, None]
+    curve = np.zeros_like(dq)
+    curve[:, :-1] = c[:, 2:] * (p[1:] * (p[1:] - 1.0) / ds[:, None] ** 2)[:, :, None]
+    W = _bernstein(d - 1, pieces)
+    return dq, W @ curve, W @ slope
+
+
+def _accel_rows(curve: FloatArray, slope: FloatArray,
+                amax: FloatArray) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """|curve x + slope u| <= amax as rows -A <= u + R x <= A (A = inf: no row), and the
+    bound on x of the rows without u; rows along the last axis."""
+    a = np.broadcast_to(amax, curve.shape)
+    row = np.abs(slope) > 1e-100 * np.maximum(np.abs(curve), a)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        A = np.where(row, a / np.abs(slope), np.inf)
+        R = np.where(row, curve / np.where(row, slope, 1.0), 0.0)
+        x_only = np.where(~row & (curve != 0.0), a / np.abs(curve), np.inf)
+    return A, R, x_only.min(axis=-1, initial=np.inf)
+
+
+def _speed_bounds(dq: FloatArray, vmax: FloatArray,
+                  pieces: int) -> tuple[FloatArray, FloatArray]:
+    """Bounds X, Y (shape (M - 1,)) with q'_j(s)^2 x(s) <= qd_max_j^2 on the whole of
+    interval i for every joint if x_i <= X_i and x_i+1 <= Y_i; q' in powers of t
+    (shape (M - 1, d, n)).
+
+    On each of the ``pieces`` parts [t0, t1] of the interval x = x_i (1 - t) + x_i+1 t,
+    and with beta_k the Bernstein coefficients of q'^2 there (degree 2d - 2, each bounded
+    by max(beta_k, 0)), q'^2 x has Bernstein coefficients (degree N = 2d - 1) no larger
+    than w_k x_i + z_k x_i+1, w_k = e_k (1 - t0) + f_k (1 - t1), z_k = e_k t0 + f_k t1,
+    e_k = beta_k (N - k) / N, f_k = beta_k-1 k / N (all >= 0). (X, Y) is the largest
+    point on the ray (1 / max w_k, 1 / max z_k) that keeps every w_k X + z_k Y <= qd_max^2:
+    where the speed limit binds that ray is (1 / q'(s_i)^2, 1 / q'(s_i+1)^2), the path of
+    the limit, and the bounds fall short of it by O(ds^2). (The rows themselves, coupling
+    x_i and x_i+1, would make the greedy forward pass zigzag: a larger x_i, a smaller
+    x_i+1.)
+    """
+    m, d, n = dq.shape
+    square = np.zeros((m, 2 * d - 1, n))
+    for i in range(d):
+        square[:, i:i + d] += dq[:, i:i + 1] * dq
+    beta = np.maximum(_bernstein(2 * d - 2, pieces) @ square, 0.0)
+    beta = beta.reshape(m, pieces, 2 * d - 1, n)
+    N = 2 * d - 1
+    k = np.arange(N + 1, dtype=float)[:, None]
+    e = np.zeros((m, pieces, N + 1, n))
+    f = np.zeros_like(e)
+    e[:, :, :N] = beta * ((N - k[:N]) / N)
+    f[:, :, 1:] = beta * (k[1:] / N)
+    t0 = (np.arange(pieces, dtype=float) / pieces)[:, None, None]
+    t1 = t0 + 1.0 / pieces
+    w, z = e * (1.0 - t0) + f * (1.0 - t1), e * t0 + f * t1  # (m, pieces, N + 1, n)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        d0 = 1.0 / w.max(axis=(1, 2))
+        d1 = 1.0 / z.max(axis=(1, 2))
+        worst = (w * d0[:, None, None] + z * d1[:, None, None]).max(axis=(1, 2))
+        scale = np.where(worst > 0.0, vmax**2 / worst, np.inf)
+        X = np.where(np.isfinite(scale), scale * d0, np.inf).min(axis=1)
+        Y = np.where(np.isfinite(scale), scale * d1, np.inf).min(axis=1)
+    return X, Y
+
+
+def _largest_x(aL: FloatArray, bL: FloatArray, aU: FloatArray, bU: FloatArray,
+               x_cap: FloatArray) -> FloatArray:
+    """The largest x in [0, x_cap] with max_k (aL_k + bL_k x) <= min_l (aU_l + bU_l x): some
+    u between the lower and the upper rows (rows along the last axis, one problem a row).
+
+    The lower envelope is convex, the upper concave and their gap f(x) positive at x = 0,
+    so the x with f(x) >= 0 are an interval [0, r]; Newton steps on f from x_cap (to where
+    the active lower and upper rows meet) come down to r from above (each tangent lies
+    above f), exactly after a few kinks. Problems not done after 50 steps take the bound
+    of every pair of rows.
+    """
+    x = np.minimum(x_cap, 1e200)
+    todo = np.arange(x.size)
+    for _ in range(50):
+        xt = x[todo]
+        low = aL[todo] + bL[todo] * xt[:, None]
+        up = aU[todo] + bU[todo] * xt[:, None]
+        k, l = low.argmax(axis=1), up.argmin(axis=1)
+        r = np.arange(todo.size)
+        gap = up[r, l] - low[r, k]
+        scale = (np.abs(aL[todo, k]) + np.abs(aU[todo, l])
+                 + (np.abs(bL[todo, k]) + np.abs(bU[todo, l])) * xt)
+        late = ~(gap >= -1e-13 * scale)
+        k, l, todo = k[late], l[late], todo[late]
+        gain = bL[todo, k] - bU[todo, l]  # > 0 (f falls beyond r)
+        with np.errstate(divide="ignore", invalid="ignore"):  # where the active rows meet
+            step = np.where(gain > 0.0, (aU[todo, l] - aL[todo, k]) / gain, 0.0)
+        x[todo] = np.maximum(np.minimum(step, xt[late]), 0.0)
+        if not todo.size:
+            return x
+    gain = bL[todo][:, :, None] - bU[todo][:, None, :]  # (bL_k - bU_l) x <= aU_l - aL_k
+    room = aU[todo][:, None, :] - aL[todo][:, :, None]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        bound = np.where(np.isfinite(room) & (gain > 0.0), room / gain, np.inf)
+    x[todo] = np.minimum(x[todo], bound.min(axis=(1, 2)))
+    return x
+
+
+def _controllable(C: FloatArray, W: FloatArray, feas_hi: FloatArray, x_end: float,
+                  grid: FloatArray) -> tuple[FloatArray, FloatArray]:
+    """Backward pass: the controllable sets [k_lo_i, k_hi_i], the x_i from which some
+    x_i+1 in [k_lo_i+1, k_hi_i+1] meets C x_i - W <= x_i+1 <= C x_i + W for every row of
+    interval i (C > 0): x_i <= (k_hi' + W) / C and x_i >= (k_lo' - W) / C."""
+    M = grid.size
+    inv, shift = 1.0 / C, W / C
+    top = feas_hi.tolist()
+    k_lo, k_hi = np.zeros(M), np.zeros(M)
+    k_lo[-1] = k_hi[-1] = x_end
+    hi_next = lo_next = float(x_end)
+    fmin, fmax = np.fmin.reduce, np.fmax.reduce
+    for i in range(M - 2, -1, -1):
+        hi = min(float(fmin(hi_next * inv[i] + shift[i], initial=np.inf)), top[i])
+        lo = 0.0
+        if lo_next > 0.0:
+            lo = max(float(fmax(lo_next * inv[i] - shift[i], initial=-np.inf)), 0.0)
+        if lo > hi * (1 + 1e-12) + 1e-300:
+            raise ValueError(f"The path cannot be followed within the limits: no feasible path "
+                             f"speed at s = {grid[i]:.6g}")
+        hi_next, lo_next = max(hi, lo), lo
+        k_lo[i], k_hi[i] = lo_next, hi_next
+    return k_lo, k_hi
+
+
+def _fastest(C: FloatArray, W: FloatArray, x_room: FloatArray, x_room_end: float,
+             x_vel: FloatArray, X: FloatArray, Y: FloatArray, x_start: float, x_end: float,
+             grid: FloatArray) -> FloatArray:
+    """The greedy timing x = sd^2 at the grid points under the rows C x_i - W <= x_i+1 <=
+    C x_i + W (C > 0), x_i <= x_room_i, the point bounds x_vel and x_i <= X_i,
+    x_i+1 <= Y_i for every interval i."""
+    cap = np.minimum(x_vel, np.minimum(np.concatenate([X, [np.inf]]),
+                                       np.concatenate([[np.inf], Y])))
+    end_hi = min(x_room_end, float(cap[-1]))
+    if not x_end <= end_hi * (1 + 1e-12):
+        raise ValueError(f"Expected sd_end^2 within [0, {end_hi:.6g}] at the end of the "
+                         f"path, got {x_end:.6g}")
+    k_lo, k_hi = _controllable(C, W, np.minimum(x_room, cap[:-1]), x_end, grid)
+    if not k_lo[0] * (1 - 1e-12) <= x_start <= k_hi[0] * (1 + 1e-12):
+        raise ValueError(f"Expected sd_start^2 within [{k_lo[0]:.6g}, {k_hi[0]:.6g}] so that "
+                         f"the end can be reached, got {x_start:.6g}")
+    # forward pass: the largest x_i+1 (u) that stays controllable, min(C x_i + W); with
+    # C > 0 it grows with x_i, so the greedy choice is the fastest
+    M = grid.size
+    x = np.empty(M)
+    x[0] = min(max(x_start, k_lo[0]), k_hi[0])
+    lo, hi = k_lo.tolist(), k_hi.tolist()
+    fmin = np.fmin.reduce
+    xi = float(x[0])
+    for i in range(M - 1):
+        top = float(fmin(C[i] * xi + W[i], initial=np.inf))
+        xi = max(min(top, hi[i + 1]), lo[i + 1])
+        x[i + 1] = xi
+    return x
 
 
 def _without_rests(geometry: JointTrajectory) -> JointTrajectory | None:
@@ -101,35 +273,58 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     Notes
     -----
     With :math:`x = \\dot s^2` and :math:`u = \\ddot s`, along the path
-    :math:`\\dot q = q'(s)\\dot s` and :math:`\\ddot q = q'(s) u + q''(s) x`, so the limits
-    are, at each grid point :math:`s_i`, the linear constraints
-    :math:`|q'_j| \\sqrt{x} \\le \\dot q_{max,j}` and :math:`|q'_j u + q''_j x| \\le
-    \\ddot q_{max,j}`, and :math:`x_{i+1} = x_i + 2 u_i (s_{i+1} - s_i)` with :math:`u`
-    constant on each interval. The acceleration limits hold at both ends of each interval:
-    at :math:`s_{i+1}` with :math:`x_{i+1} = x_i + 2 u_i \\Delta s_i`, again rows
-    :math:`|(q'_j + 2 \\Delta s_i q''_j) u + q''_j x| \\le \\ddot q_{max,j}` (the
-    *interpolation* scheme). Imposed at :math:`s_i` only, a joint whose :math:`q'` passes
-    through zero (a path that turns back) allows a huge :math:`u_i` there, and the
-    acceleration at the interval's end exceeded the limit 2 to 5 times over whatever
-    ``n_grid``. A backward pass computes the largest :math:`x_i` from which
-    the end can still be reached (the controllable sets), a forward pass then takes the
-    largest :math:`u_i` that stays inside them (Pham and Pham, *A new approach to
-    time-optimal path parameterization based on reachability analysis*, IEEE T-RO 2018;
-    the same discretisation as toppra's default). The time of interval i is
-    :math:`2\\Delta s_i / (\\sqrt{x_i} + \\sqrt{x_{i+1}})`. The limits hold at the grid
-    points; between them they can be exceeded by a discretisation error. It falls with
-    ``n_grid`` where :math:`q'` is regular (random waypoints, a joint with a tight speed
-    limit where its :math:`|q'_j|` changes fast: 25 % over at ``n_grid = 100``, 1 % at
-    1000), but stays near 2 % next to a point with :math:`q' = 0` (the ends of a quintic
-    path) whatever ``n_grid``; toppra's timings show the same errors.
+    :math:`\\dot q = q'(s)\\dot s` and :math:`\\ddot q = q'(s) u + q''(s) x`; :math:`u` is
+    constant on each grid interval, so :math:`x_{i+1} = x_i + 2 u_i \\Delta s_i` and
+    :math:`x` is linear in :math:`s` there. On interval i, with :math:`\\sigma = s - s_i`,
+
+    .. math::
+
+        \\dot q_j^2 = q'_j(s)^2 (x_i + 2\\sigma u_i), \\qquad
+        \\ddot q_j = q''_j(s)\\, x_i + (q'_j(s) + 2\\sigma q''_j(s))\\, u_i
+
+    are polynomials in :math:`s` (the path is piecewise polynomial; its knots are grid
+    points), linear in :math:`(x_i, u_i)`. A polynomial stays within the range of its
+    Bernstein coefficients on an interval (taken on ``ceil(32 / n_grid)`` equal parts of
+    it), and each coefficient is linear in :math:`(x_i, u_i)`. Every coefficient of
+    :math:`\\ddot q_j` within :math:`\\pm\\ddot q_{max,j}` gives linear rows in
+    :math:`(x_i, u_i)`: the first and the last are the limits at :math:`s_i` and at
+    :math:`s_{i+1}` (toppra's *interpolation* constraints), the others cover the inside.
+    For the speed, :math:`x_i` and :math:`x_{i+1}` get bounds of their own: the largest
+    point on a ray in the :math:`(x_i, x_{i+1})` plane that keeps every coefficient of
+    :math:`q'^2_j x` below :math:`\\dot q_{max,j}^2`. So the speed and the acceleration of
+    the result stay within the limits along the whole path, not only at the grid points
+    (to rounding: below 1e-10 relative in the tests; the composition is exact).
+
+    A backward pass computes the largest :math:`x_i` from which the end can still be
+    reached (the controllable sets), a forward pass then takes the largest :math:`u_i` that
+    stays inside them (Pham and Pham, *A new approach to time-optimal path parameterization
+    based on reachability analysis*, IEEE T-RO 2018; the :math:`x_i` that leave some
+    :math:`u_i` come from Newton steps on the gap between the rows' lower and upper
+    envelopes). That greedy pass is the fastest only if a larger :math:`x_i` never lowers
+    the largest :math:`x_{i+1}`; a row that couples them so
+    (:math:`x_{i+1} + c\\, x_i \\le w`, :math:`c \\ge 0`, next to a joint's :math:`q' = 0`
+    and on coarse grids; the speed rows too) is replaced by bounds on :math:`x_i` and
+    :math:`x_{i+1}` alone, a corner of it: on the diagonal in a first solution, on the ray
+    through the first solution's :math:`(x_i, x_{i+1})` in the second (no slower). The time
+    of interval i is :math:`2\\Delta s_i / (\\sqrt{x_i} + \\sqrt{x_{i+1}})`.
+
+    The price of the guarantee is small: the inside coefficients exceed the polynomial by
+    :math:`O(\\Delta s^2)`, and the corners fall short of the coupled rows where the
+    timing bends. At ``n_grid = 1000`` durations are within 4e-5 of toppra's on the same
+    grid (0.5 % at 100) and up to 2 % below toppra's on its own default grid. toppra's
+    timings, and this function's before, exceeded the limits between the grid points: a
+    joint with a tight speed limit by up to 50 % at ``n_grid = 100`` and 1 to 2.4 % at
+    1000 (toppra's default grid: up to 30 %); robotik's acceleration next to a point with
+    :math:`q' = 0` by 2 % for every ``n_grid``, and by 30 % (1000) to 150 % (100) where
+    quintics of different durations meet.
 
     Segments of a JointTrajectory path on which q is constant (a dwell in s) take no time:
     they are left out. Where the path stands still between two pieces that move
     (:math:`q' = q'' = 0` for every joint, as where two rest-to-rest quintics meet), the
-    timing stops (:math:`\\dot s = 0`): that point's own limits leave :math:`x` free, and
-    the acceleration next to it came out 2.2 times the limit for every ``n_grid`` (toppra's
-    too). Two pieces that continue in the same direction could be passed without a stop:
-    give waypoints (one spline) to get that faster motion.
+    timing stops (:math:`\\dot s = 0`), as at a path end: that point's own limits leave
+    :math:`x` free. Two pieces that continue in the same direction could be passed without
+    a stop: give waypoints (one spline) to get that faster motion. Grid points a rounding
+    error away from a knot are dropped.
 
     Examples
     --------
@@ -166,93 +361,71 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
                          f"q = {np.round(q_rest, 12).tolist()})")
     geometry = moved
     s0, s1 = float(geometry.breaks[0]), float(geometry.breaks[-1])
-    grid = np.unique(np.concatenate([np.linspace(s0, s1, N + 1), geometry.breaks]))
+    b = geometry.breaks
+    # the grid and the knots; a grid point a rounding error away from a knot is dropped (two
+    # points 1e-17 apart where two rest-to-rest pieces meet both stopped the timing: "the path
+    # speed is zero on a whole interval")
+    even = np.linspace(s0, s1, N + 1)
+    at = np.clip(np.searchsorted(b, even), 1, b.size - 1)
+    near = np.minimum(even - b[at - 1], b[at] - even) <= 1e-6 * (s1 - s0) / N
+    grid = np.unique(np.concatenate([even[~near], b]))
     # every segment gets a grid point inside it (a rest-to-rest piece that spans a whole grid
     # interval would otherwise be seen only where it stands still)
-    b = geometry.breaks
     lone = ((np.searchsorted(grid, b[1:], side="left")
              - np.searchsorted(grid, b[:-1], side="right")) == 0) & (np.diff(b) > 0)
     if lone.any():
         grid = np.unique(np.concatenate([grid, 0.5 * (b[:-1] + b[1:])[lone]]))
-    _, dq, ddq = geometry.sample(grid)
     ds = np.diff(grid)
     M = grid.size
-    # u bounds per joint: lower = -alpha - r x, upper = alpha - r x (alpha = a/|q'|)
+    # the bounds are taken on ceil(32 / n_grid) equal pieces of each grid interval
+    pieces = -(-32 // N)
+    dq_on, curve_on, slope_on = _on_intervals(geometry, grid, pieces)
+    d = dq_on.shape[1]
+    # q' and q'' at the grid points (the last one from its left)
+    dq = np.concatenate([dq_on[:, 0], dq_on[-1:].sum(axis=1)])
+    ddq = np.concatenate([curve_on[:, 0], curve_on[-1:, -1]])  # (Bernstein ends: values)
     moving = np.abs(dq) > 1e-12
     if not moving.any():
         raise ValueError(f"Expected a path that moves, got one of zero length (it stays at "
                          f"q = {np.round(q_rest, 12).tolist()})")
     # where the path stands still (q' = q'' = 0 for every joint: two rest-to-rest pieces
-    # meet) its own limits leave x free, and the acceleration next to it came out 2.2 times
-    # the limit whatever n_grid (toppra's too): the timing stops there, as at a path end
+    # meet) its own limits leave x free: the timing stops there, as at a path end
     still = np.asarray(~moving.any(axis=1) & ~(np.abs(ddq) > 1e-12).any(axis=1))
     still[[0, -1]] = False
+    h2 = (2.0 * ds)[:, None]
+    # speed: x is linear in s on each interval, q'^2 x a polynomial; x-only bounds at both
+    # ends of every interval keep it under qd_max^2
+    X, Y = _speed_bounds(dq_on, vmax, pieces)
+    x_vel = np.minimum(np.concatenate([X, [np.inf]]), np.concatenate([[np.inf], Y]))
+    # acceleration on interval i: qdd = q''(s) x_i + (q'(s) + 2 (s - s_i) q''(s)) u_i, a
+    # polynomial in s whose Bernstein coefficients, each linear in (x_i, u_i), bound it:
+    # rows -A <= u + R x <= A
+    A, R, x_acc = _accel_rows(curve_on.reshape(M - 1, -1), slope_on.reshape(M - 1, -1),
+                              np.tile(amax, pieces * d))
+    # in terms of y = x_i+1 = x_i + h2 u a row is C x - W <= y <= C x + W, C = 1 - h2 R,
+    # W = h2 A. Where C <= 0 it is y + |C| x <= W: a larger x_i, a smaller x_i+1, so the
+    # greedy forward pass would not be the fastest (next to a stop it ran into x = 0 on a
+    # whole interval). Such a row becomes bounds on x_i and x_i+1 alone, a corner (X, Y) of
+    # it: first on the diagonal, then on the ray through the first solution's (x_i, x_i+1)
+    C, W = 1.0 - h2 * R, h2 * A
+    sums = C <= 0.0
     with np.errstate(divide="ignore", invalid="ignore"):
-        alpha = np.where(moving, amax / np.abs(dq), np.inf)
-        r = np.where(moving, ddq / np.where(moving, dq, 1.0), 0.0)
-        x_vel = np.where(moving, (vmax / np.abs(dq)) ** 2, np.inf).min(axis=1)
-        x_acc = np.where(~moving & (np.abs(ddq) > 0), amax / np.abs(ddq), np.inf).min(axis=1)
-        # the same limits at the end of each interval, with x_{i+1} = x_i + 2 ds_i u_i:
-        # |(q'_{i+1} + 2 ds_i q''_{i+1}) u + q''_{i+1} x| <= qdd_max, rows of the same form
-        c_end = dq[1:] + 2.0 * ds[:, None] * ddq[1:]
-        moving_end = np.abs(c_end) > 1e-12
-        alpha_end = np.where(moving_end, amax / np.abs(c_end), np.inf)
-        r_end = np.where(moving_end, ddq[1:] / np.where(moving_end, c_end, 1.0), 0.0)
-        x_acc_end = np.where(~moving_end & (np.abs(ddq[1:]) > 0), amax / np.abs(ddq[1:]),
-                             np.inf).min(axis=1)
-    x_hi = np.minimum(x_vel, x_acc)
-    # rows of interval i: the limits at s_i and at s_{i+1}; the last point has its own only
-    A = np.concatenate([alpha[:-1], alpha_end], axis=1)
-    R = np.concatenate([r[:-1], r_end], axis=1)
-    x_top = np.concatenate([np.minimum(x_hi[:-1], x_acc_end), x_hi[-1:]])
-    # L(x) <= H(x): (r_k - r_j) x <= alpha_j + alpha_k for every pair of rows (all points
-    # at once; the last point has only its own rows, padded with free ones)
-    a_pts = np.concatenate([A, np.concatenate([alpha[-1:], np.full((1, n), np.inf)], axis=1)])
-    r_pts = np.concatenate([R, np.concatenate([r[-1:], np.zeros((1, n))], axis=1)])
-    pair_c = (r_pts[:, None, :] - r_pts[:, :, None]).reshape(M, -1)
-    pair_d = (a_pts[:, None, :] + a_pts[:, :, None]).reshape(M, -1)
-    finite = np.isfinite(pair_d)  # a pair with a free row does not constrain x
-    with np.errstate(divide="ignore", invalid="ignore"):
-        bound = pair_d / pair_c
-    feas_hi = np.minimum(x_top, np.where(finite & (pair_c > 0), bound, np.inf).min(axis=1))
-    feas_lo = np.maximum(0.0, np.where(finite & (pair_c < 0), bound, -np.inf).max(axis=1))
-    blocked = (finite & (pair_c == 0.0) & (pair_d < 0.0)).any(axis=1)  # (never: alpha > 0)
-    feas_lo[blocked], feas_hi[blocked] = 1.0, 0.0
-    feas_hi[still] = np.minimum(feas_hi[still], 0.0)
-    # backward pass: controllable sets K_i = [k_lo, k_hi]
-    k_lo, k_hi = np.zeros(M), np.zeros(M)
-    k_lo[-1] = k_hi[-1] = x_end
-    if not feas_lo[-1] <= x_end <= feas_hi[-1] * (1 + 1e-12):
-        raise ValueError(f"Expected sd_end^2 within [{feas_lo[-1]:.6g}, {feas_hi[-1]:.6g}] "
-                         f"at the end of the path, got {x_end:.6g}")
-    sel_j = np.isfinite(A)
-    for i in range(M - 2, -1, -1):
-        h2 = 2.0 * ds[i]
-        sj = sel_j[i]
-        # x + 2 ds L(x) <= k_hi[i+1] and x + 2 ds H(x) >= k_lo[i+1]
-        c = np.concatenate([1.0 - h2 * R[i, sj], -(1.0 - h2 * R[i, sj])])
-        d = np.concatenate([k_hi[i + 1] + h2 * A[i, sj], -(k_lo[i + 1] - h2 * A[i, sj])])
-        if not sj.any():  # no joint moves here: u is free
-            c = np.array([1.0, -1.0])
-            d = np.array([np.inf, np.inf])
-        lo, hi = _interval(c, d, float(feas_lo[i]), float(feas_hi[i]))
-        if lo > hi * (1 + 1e-12) + 1e-300:
-            raise ValueError(f"The path cannot be followed within the limits: no feasible path "
-                             f"speed at s = {grid[i]:.6g}")
-        k_lo[i], k_hi[i] = lo, max(hi, lo)
-    if not k_lo[0] * (1 - 1e-12) <= x_start <= k_hi[0] * (1 + 1e-12):
-        raise ValueError(f"Expected sd_start^2 within [{k_lo[0]:.6g}, {k_hi[0]:.6g}] so that "
-                         f"the end can be reached, got {x_start:.6g}")
-    # forward pass: the largest u that stays controllable
-    x = np.empty(M)
-    u = np.empty(M - 1)
-    x[0] = min(max(x_start, k_lo[0]), k_hi[0])
-    for i in range(M - 1):
-        sj = sel_j[i]
-        H = float(np.min(A[i, sj] - R[i, sj] * x[i])) if sj.any() else math.inf
-        u[i] = min(H, (k_hi[i + 1] - x[i]) / (2.0 * ds[i]))
-        x[i + 1] = min(max(x[i] + 2.0 * ds[i] * u[i], k_lo[i + 1]), k_hi[i + 1])
-        u[i] = (x[i + 1] - x[i]) / (2.0 * ds[i])
+        slant = np.where(sums, -C, 0.0)
+        W_sum = np.where(sums, W, np.inf)
+        box = (W_sum / (1.0 + slant)).min(axis=1, initial=np.inf)
+    C, W = np.where(sums, 1.0, C), np.where(sums, np.inf, W)
+    x_room = _largest_x(-W, C, W, C, x_acc)  # some x_i+1 within the other rows
+    x_room[still[:-1]] = 0.0
+    A_end, R_end, x_acc_end = _accel_rows(ddq[-1:], dq[-1:], amax)  # the end point's limits
+    x_room_end = float(_largest_x(-A_end, -R_end, A_end, -R_end, x_acc_end)[0])
+    x = _fastest(C, W, x_room, x_room_end, x_vel, box, box, x_start, x_end, grid)
+    if sums.any():
+        with np.errstate(divide="ignore", invalid="ignore"):
+            t = (W_sum / (x[1:, None] + slant * x[:-1, None])).min(axis=1, initial=np.inf)
+            ray = np.isfinite(t)
+            X, Y = np.where(ray, t * x[:-1], box), np.where(ray, t * x[1:], box)
+        x = _fastest(C, W, x_room, x_room_end, x_vel, X, Y, x_start, x_end, grid)
+    u = np.diff(x) / (2.0 * ds)
     sd = np.sqrt(np.maximum(x, 0.0))
     with np.errstate(divide="ignore"):
         dt = 2.0 * ds / (sd[:-1] + sd[1:])
