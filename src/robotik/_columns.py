@@ -254,7 +254,8 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     """The one rule for the fast single-item path: ``x`` as plain floats, or None.
 
     ``x`` counts as one item if it is a numpy array of exactly ``shape`` (a real or integer
-    dtype), for a vector ``shape = (n,)`` a list or tuple of n numbers, or for a scalar
+    dtype), for a vector ``shape = (n,)`` a list or tuple of n numbers (not bools or text:
+    float() would read them as numbers), or for a scalar
     ``shape = ()`` a real number (not a bool), and all its entries are finite. The entries
     are returned as a flat list of Python floats (row-major), ready for a kernel run with
     :data:`FLOAT`.
@@ -281,8 +282,9 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
         if kind != "f":
             values = [float(v) for v in values]
     elif (type(x) is list or type(x) is tuple) and len(shape) == 1 and len(x) == shape[0]:
-        try:
-            values = [float(v) for v in x]
+        try:  # (a float is taken as it is; float() would read True or "1.5" as a number)
+            values = [v if type(v) is float else float(v) if type(v) in _NUMBER_TYPES
+                      else _number(v) for v in x]
         except (TypeError, ValueError):
             return None
     elif not shape and isinstance(x, (float, int)) and not isinstance(x, bool):
@@ -292,6 +294,18 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     # one pass: a sum of finite values is finite unless it overflows (then the batch path,
     # which is exact, runs)
     return values if math.isfinite(math.fsum(values)) else None
+
+
+#: entry types read by float() without a further look (bools and text go to :func:`_number`)
+_NUMBER_TYPES = frozenset({int, np.float64, np.float32, np.int64, np.int32})
+
+
+def _number(v: object) -> float:
+    """``float(v)`` for an entry of a list, but TypeError for a bool or text (which float()
+    would read as 1.0 or the number written): the caller's validation then names it."""
+    if isinstance(v, (bool, np.bool_, str, bytes)):
+        raise TypeError(v)
+    return float(v)  # type: ignore[arg-type]
 
 
 def columns(arr: FloatArray, item_ndim: int) -> list[Column]:

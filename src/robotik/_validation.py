@@ -1,7 +1,9 @@
 """Input checks used at every public boundary.
 
 Each ``check_*`` helper returns a clean float64 array (or raises ``ValueError`` naming the
-argument, the expected and the actual shape or property). Nothing is repaired silently.
+argument, the expected and the actual shape or property). Nothing is repaired silently:
+numpy would read a bool as 1.0, a text such as ``"1.5"`` as its number and None as NaN,
+so these are refused as numbers (see :func:`check_array`).
 """
 
 from __future__ import annotations
@@ -42,11 +44,15 @@ def format_shape(tail: Sequence[int | None], batch: bool = True) -> str:
 def all_finite(x: FloatArray) -> bool:
     """Whether every entry of the float array ``x`` is finite (no NaN, no inf).
 
-    The test is one sum: a sum of finite entries is finite unless it overflows, and only a
-    non-finite sum is followed by the element-wise test (which keeps an overflowing sum of
-    finite entries from counting as non-finite). Small arrays are summed as Python floats,
-    which costs less than numpy's reduction machinery: about 0.5 us for a few entries
-    instead of 3 us for ``np.isfinite(x).all()``.
+    Up to 64 entries the test is one sum of Python floats (about 0.5 us for a few entries
+    instead of 1.5-3 us for ``np.isfinite(x).all()``, and no more than numpy's ``x.sum()``
+    up to 64): a sum of finite entries is finite unless it overflows, and only a non-finite
+    sum is followed by the element-wise test (which keeps an overflowing sum of finite
+    entries from counting as non-finite). Larger arrays take ``np.isfinite(x).all()``
+    directly: numpy's ``x.sum()`` costs only about 0.3 us less, but it emits a RuntimeWarning
+    ("overflow encountered in reduce" for large finite entries, "invalid value" for +inf
+    beside -inf) that the caller never asked for (``np.errstate`` around it would cost
+    about 1.8 us a call).
 
     Examples
     --------
@@ -54,9 +60,17 @@ def all_finite(x: FloatArray) -> bool:
     (True, False)
     >>> all_finite(np.full(3, 1e308))  # the sum overflows, the entries are finite
     True
+    >>> all_finite(np.full(80, 1e308)), all_finite(np.array([np.inf, -np.inf] * 40))
+    (True, False)
     """
-    total = sum(x.ravel().tolist()) if x.size <= 32 else x.sum()
-    return math.isfinite(total) or bool(np.isfinite(x).all())
+    if x.size <= _PYTHON_SUM:
+        return math.isfinite(sum(x.ravel().tolist())) or bool(np.isfinite(x).all())
+    return bool(np.isfinite(x).all())
+
+
+#: up to this many entries :func:`all_finite` sums Python floats (cheaper than numpy's
+#: reduction machinery up to about this size, and it never warns)
+_PYTHON_SUM = 64
 
 
 def check_finite(x: FloatArray, name: str) -> FloatArray:
@@ -93,6 +107,17 @@ def check_array(
     what : str, optional
         A noun for the message, e.g. ``"rotation matrix"``.
 
+    Raises
+    ------
+    ValueError
+        On the wrong trailing shape, NaN or inf (with ``finite``), a complex input, and
+        input that numpy would read as a number although it is none: a bool (1.0), a
+        string or bytes (``"1.5"`` as 1.5), None (NaN; with a ``tail`` the message names the
+        shape that was due), an array of dtype bool, str or bytes, and an object array or
+        list with such an entry. A list whose entries are all bools
+        or any of whose entries is a string is refused too (numpy's dtype for it says so);
+        a bool among numbers, ``[1.0, True]``, is read by numpy as a number and not seen.
+
     Examples
     --------
     >>> check_array([[1, 0, 0]], "v", (3,)).shape
@@ -101,15 +126,28 @@ def check_array(
     Traceback (most recent call last):
     ...
     ValueError: Expected v with shape (..., 3), got shape (2,)
+    >>> check_array(True, "v_max")
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected v_max to be a numeric array, got bool True
+    >>> check_array(["1", "2"], "q")
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected q to be a numeric array, got list with string entries (dtype <U1)
     """
     try:
-        arr = np.asarray(x, dtype=np.float64)
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"Expected {name} to be a numeric array, got {type(x).__name__}") from exc
-    if arr is not x and isinstance(x, np.ndarray | np.generic) and x.dtype.kind == "c":
-        # numpy only warns (ComplexWarning) and drops the imaginary part
-        raise ValueError(f"Expected {name} to be a real numeric array, got dtype {x.dtype}")
+        arr = np.asarray(x)  # numpy's own reading first: its dtype tells bools and text apart
+    except (TypeError, ValueError, OverflowError) as exc:  # (a ragged list, ...)
+        raise ValueError(f"Expected {name} to be a numeric array, got {_describe(x)}") from exc
     tail = tuple(tail)
+    if arr.dtype is not _FLOAT64:  # (one test on the usual float64 input)
+        if arr.dtype.kind in "iu":
+            arr = arr.astype(np.float64)
+        elif x is None and tail:  # (e.g. a function's missing return: say what was due)
+            label = f"{name} ({what})" if what else name
+            raise ValueError(f"Expected {label} with shape {format_shape(tail, batch)}, got None")
+        else:
+            arr = _real(arr, x, name, "numeric array")
     k = len(tail)
     ok = arr.ndim >= k if batch else arr.ndim == k
     if ok and k and arr.shape[arr.ndim - k :] != tail:  # (None in tail: any length)
@@ -122,6 +160,53 @@ def check_array(
     if finite:
         check_finite(arr, name)
     return arr
+
+
+_FLOAT64 = np.dtype(np.float64)
+
+#: what numpy reads as a number although it is none: a bool as 1.0, a text as the number it
+#: spells, None as NaN
+_NOT_NUMBERS = (bool, np.bool_, str, bytes, type(None))
+
+_KIND_NOUNS = {"b": "bool", "U": "string", "S": "bytes"}
+
+
+def _describe(x: Any) -> str:
+    """``x`` for an error message: its type, and its value when it is a scalar."""
+    if x is None:
+        return "None"
+    if isinstance(x, (bool, np.bool_)):
+        return f"bool {bool(x)}"
+    if isinstance(x, (str, bytes)):
+        return f"{type(x).__name__} {x!r}"
+    if isinstance(x, np.ndarray):
+        return f"array of dtype {x.dtype}"
+    return type(x).__name__
+
+
+def _real(arr: NDArray[Any], x: Any, name: str, noun: str) -> FloatArray:
+    """``arr`` (numpy's reading of ``x``, not float64) as float64, or a ValueError if its
+    entries are not real numbers: bools, text, None, complex numbers or other objects."""
+    kind = arr.dtype.kind
+    if kind in "fiu":
+        return arr.astype(np.float64, copy=False)
+    if kind == "c":  # (numpy would only warn, ComplexWarning, and drop the imaginary part)
+        raise ValueError(f"Expected {name} to be a real {noun}, got dtype {arr.dtype}")
+    got = _describe(x)
+    if kind == "O":
+        bad = next((v for v in arr.flat if isinstance(v, _NOT_NUMBERS)), arr)
+        if bad is arr:  # (numbers of any type: large ints, Fractions, ...)
+            try:
+                return arr.astype(np.float64)
+            except (TypeError, ValueError, OverflowError) as exc:
+                raise ValueError(f"Expected {name} to be a {noun}, got {got}") from exc
+        if arr.ndim:
+            got += f" with entry {_describe(bad)}"
+    elif arr.ndim and not isinstance(x, np.ndarray):
+        got += f" with {_KIND_NOUNS.get(kind, 'non-numeric')} entries (dtype {arr.dtype})"
+    elif not isinstance(x, (np.ndarray, np.generic, *_NOT_NUMBERS)):
+        got += f" (dtype {arr.dtype})"
+    raise ValueError(f"Expected {name} to be a {noun}, got {got}")
 
 
 def check_vector(x: ArrayLike, name: str, n: int | None = None) -> FloatArray:
@@ -155,17 +240,28 @@ def check_scalar(x: Any, name: str, *, positive: bool = False, nonnegative: bool
 def _as_scalar(x: Any, name: str) -> float:
     """``x`` as a finite Python float, or a ValueError naming ``name``.
 
-    Not a bool, None or text: numpy would turn them into 1.0, NaN or the number written.
+    Not a bool, None or text, nor a 0-d array of bools or text: numpy would turn them into
+    1.0, NaN or the number written.
     """
-    if x is None or isinstance(x, (bool, np.bool_, str, bytes)):
+    if isinstance(x, _NOT_NUMBERS):
         raise ValueError(f"Expected {name} to be a number, got {x!r}")
-    try:
-        arr = np.asarray(x, dtype=np.float64) if not isinstance(x, float) else None
-    except (TypeError, ValueError) as exc:
-        raise ValueError(f"Expected {name} to be a number, got {x!r}") from exc
-    if arr is not None and arr.ndim != 0:
-        raise ValueError(f"Expected {name} to be a scalar, got shape {arr.shape}")
-    value = float(x)
+    if isinstance(x, float):
+        value = float(x)
+    elif type(x) is int:
+        try:
+            value = float(x)
+        except OverflowError:  # (beyond the float64 range)
+            value = -math.inf if x < 0 else math.inf
+    else:
+        try:
+            arr = np.asarray(x)
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise ValueError(f"Expected {name} to be a number, got {x!r}") from exc
+        if arr.dtype is not _FLOAT64:
+            arr = _real(arr, x, name, "number")
+        if arr.ndim != 0:
+            raise ValueError(f"Expected {name} to be a scalar, got shape {arr.shape}")
+        value = float(arr)
     if not math.isfinite(value):
         raise ValueError(f"Expected {name} to be finite, got {value}")
     return value
@@ -229,10 +325,28 @@ def check_positive(x: ArrayLike, name: str, *, strict: bool = True) -> FloatArra
 
 
 def rng_from(rng: np.random.Generator | int | None) -> np.random.Generator:
-    """Return a Generator: ``None`` gives a fresh one, an int seeds one."""
+    """Return a Generator: ``None`` gives a fresh one, an int seeds one.
+
+    A bool is refused (numpy would take ``True`` as the seed 1), and so is what numpy
+    cannot seed from (a float, a string), with a ValueError instead of numpy's TypeError.
+
+    Examples
+    --------
+    >>> rng_from(True)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected rng to be a numpy Generator, an int seed or None, got bool True
+    """
     if isinstance(rng, np.random.Generator):
         return rng
-    return np.random.default_rng(rng)
+    if isinstance(rng, (bool, np.bool_)):
+        raise ValueError(f"Expected rng to be a numpy Generator, an int seed or None, "
+                         f"got {_describe(rng)}")
+    try:
+        return np.random.default_rng(rng)
+    except TypeError as exc:
+        raise ValueError(f"Expected rng to be a numpy Generator, an int seed or None, "
+                         f"got {_describe(rng)}") from exc
 
 
 def check_time_span(t_span: Any) -> tuple[float, float]:

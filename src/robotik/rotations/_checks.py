@@ -60,29 +60,40 @@ def as_float_array(
     """Return ``x`` as a finite float64 array with trailing shape ``tail`` (or raise).
 
     A float64 ndarray of the right shape is returned without a copy (callers never write
-    into it); the finiteness test is one ``sum`` (a non-finite sum falls back to the full
-    element-wise check, so an overflowing sum of finite entries is not rejected).
-    ``finite=False`` skips that test for a float64 ndarray, for a caller whose own pass
-    over the values rejects NaN and inf anyway (other inputs are always tested).
+    into it); the finiteness test is one ``sum`` of Python floats up to 64 entries (a
+    non-finite sum falls back to the full element-wise check, so an overflowing sum of
+    finite entries is not rejected) and ``np.isfinite`` beyond (numpy's sum would warn on
+    an overflow). ``finite=False`` skips that test for a float64 ndarray, for a caller whose
+    own pass over the values rejects NaN and inf anyway (other inputs are always tested).
+    A list or tuple is read by numpy with the dtype it infers, so one of bools or with a
+    string is refused by :func:`robotik._validation.check_array` as it is there.
     """
     if type(x) is not np.ndarray or x.dtype != np.float64:
         if type(x) not in _PLAIN:
             return check_array(x, name, tail, what=what)
         try:
-            x = np.array(x, dtype=np.float64)
-        except (TypeError, ValueError):
+            arr = np.array(x)  # (numpy's own dtype: bools and text are not read as numbers)
+        except (TypeError, ValueError, OverflowError):
             return check_array(x, name, tail, what=what)
+        if arr.dtype is not _FLOAT64:
+            if arr.dtype.kind not in "iu":
+                return check_array(x, name, tail, what=what)  # raises, or a big-int list
+            arr = arr.astype(np.float64)
+        x = arr
     k = len(tail)
     if x.ndim >= k and x.shape[x.ndim - k :] == tuple(tail):
         if finite:  # (all_finite written out: the call costs 5-10 % of a single rotation)
-            total = sum(x.ravel().tolist()) if x.size <= 32 else x.sum()
-            if not math.isfinite(total):
+            if x.size <= 64:
+                if not math.isfinite(sum(x.ravel().tolist())):
+                    check_finite(x, name)
+            elif not np.isfinite(x).all():
                 check_finite(x, name)
         return x
     return check_array(x, name, tail, what=what)  # raises, naming the shapes
 
 
 _PLAIN = (list, tuple, float, int)
+_FLOAT64 = np.dtype(np.float64)
 
 
 def rotation_defects(r: list[Any], ops: Ops) -> list[Any]:

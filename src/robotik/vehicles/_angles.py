@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import all_finite
+from robotik._validation import all_finite, check_array
 
 __all__ = ["wrap_angle"]
 
@@ -16,7 +16,6 @@ _TWO_PI = 2.0 * math.pi
 #: arrays up to this size are searched for a modulo that rounded to 2 pi as a Python list
 #: (see :func:`wrapped`), longer ones with numpy
 _SHORT = 32
-_NUMPY = (np.ndarray, np.generic)
 
 
 def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
@@ -37,7 +36,8 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
     ------
     ValueError
         If an angle is infinite (it has no direction; ``np.mod`` would give NaN), or if
-        ``angle`` is complex (numpy would drop the imaginary part).
+        ``angle`` is complex (numpy would drop the imaginary part), a bool, a string or None
+        (numpy would read them as 1.0, the number written or NaN), or an array of them.
 
     Notes
     -----
@@ -58,14 +58,7 @@ def wrap_angle(angle: ArrayLike) -> NDArray[np.float64]:
     >>> wrap_angle([0.0, 3 * np.pi / 2, -np.pi, np.pi, 7.0]).round(4)
     array([ 0.    , -1.5708,  3.1416,  3.1416,  0.7168])
     """
-    if isinstance(angle, _NUMPY) and angle.dtype.kind == "c":
-        raise ValueError(f"Expected angle to be a real numeric array, got dtype {angle.dtype}")
-    try:
-        a = np.asarray(angle, dtype=np.float64)
-    except (TypeError, ValueError) as exc:  # (a Python complex, text, a ragged list)
-        raise ValueError(
-            f"Expected angle to be a real numeric array, got {type(angle).__name__}"
-        ) from exc
+    a = check_array(angle, "angle", finite=False)  # (complex, bools, text, None refused)
     if not all_finite(a) and np.isinf(a).any():
         raise ValueError("Expected finite angles (or NaN for missing ones), got inf")
     return wrapped(a)  # type: ignore[no-any-return]
