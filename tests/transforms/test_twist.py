@@ -1,5 +1,5 @@
 """Twists: the SE(3) logarithm and exponential and the adjoint, checked against Pinocchio,
-scipy's RigidTransform and mpmath, at angle 0, near and exactly at pi, single and batched."""
+scipy's rotation vectors and mpmath, at angle 0, near and exactly at pi, single and batched."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import pinocchio as pin
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
-from scipy.spatial.transform import RigidTransform, Rotation
+from scipy.spatial.transform import Rotation
 
 import robotik.rotations as rot
 import robotik.transforms as tf
@@ -101,11 +101,12 @@ def test_exponential_matches_mpmath_and_pinocchio(angle: float, rng) -> None:
         tf.check_transform(T, atol=1e-14)
 
 
-def test_exponential_matches_scipy_rigid_transform(rng) -> None:
+def test_exponential_rotation_part_matches_scipy(rng) -> None:
+    # (scipy's RigidTransform, which has the whole exponential, is newer than the declared
+    # scipy floor 1.15; the translation part is checked against Pinocchio and mpmath above)
     xi = twists(rng, rng.uniform(0.0, 3.0, 20))
-    # scipy's exponential coordinates are [w; v]
-    ref = RigidTransform.from_exp_coords(np.concatenate([xi[:, 3:], xi[:, :3]], -1))
-    np.testing.assert_allclose(tf.transform_from_twist(xi), ref.as_matrix(), atol=1e-14)
+    ref = Rotation.from_rotvec(xi[:, 3:]).as_matrix()
+    np.testing.assert_allclose(tf.transform_from_twist(xi)[:, :3, :3], ref, atol=1e-14)
 
 
 def test_exponential_of_special_twists() -> None:
@@ -139,11 +140,10 @@ def test_logarithm_inverts_the_exponential_and_matches_pinocchio(angle: float, r
                                    atol=1e-10 if angle > 2.5 else 1e-13)
 
 
-def test_logarithm_matches_scipy_rigid_transform(rng) -> None:
+def test_logarithm_rotation_part_matches_scipy(rng) -> None:
     T = tf.transform_from_twist(twists(rng, rng.uniform(0.0, 3.0, 20)))
-    c = RigidTransform.from_matrix(T).as_exp_coords()
-    np.testing.assert_allclose(tf.twist_from_transform(T), np.concatenate(
-        [c[:, 3:], c[:, :3]], -1), atol=1e-13)
+    ref = Rotation.from_matrix(T[:, :3, :3]).as_rotvec()
+    np.testing.assert_allclose(tf.twist_from_transform(T)[:, 3:], ref, atol=1e-13)
 
 
 AXES_AT_PI = [[1, 0, 0], [0, 1, 0], [0, 0, 1], [1, 1, 0], [0, -1, 1], [1, -2, 3],
