@@ -231,7 +231,7 @@ def is_rotation_matrix(R: ArrayLike, *, atol: float = ATOL) -> bool | NDArray[np
     array([ True, False, False])
     """
     arr = check_array(R, "R", (3, 3), finite=False, what="rotation matrix")
-    with np.errstate(invalid="ignore"):
+    with np.errstate(invalid="ignore", over="ignore"):  # NaN, inf or ~1e200: False
         if arr.ndim == 2:
             e, d = rotation_defects(columns(arr, 2), FLOAT)
             return bool(e <= atol and d > 0.0)

@@ -36,7 +36,12 @@ def elementary(axis: int, theta: ArrayLike, name: str = "theta", *, degrees: boo
     n, p = (axis + 1) % 3, (axis + 2) % 3
     scale = 1.0 if degrees is False else angle_scale(degrees)
     if isinstance(theta, (float, int)) and not isinstance(theta, bool):
-        t = float(theta)
+        try:
+            t = float(theta)
+        except OverflowError:  # an int beyond float64 (10**400): no angle, refused
+            raise ValueError(f"Expected {name} with finite entries, got an integer of "
+                             f"{int(theta).bit_length()} bits, too large for float64"
+                             ) from None
         if not math.isfinite(t):
             as_float_array(t, name)
         t = t * scale if scale != 1.0 else t

@@ -504,7 +504,10 @@ def euler_from_matrix(
         Angles (a, b, c) in the order of ``seq``, in radians (degrees if ``degrees=True``):
         a and c in (-pi, pi]; b in [0, pi] for proper Euler sequences, in [-pi/2, pi/2] for
         Tait-Bryan sequences.
-        ``matrix_from_euler(angles, seq, extrinsic=...)`` reproduces ``R`` to about 1e-15.
+        ``matrix_from_euler(angles, seq, extrinsic=...)`` reproduces ``R`` to about 1e-15,
+        also a hair away from gimbal lock (``|sin b|`` or ``|cos b|`` down to 2.2e-13); at
+        the lock, where the third angle is set to 0, to about 2 ``GIMBAL_LOCK_TOLERANCE``
+        (5e-13).
 
     Raises
     ------

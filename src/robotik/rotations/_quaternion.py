@@ -60,9 +60,12 @@ def check_unit_quaternion(q: ArrayLike, name: str = "q", *, atol: float = ATOL) 
     dev = np.abs(n2 - 1.0)
     worst = float(np.max(dev)) if np.size(dev) else 0.0
     if not worst <= 2.0 * atol:
-        norms = np.sqrt(n2)
-        if np.any(norms <= 1e-300):
+        # the norms named in the message: |q / s| s with s = max |q_i|, since |q|^2 of a
+        # finite q can overflow (norm 1e200 was reported as inf) or underflow (1e-170 as 0)
+        scale = np.max(np.abs(arr), axis=-1)
+        if np.any(scale == 0.0):
             raise ValueError(f"Expected {name} (quaternion) with nonzero norm, got norm 0")
+        norms = scale * np.sqrt(_norm_sq(np.asarray(arr / scale[..., None])))
         bad = float(np.ravel(norms)[np.argmax(np.ravel(dev))])
         raise ValueError(
             f"Expected {name} to be a unit quaternion (norm 1 within atol={atol:g}), got norm "
@@ -612,7 +615,8 @@ def quaternion_slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, atol: float 
     q0, q1 : array_like, shape (..., 4)
         Unit quaternions (w, x, y, z).
     t : float or array_like, shape (...)
-        Interpolation parameter(s), usually in [0, 1]; broadcasts with the batch shapes of
+        Interpolation parameter(s), usually in [0, 1] (values outside extrapolate along
+        the same arc, at the constant angular rate); broadcasts with the batch shapes of
         ``q0`` and ``q1`` (e.g. ``t`` of shape (n,) with single quaternions gives (n, 4)).
     atol : float
         Tolerance of the unit-norm check.
@@ -635,8 +639,11 @@ def quaternion_slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, atol: float 
     .. math:: q(t) = \\frac{\\sin((1 - t)\\Omega)}{\\sin\\Omega} q_0
               + \\frac{\\sin(t\\Omega)}{\\sin\\Omega} q_1
 
-    For :math:`\\Omega < 10^{-6}` the normalized linear interpolation is used (the same to
-    rounding).
+    :math:`\\Omega` is computed as :math:`2 \\operatorname{atan2}(|q_0 - q_1|, |q_0 + q_1|)`,
+    accurate at every angle including :math:`\\Omega \\to 0` (no switch to linear
+    interpolation), so ``t`` may also lie far outside [0, 1] (extrapolation; the result
+    then carries errors of about ``|t|`` times the rounding of ``q0`` and ``q1``). At
+    :math:`q_0 \\cdot q_1 = 0` exactly both arcs are equally long and :math:`q_1` is kept.
 
     References
     ----------
@@ -655,6 +662,8 @@ def quaternion_slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, atol: float 
     a = check_unit_quaternion(q0, "q0", atol=atol)
     b = check_unit_quaternion(q1, "q1", atol=atol)
     ta = as_float_array(t, "t")
+    if a.ndim == 1 and b.ndim == 1 and ta.ndim == 0:
+        return np.array(_slerp_kernel(a.tolist(), b.tolist(), float(ta), FLOAT))
     try:
         shape = np.broadcast_shapes(a.shape[:-1], b.shape[:-1], ta.shape)
     except ValueError as exc:
@@ -662,17 +671,35 @@ def quaternion_slerp(q0: ArrayLike, q1: ArrayLike, t: ArrayLike, *, atol: float 
             f"Expected q0, q1 (..., 4) and t (...) with broadcastable shapes, got {a.shape}, "
             f"{b.shape} and {ta.shape}"
         ) from exc
-    dot = np.einsum("...i,...i->...", a, b)
-    b = np.where((dot < 0.0)[..., None], -b, b)
-    dot = np.clip(np.abs(dot), 0.0, 1.0)
-    omega = np.arccos(dot)
-    small = omega < 1e-6
-    sin_omega = np.where(small, 1.0, np.sin(omega))
-    w0 = np.where(small, 1.0 - ta, np.sin((1.0 - ta) * omega) / sin_omega)
-    w1 = np.where(small, ta, np.sin(ta * omega) / sin_omega)
-    q = w0[..., None] * a + w1[..., None] * b
-    q = q / np.sqrt(np.einsum("...i,...i->...", q, q))[..., None]
-    return _canonicalized(np.broadcast_to(q, (*shape, 4)))
+    cols = _slerp_kernel([a[..., i] for i in range(4)], [b[..., i] for i in range(4)], ta,
+                         ARRAY)
+    return assemble(cols, shape, (4,))  # (assigning a column broadcasts it)
+
+
+def _slerp_kernel(p: list[Any], q: list[Any], t: Any, ops: Ops) -> list[Any]:
+    """Entries (w, x, y, z), canonical sign, of the slerp from ``p`` to ``q`` (or ``-q``).
+
+    ``Omega = 2 atan2(|p - q|, |p + q|)`` with ``|p + q|^2 = 4 - |p - q|^2`` for unit
+    quaternions (at least 2 on the short arc, no cancellation) is accurate at every angle,
+    where ``acos(p . q)`` loses half the digits as Omega -> 0 (which t far outside [0, 1]
+    amplifies). The ratios ``sin(s Omega) / sin(Omega)`` are accurate down to the smallest
+    Omega (sin is relatively accurate near 0); only Omega == 0 exactly (q = +-p) takes
+    the limits 1 - t and t.
+    """
+    dot = p[0] * q[0] + p[1] * q[1] + p[2] * q[2] + p[3] * q[3]
+    flip = ops.where(dot < 0.0, -1.0, 1.0)
+    q = [flip * v for v in q]
+    d = [u - v for u, v in zip(p, q, strict=True)]
+    chord2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + d[3] * d[3]
+    omega = 2.0 * ops.atan2(ops.sqrt0(chord2), ops.sqrt0(4.0 - chord2))
+    zero = omega == 0.0
+    inv = 1.0 / ops.where(zero, 1.0, ops.sin(omega))
+    s = 1.0 - t
+    w0 = ops.where(zero, s, ops.sin(s * omega) * inv)
+    w1 = ops.where(zero, t, ops.sin(t * omega) * inv)
+    w, x, y, z = (w0 * u + w1 * v for u, v in zip(p, q, strict=True))
+    scale = _canonical_sign(w, x, y, z, ops) / ops.sqrt(w * w + x * x + y * y + z * z)
+    return [scale * w, scale * x, scale * y, scale * z]
 
 
 def quaternion_xyzw_from_wxyz(q: ArrayLike) -> FloatArray:

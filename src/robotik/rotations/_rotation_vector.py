@@ -112,7 +112,10 @@ def matrix_from_rotation_vector(rotation_vector: ArrayLike) -> FloatArray:
     >>> matrix_from_rotation_vector(np.zeros((2, 3))).shape
     (2, 3, 3)
     """
-    values = single(rotation_vector, (3,))
+    try:
+        values = single(rotation_vector, (3,))
+    except OverflowError:  # an int entry beyond float64 (10**400): refused below
+        values = None
     if values is not None:
         try:
             return assemble(rotation_vector_kernel(FLOAT, *values), None, (3, 3))
