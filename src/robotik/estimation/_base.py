@@ -8,7 +8,7 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import all_finite
+from robotik._validation import all_finite, check_array
 
 from ._checks import (
     check_covariance,
@@ -22,6 +22,8 @@ from ._linear import Correction, Prediction
 
 FloatArray = NDArray[np.float64]
 
+_FLOAT64 = np.dtype(np.float64)
+
 
 def measurements_array(zs: ArrayLike | Sequence[ArrayLike | None], m: int) -> FloatArray:
     """Stack a measurement sequence (T, ..., m); ``None`` entries become NaN rows."""
@@ -33,9 +35,9 @@ def measurements_array(zs: ArrayLike | Sequence[ArrayLike | None], m: int) -> Fl
             raise ValueError("Expected zs with at least one step, got none")
         shapes = [np.shape(z) for z in items if z is not None]
         shape = shapes[0] if shapes else (m,)
-        arr = np.stack([np.full(shape, np.nan) if z is None else np.asarray(z, dtype=np.float64)
-                        for z in items])
-    arr = np.asarray(arr, dtype=np.float64)
+        arr = np.stack([np.full(shape, np.nan) if z is None
+                        else check_array(z, "zs", finite=False) for z in items])
+    arr = check_array(arr, "zs", finite=False)
     if arr.ndim == 1 and m == 1:
         arr = arr[:, None]
     out = check_measurement(arr, m)
@@ -49,10 +51,9 @@ def measurement_or_nan(z: ArrayLike | None, m: int, batch: tuple[int, ...]) -> F
     """A measurement as a float array; None becomes all-NaN, a scalar is ok for m = 1."""
     if z is None:
         return np.full((*batch, m), np.nan)
-    try:
-        z_ = np.asarray(z, dtype=np.float64)
-    except (TypeError, ValueError):
-        return check_measurement(z, m)  # raises, naming z
+    # (check_array refuses what numpy would read as a number although it is none: True as
+    # 1.0, "1.5" as 1.5, a None entry as NaN; it names z)
+    z_ = z if type(z) is np.ndarray and z.dtype is _FLOAT64 else check_array(z, "z", finite=False)
     if z_.ndim == 0 and m == 1:
         z_ = z_[None]
     if z_.ndim == 0 or z_.shape[-1] != m or (not all_finite(z_) and np.isinf(z_).any()):

@@ -193,6 +193,8 @@ class ExtendedKalmanFilter(FilterBase):
         z : array_like, shape (..., m), or None
             Measurement; None or all-NaN skips the correction (recorded as ``"skip"``), NaN
             components are left out.
+            Bools, text and None entries are refused (numpy would read them as 1, the number
+            they spell and NaN).
         h, R, H_jacobian : optional
             A different sensor for this correction only (its model, noise covariance and
             Jacobian; without ``H_jacobian`` the Jacobian of ``h`` is taken by central

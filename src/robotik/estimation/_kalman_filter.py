@@ -10,7 +10,7 @@ from numpy.typing import ArrayLike, NDArray
 from robotik._columns import single
 from robotik._validation import all_finite
 
-from ._base import FilterBase, measurement_or_nan, new_history
+from ._base import _FLOAT64, FilterBase, measurement_or_nan, new_history
 from ._checks import check_covariance, check_matrix, check_not_column, check_state
 from ._history import FilterRun, FilterStep
 from ._linalg import mv, sandwich_matrix, solve_spd, tr
@@ -184,7 +184,8 @@ class KalmanFilter(FilterBase):
             return None
         if self._B is None:
             raise ValueError("Expected no control input u: the filter was built without B")
-        u_ = np.asarray(u, dtype=np.float64)
+        # (check_state refuses bools and text, which numpy would read as numbers)
+        u_ = u if type(u) is np.ndarray and u.dtype is _FLOAT64 else check_state(u, "u", self._p)
         if u_.ndim == 0 or u_.shape[-1] != self._p or not all_finite(u_):
             check_state(u_, "u", self._p)  # raises the standard message
         return mv(self._B, u_)
@@ -233,6 +234,8 @@ class KalmanFilter(FilterBase):
             Measurement. ``None`` or all-NaN skips the correction explicitly (a dropped
             sensor sample): x and P stay, the step is recorded as ``"skip"``. NaN components
             are left out. A scalar is accepted when m = 1.
+            Bools, text and None entries are refused (numpy would read them as 1, the number
+            they spell and NaN).
         H, R : array_like, optional
             A different sensor for this correction only, shapes (..., m', n) and
             (..., m', m') (validated). Several sensors of one time step may be fused one after
@@ -283,9 +286,12 @@ class KalmanFilter(FilterBase):
         None (then :func:`measurement_or_nan` validates it and marks missing components)."""
         if not self._x.ndim == 1:
             try:
-                zf = np.asarray(z, dtype=np.float64)
+                zf = np.asarray(z)
             except (TypeError, ValueError):
                 return None
+            if zf.dtype.kind not in "fiu":  # (bools, text: refused by measurement_or_nan)
+                return None
+            zf = zf.astype(np.float64, copy=False)
             return zf if zf.shape == self._zshape and zf.size and all_finite(zf) else None
         values = single(z, self._zshape)
         if not values:  # (also m = 0: no measurement, recorded as a skip)

@@ -83,7 +83,9 @@ def measure_lag(reference: ArrayLike, delayed: ArrayLike, dt: float, *,
         Sample time in s.
     max_lag : float, optional
         Largest lag searched, in s (default a quarter of the record; at most the record
-        length minus two samples, so that every shift leaves samples to compare).
+        length minus two samples, so that every shift leaves samples to compare). The
+        shifts searched are the whole samples up to ``max_lag``, so the result never
+        exceeds it: ``max_lag=0`` gives 0.
 
     Returns
     -------
@@ -112,9 +114,11 @@ def measure_lag(reference: ArrayLike, delayed: ArrayLike, dt: float, *,
     T = r.shape[0]
     if T < 2:
         raise ValueError(f"Expected reference and delayed with at least 2 samples, got {T}")
-    kmax = T // 4 if max_lag is None else round(check_scalar(max_lag, "max_lag",
-                                                              nonnegative=True) / dt_)
-    kmax = max(1, min(kmax, T - 2))
+    if max_lag is None:
+        kmax = max(1, T // 4)
+    else:  # (whole samples up to max_lag, so the answer never exceeds it; 1e-9: 0.3 / 0.01)
+        kmax = int(np.floor(check_scalar(max_lag, "max_lag", nonnegative=True) / dt_ + 1e-9))
+    kmax = min(kmax, T - 2)
     cost = np.array([np.mean((d[k:] - r[: T - k]) ** 2) for k in range(kmax + 1)])
     k = int(np.argmin(cost))
     shift = 0.0

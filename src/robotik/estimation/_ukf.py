@@ -333,6 +333,8 @@ class UnscentedKalmanFilter(FilterBase):
         z : array_like, shape (..., m), or None
             Measurement; None or all-NaN skips (recorded as ``"skip"``), NaN components are
             left out.
+            Bools, text and None entries are refused (numpy would read them as 1, the number
+            they spell and NaN).
         h, R : optional
             A different sensor for this correction only (model and noise covariance).
             The sigma points are drawn from the current estimate, so sensors of one time step
