@@ -54,10 +54,18 @@ class CartesianDynamics:
     def wrench(self, x_dd: ArrayLike) -> FloatArray:
         """The TCP wrench ``f = Lambda x_dd + mu + p`` for a Cartesian acceleration (..., 6).
 
-        ``x_dd`` (..., 6) is ``[a; alpha]`` (m/s^2, rad/s^2), world-aligned; ``ValueError`` on
-        a wrong shape or NaN. :meth:`torques` maps the wrench to joint torques, ``J^T f``.
+        ``x_dd`` (..., 6) is ``[a; alpha]`` (m/s^2, rad/s^2), world-aligned, its batch shape
+        broadcast against the states'; ``ValueError`` on a wrong shape, a batch shape that
+        does not broadcast, or NaN. :meth:`torques` maps the wrench to joint torques,
+        ``J^T f``.
         """
         a = check_array(x_dd, "x_dd", (6,), what="TCP acceleration [a; alpha]")
+        batch = self.mu.shape[:-1]
+        try:
+            np.broadcast_shapes(batch, a.shape[:-1])
+        except ValueError:
+            raise ValueError(f"Expected x_dd with a batch shape that broadcasts against the "
+                             f"states' {batch}, got shape {a.shape}") from None
         f: FloatArray = np.einsum("...ij,...j->...i", self.Lambda, a) + self.mu + self.p
         return f
 
@@ -67,7 +75,8 @@ class CartesianDynamics:
         Parameters
         ----------
         x_dd : array_like, shape (..., 6)
-            Desired TCP acceleration [linear (m/s^2); angular (rad/s^2)], world-aligned.
+            Desired TCP acceleration [linear (m/s^2); angular (rad/s^2)], world-aligned; the
+            batch shape broadcasts against the states'.
 
         Returns
         -------
@@ -159,7 +168,11 @@ def cartesian_dynamics(chain: ChainLike, q: ArrayLike, qd: ArrayLike, *,
     ------
     SingularityError
         If ``J M^-1 J^T`` is singular: fewer than 6 joints, or a singular configuration
-        (``sigma_min(J) <= 1e-10 sigma_max(J)``; the message gives both singular values).
+        (``sigma_min(J) <= 1e-10 sigma_max(J)``; the message gives both singular values);
+        or if the mass matrix is not positive definite.
+    ValueError
+        On shapes that are not (..., n) or do not broadcast, NaN or inf, or a gravity that
+        is not a finite 3-vector.
 
     Notes
     -----

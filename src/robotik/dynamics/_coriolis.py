@@ -51,7 +51,8 @@ def mass_matrix_derivatives(chain: ChainLike, q: ArrayLike) -> FloatArray:
     Returns
     -------
     ndarray, shape (..., n, n, n)
-        Exact (analytic) derivatives; ``M_dot = dM.T @ qd`` summed over k.
+        Exact (analytic) derivatives; ``M_dot = sum_k dM[..., k, :, :] qd[..., k]``, i.e.
+        ``np.einsum("...kij,...k->...ij", dM, qd)``.
 
     Raises
     ------

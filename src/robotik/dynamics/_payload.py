@@ -38,12 +38,16 @@ def combine_inertias(m1: float, c1: ArrayLike, I1: ArrayLike, m2: float, c2: Arr
     Raises
     ------
     ValueError
-        On a negative mass, NaN or inf, or a bad shape (naming the argument).
+        On a negative mass, NaN or inf, a bad shape, or an inertia that is not symmetric or
+        not positive semi-definite (naming the argument; the tolerances of
+        :func:`~robotik.kinematics.check_inertials`). An asymmetric inertia is refused, not
+        averaged with its transpose.
 
     Notes
     -----
     Parallel-axis theorem: ``I = sum_k I_k + m_k (|d_k|^2 E - d_k d_k^T)`` with
-    ``d_k = c_k - c``.
+    ``d_k = c_k - c``. As for a link, the triangle inequality of the principal moments is
+    not enforced (see :func:`~robotik.kinematics.check_inertials`).
 
     Examples
     --------
@@ -57,8 +61,26 @@ def combine_inertias(m1: float, c1: ArrayLike, I1: ArrayLike, m2: float, c2: Arr
     """
     m1, m2 = check_scalar(m1, "m1", nonnegative=True), check_scalar(m2, "m2", nonnegative=True)
     c1, c2 = check_vector(c1, "c1", 3), check_vector(c2, "c2", 3)
-    I1 = check_array(I1, "I1", (3, 3), batch=False)
-    I2 = check_array(I2, "I2", (3, 3), batch=False)
+    I1 = _check_body(m1, check_array(I1, "I1", (3, 3), batch=False), "I1")
+    I2 = _check_body(m2, check_array(I2, "I2", (3, 3), batch=False), "I2")
+    return _combine(m1, c1, I1, m2, c2, I2)
+
+
+def _check_body(mass: float, inertia: FloatArray, label: str) -> FloatArray:
+    """``inertia`` if a body of this mass and inertia passes the checks of a link's (a
+    one-link chain is built for it), else ValueError naming ``label``."""
+    try:
+        Chain(placements=np.eye(4)[None], axes=np.array([[0.0, 0.0, 1.0]]),
+              prismatic=np.array([False]), masses=np.array([mass]), coms=np.zeros((1, 3)),
+              inertias=inertia[None])
+    except ValueError as exc:
+        raise ValueError(str(exc).replace("link 1", label)) from None
+    return inertia
+
+
+def _combine(m1: float, c1: FloatArray, I1: FloatArray, m2: float, c2: FloatArray,
+             I2: FloatArray) -> tuple[float, FloatArray, FloatArray]:
+    """:func:`combine_inertias` on checked inputs."""
     m = m1 + m2
     if m == 0.0:
         return 0.0, np.zeros(3), I1 + I2
@@ -95,7 +117,9 @@ def with_payload(chain: ChainLike, mass: float, com: ArrayLike = (0.0, 0.0, 0.0)
     Raises
     ------
     ValueError
-        On a negative mass, a bad shape, or an inertia that is not positive semi-definite.
+        On a negative mass, NaN or inf, a bad shape, or an inertia that is not symmetric or
+        not positive semi-definite (the checks of a link's, so as for a link the triangle
+        inequality of the principal moments is not enforced).
 
     Notes
     -----
@@ -126,17 +150,12 @@ def with_payload(chain: ChainLike, mass: float, com: ArrayLike = (0.0, 0.0, 0.0)
     c_p = check_vector(com, "com", 3)
     I_p = np.zeros((3, 3)) if inertia is None else check_array(inertia, "inertia", (3, 3),
                                                                  batch=False)
-    try:  # the payload's inertial passes the checks of a link's
-        Chain(placements=np.eye(4)[None], axes=np.array([[0.0, 0.0, 1.0]]),
-              prismatic=np.array([False]), masses=np.array([m_p]), coms=c_p[None],
-              inertias=I_p[None])
-    except ValueError as exc:
-        raise ValueError(str(exc).replace("link 1", "the payload")) from None
+    _check_body(m_p, I_p, "the payload")  # the payload's inertial passes a link's checks
     T = original.flange @ original.tool
     R = T[:3, :3]
     n = original.n_joints
-    m, c, I = combine_inertias(float(original.masses[-1]), original.coms[-1],
-                               original.inertias[-1], m_p, R @ c_p + T[:3, 3], R @ I_p @ R.T)
+    m, c, I = _combine(float(original.masses[-1]), original.coms[-1], original.inertias[-1],
+                       m_p, R @ c_p + T[:3, 3], R @ I_p @ R.T)
     masses = np.array(original.masses)
     coms = np.array(original.coms)
     inertias = np.array(original.inertias)

@@ -240,7 +240,10 @@ def _torque_source(torque: Any, n: int, steps: int) -> Callable[[int, float, Any
             value = torque(t, q, qd)
             floats = single(value, (n,))  # a clean (n,) array, as controllers return
             if floats is None:
-                floats = check_array(value, "torque(t, q, qd)", (n,), batch=False).tolist()
+                try:
+                    floats = check_array(value, "torque(t, q, qd)", (n,), batch=False).tolist()
+                except ValueError as exc:  # (off the hot path: only for a value not clean)
+                    raise ValueError(f"{exc} (at t = {t:.9g} s)") from None
             return floats
         return from_function
     arr = check_array(torque, "torque", (), what="torques")
@@ -255,6 +258,13 @@ def _torque_source(torque: Any, n: int, steps: int) -> Callable[[int, float, Any
                          f"got shape {arr.shape}")
     rows = arr.tolist()
     return lambda k, t, q, qd: rows[k]
+
+
+def _unresolved_step(h: float, t0: float, t1: float, resolution: float) -> str:
+    """The message for a step the floating-point times cannot resolve."""
+    return (f"Expected dt larger than the floating-point resolution of the times "
+            f"({resolution:.3g} s at t_span = ({t0:.17g}, {t1:.17g})), got a step of {h:.3g} s: "
+            f"the sample times would repeat; use a larger dt or shift t_span to start at 0")
 
 
 def simulate(
@@ -289,7 +299,9 @@ def simulate(
         Largest step (s); default 1 ms. The grid has ``N = ceil((t1 - t0) / dt)`` equal steps
         (up to a relative rounding tolerance of 1e-9, so a ``dt`` that divides the span gives
         exactly ``(t1 - t0) / dt`` of them) of ``(t1 - t0) / N <= dt`` each, the last sample
-        at exactly ``t1``; ``SimulationResult.dt`` is the step used.
+        at exactly ``t1``; ``SimulationResult.dt`` is the step used. A step at or below the
+        floating-point spacing of the times (``math.ulp(max(|t0|, |t1|))``) is refused: the
+        sample times would repeat.
     method : {"rk4", "euler"}
         Classical fixed-step Runge-Kutta (4th order) or semi-implicit (symplectic) Euler.
     gravity : array_like, shape (3,)
@@ -303,8 +315,9 @@ def simulate(
     Raises
     ------
     ValueError
-        On bad shapes, NaN, a non-positive step or an unknown method, or no t_span; if the
-        state stops being finite (a step too large for the model, or unbounded torques).
+        On bad shapes, NaN, a non-positive step, a step the times cannot resolve or an
+        unknown method, or no t_span; if the state stops being finite (a step too large for
+        the model, or unbounded torques).
     TypeError
         If ``torque`` is a JointTrajectory (a motion, not a torque).
     SingularityError
@@ -316,9 +329,10 @@ def simulate(
     Coulomb friction is handled by stick-slip switching at the steps (see the module
     docstring): no chattering, no creep, and a joint at rest stays at rest while the other
     torques on it stay within its Coulomb level. Without Coulomb friction RK4's energy error
-    is O(dt^4) (about 1e-9 relative for the IRB 1100 over 1 s at 1 ms); with friction the
-    energy decreases. The torques are applied as given: the chain's ``effort_limits`` (and
-    joint position limits) are not enforced here, so saturate in the controller.
+    is O(dt^4) (for the IRB 1100 falling from rest for 1 s at 1 ms, the range of the energy
+    is 1e-8 to 3e-8 of its value); with friction the energy decreases. The torques are
+    applied as given: the chain's ``effort_limits`` (and joint position limits) are not
+    enforced here, so saturate in the controller.
 
     Examples
     --------
@@ -352,12 +366,19 @@ def simulate(
         t_span = (float(reference.breaks[0]), float(reference.breaks[-1]))
     t0, t1 = check_time_span(t_span)
     h = 1e-3 if dt is None else check_scalar(dt, "dt", positive=True)
+    # a step at or below the spacing of the floats at the times cannot be resolved: the
+    # sample times repeat (a controller sees a frozen clock) or the step count overflows
+    resolution = math.ulp(max(abs(t0), abs(t1)))
+    if h <= resolution:
+        raise ValueError(_unresolved_step(h, t0, t1, resolution))
     ratio = (t1 - t0) / h
     # the fewest equal steps no longer than dt (a span that dt divides, up to rounding in
     # t1 - t0, keeps its count): rounding to the nearest count would lengthen the step by
     # up to half of dt and could take an explicit integrator past its stability limit
     steps = max(1, math.ceil(ratio * (1.0 - 1e-9)))
     h = (t1 - t0) / steps
+    if h <= resolution:
+        raise ValueError(_unresolved_step(h, t0, t1, resolution))
     source = _torque_source(torque, n, steps)
     all_free = [True] * n
     coulomb = np.array(chain.coulomb)
