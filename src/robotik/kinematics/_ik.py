@@ -40,6 +40,9 @@ _TWO_PI = 2.0 * math.pi
 MERGE_TOL = 1e-7
 #: a joint angle this close (rad) beyond a limit counts as at the limit (and is clipped)
 LIMIT_TOL = 1e-10
+#: most combinations of 2 pi copies ``all_turns=True`` lists per configuration (the IRB
+#: 1100's ranges give 12; limits in degrees would give millions)
+MAX_TURN_COMBINATIONS = 4096
 
 #: status codes of IKSolutions.status_code and their meaning
 STATUS = ("ok", "too far", "too close", "too close to axis 1", "outside joint ranges",
@@ -95,7 +98,7 @@ class IKSolutions:
     duplicate_of : ndarray of int, shape (..., m)
         The slot holding the same solution (a singular pose merges branches), else -1.
     wrist_singular, elbow_singular, shoulder_singular : ndarray of bool, shape (..., m)
-        ``|sin q5|``, ``|sin(theta3 + psi3)|`` (m) or the wrist centre's distance ``|r|``
+        ``|sin theta5|``, ``|sin(theta3 + psi3)|`` or the wrist centre's distance ``|r|``
         from axis 1 (m) is below ``singular_tol``; False where there is no solution.
     q_near : ndarray, shape (..., n)
         The reference the ``2 pi`` copies and :attr:`best` are chosen by (zeros if none
@@ -388,8 +391,14 @@ def _turn_combinations(raw: FloatArray, ref: FloatArray, lower: FloatArray,
             continue
         first = v + _TWO_PI * np.ceil((lower[j] - LIMIT_TOL - v) / _TWO_PI)
         per_joint.append([first + _TWO_PI * t for t in range(counts[j])])
+    K = math.prod(counts)
+    if K > MAX_TURN_COMBINATIONS:  # (wide limits: +-1e16 would be 1e15 copies per joint)
+        many = ", ".join(f"joint {j + 1}: {c}" for j, c in enumerate(counts) if c > 1)
+        raise ValueError(f"Expected joint ranges with at most {MAX_TURN_COMBINATIONS} "
+                         f"combinations of 2 pi copies for all_turns=True, got {K:.4g} "
+                         f"({many} copies in range); narrow the limits (are they in "
+                         f"degrees?) or use all_turns=False")
     combos = list(itertools.product(*(range(c) for c in counts)))
-    K = len(combos)
     batch = raw.shape[:-2]
     q = np.empty((*batch, 8, K, n))
     for t, combo in enumerate(combos):
@@ -439,7 +448,9 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
         Keep only solutions within the joint ranges (choosing the in-range copy nearest
         ``q_near``); if False, every existing branch is returned (copy nearest ``q_near``).
     all_turns : bool
-        List every in-range ``2 pi`` copy (see :class:`IKSolutions` for the slot layout).
+        List every in-range ``2 pi`` copy (see :class:`IKSolutions` for the slot layout);
+        at most 4096 combinations of copies per configuration, else
+        a ValueError (limits in degrees would give millions).
     strict : bool
         Raise :class:`~robotik.errors.UnreachablePoseError` when a pose has no valid
         solution, naming the reason.
@@ -458,8 +469,9 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
     Raises
     ------
     ValueError
-        If the robot's chain is not OPW-shaped (use :func:`robotik.kinematics.solve_ik`) or
-        an argument has a wrong shape.
+        If the robot's chain is not OPW-shaped (use :func:`robotik.kinematics.solve_ik`),
+        an argument has a wrong shape, or ``all_turns=True`` would list more than
+        4096 copy combinations per configuration.
     UnreachablePoseError
         With ``strict=True``, if a pose is too far, too close or outside the joint ranges.
 

@@ -32,7 +32,7 @@ from numpy.typing import ArrayLike, NDArray
 from robotik._columns import Column, Ops, assemble, central_difference, run_batch, single
 from robotik._validation import check_array, check_scalar
 from robotik.errors import GimbalLockWarning, SingularityError
-from robotik.rotations import euler_from_matrix, euler_rate_matrix
+from robotik.rotations import GIMBAL_LOCK_TOLERANCE, euler_from_matrix, euler_rate_matrix
 
 from ._chain import Chain, ChainLike, as_chain, check_joint_values, warn_if_degrees
 from ._forward import forward_kinematics, run_kernel
@@ -49,8 +49,12 @@ FloatArray = NDArray[np.float64]
 Frame = Literal["world", "tool"]
 
 _FRAMES = ("world", "tool")
-#: below this |det E| the Euler-angle rates are rounding noise, whatever ``tol`` says
-_GIMBAL_FLOOR = 1e-15
+#: at or below this |det E| the Euler-angle rates are refused, whatever ``tol`` says: there
+#: :func:`~robotik.rotations.euler_from_matrix` has declared the gimbal lock (its
+#: ``|sin b|`` or ``|cos b|`` <= GIMBAL_LOCK_TOLERANCE, about 2.2e-13) and set the third angle
+#: to 0, so E would belong to angles that do not continue the motion; doubled to cover the
+#: rounding of det E
+_GIMBAL_FLOOR = 2.0 * GIMBAL_LOCK_TOLERANCE
 
 
 def _check_link(link: int | None, n: int) -> int | None:
@@ -378,8 +382,10 @@ def analytic_jacobian(chain: ChainLike, q: ArrayLike, seq: str, *, extrinsic: bo
         Required; see :func:`euler_rate_matrix`.
     tol : float
         Gimbal-lock threshold on ``|det E|`` (= ``|sin b|`` or ``|cos b|``); values below
-        1e-15 (the rounding level of ``det E``) count as 1e-15, so a gimbal lock is never
-        answered with rounding noise or NaN.
+        ``2 * GIMBAL_LOCK_TOLERANCE`` (about 4.4e-13; where
+        :func:`robotik.rotations.euler_from_matrix` itself declares the gimbal lock and
+        sets the third angle to 0) count as that, so a gimbal lock is never answered with
+        rounding noise, NaN or the rates of the lock's arbitrary angle split.
 
     Returns
     -------
@@ -390,9 +396,9 @@ def analytic_jacobian(chain: ChainLike, q: ArrayLike, seq: str, *, extrinsic: bo
     Raises
     ------
     SingularityError
-        At a representation singularity (gimbal lock, ``|det E| <= max(tol, 1e-15)``) of any
-        configuration: the Euler-angle rates are unbounded there, even though the arm itself
-        may be regular. Use the geometric Jacobian (or another sequence) there.
+        At a representation singularity (gimbal lock, ``|det E| <= max(tol, 4.4e-13)``) of
+        any configuration: the Euler-angle rates are unbounded there, even though the arm
+        itself may be regular. Use the geometric Jacobian (or another sequence) there.
     ValueError
         For bad shapes, NaN/inf or a bad sequence.
 

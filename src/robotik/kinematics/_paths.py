@@ -50,6 +50,10 @@ _HALF_TURN_TOL = 1e-12
 #: discontinuity: a crossing of the wrist or shoulder singular set flips joints by pi
 _CROSSING_JUMP = 1.0
 _BISECTIONS = 60
+#: a joint jump is put down to a singularity only where a factor between the two steps is
+#: below this (about 6 deg from the wrist or elbow set, 10 % of the reach from axis 1);
+#: elsewhere the steps are merely too coarse for the path
+_NEAR = 0.1
 
 
 @dataclass(frozen=True, eq=False)
@@ -77,7 +81,9 @@ class CartesianPath:
         The first step that failed.
     singularity : str or None
         ``"wrist"``, ``"elbow"`` or ``"shoulder"`` when the path fails at or next to a
-        singularity (a step below ``singular_tol`` or a joint jump beside one).
+        singularity (a step below ``singular_tol``, or a joint jump where a factor between
+        the two steps is below 0.1); None for other failures, also for a jump far from
+        every singular set (the steps are too coarse).
     message : str
         What happened.
     cfx_after : int or None
@@ -140,11 +146,13 @@ def _unwrap(q: FloatArray, q_first: FloatArray) -> FloatArray:
 
 
 def _crosses(geometry: OPWGeometry, T0: FloatArray, T1: FloatArray, conf: int,
-             s_a: float, s_b: float, q_a: FloatArray, q_b: FloatArray) -> bool:
+             s_a: float, s_b: float, q_a: FloatArray, q_b: FloatArray,
+             reach: float) -> tuple[bool, FloatArray]:
     """Whether the joint path of configuration ``conf`` is discontinuous between the path
     parameters ``s_a`` and ``s_b`` (joint values ``q_a``, ``q_b``): the line crosses a
     wrist or shoulder singular set there (q4 and q6, or q1, flip by 180 deg) rather than
-    passing close to it with fast but continuous joints.
+    passing close to it with fast but continuous joints; and the smallest singularity
+    factors (as in :attr:`CartesianPath.factors`, shape (3,)) at the bisection points.
 
     Bisects towards the larger joint change until the interval is at the rounding level of
     ``s``; a discontinuity keeps its jump (of about pi), a continuous motion shrinks it.
@@ -152,14 +160,18 @@ def _crosses(geometry: OPWGeometry, T0: FloatArray, T1: FloatArray, conf: int,
     params = geometry.parameters
     d = q_b - q_a
     gap = float(np.abs(d - _TWO_PI * np.round(d / _TWO_PI)).max())
+    closest = np.full(3, np.inf)
     for _ in range(_BISECTIONS):
         s_m = 0.5 * (s_a + s_b)
         if not s_a < s_m < s_b:
             break
         T_m = geometry.flange_poses(_interpolate(T0, T1, np.array([s_m])))[0]
-        q_m = solve(params, T_m, q_a)[0][conf]
+        raw, info = solve(params, T_m, q_a, info=True)
+        q_m = raw[conf]
         if np.isnan(q_m).any():
-            return True
+            return True, closest
+        closest = np.minimum(closest, [info["sin5"][conf], abs(info["sin_elbow"][conf]),
+                                       abs(info["r"][conf]) / reach])
         d_a, d_b = q_m - q_a, q_b - q_m
         d_a = np.abs(d_a - _TWO_PI * np.round(d_a / _TWO_PI)).max()
         d_b = np.abs(d_b - _TWO_PI * np.round(d_b / _TWO_PI)).max()
@@ -167,7 +179,7 @@ def _crosses(geometry: OPWGeometry, T0: FloatArray, T1: FloatArray, conf: int,
             s_b, q_b, gap = s_m, q_m, float(d_a)
         else:
             s_a, q_a, gap = s_m, q_m, float(d_b)
-    return gap > _CROSSING_JUMP
+    return gap > _CROSSING_JUMP, closest
 
 
 def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_steps: int, *,
@@ -187,7 +199,9 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
         Number of poses including both ends (>= 2).
     cfx : int, optional
         Configuration 0..7 to keep (ABB cfx). Default: that of ``q_start`` if given, else
-        of the start pose's solution nearest the zero configuration.
+        of the start pose's solution nearest the zero configuration. Without ``q_start``
+        the path starts from the start pose's analytic solution in this configuration
+        (its joint copies within the ranges, nearest the zero configuration).
     q_start : array_like, shape (6,), optional
         Joint angles at the start (must reproduce ``T_start``): fixes the configuration and
         the 2 pi copies the path starts from; ``cfx``, if also given, must agree with it.
@@ -197,7 +211,9 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
     max_joint_step : float
         Largest joint change (rad) between two steps before the path counts as jumping:
         in a fixed configuration a pass through a singular set shows up as a jump (e.g. q4
-        and q6 by 180 deg across ``q5 = 0``).
+        and q6 by 180 deg across ``q5 = 0``). A jump is put down to a singularity where one
+        of the factors (see :attr:`CartesianPath.factors`) falls below 0.1 between the two
+        steps; elsewhere the steps are too coarse for the path (a ValueError).
     on_failure : {"raise", "report"}
         Raise an error at the first failing step (default), or return a
         :class:`CartesianPath` with ``success=False``.
@@ -217,7 +233,9 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
     ValueError
         For invalid arguments, a robot without OPW parameters, a ``q_start`` that does not
         reach ``T_start`` or lies in another configuration than ``cfx``, or a rotation of
-        exactly 180 deg between the poses (slerp direction ambiguous).
+        exactly 180 deg between the poses (slerp direction ambiguous); also a path whose
+        joints move by more than ``max_joint_step`` between two steps far from every
+        singular set (the steps are too coarse: use more steps).
 
     Notes
     -----
@@ -280,8 +298,12 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
         if not first.valid.any():
             raise UnreachablePoseError(f"{name}: the start pose has no solution within "
                                        f"the joint ranges: {first.status[0]}")
-        q_first = first.best
         conf = int(first.cfx[first.best_index])
+        if cfx is not None:
+            conf = int(cfx)
+        # the configuration's own in-range solution: the copies nearest another
+        # configuration's (which differs by half a turn in q1 or q4, q6) may leave a range
+        q_first = first.q[conf] if first.valid[conf] else first.best
     if cfx is not None:
         conf = int(cfx)
     # flange poses and the branch of this configuration along the whole path
@@ -317,11 +339,22 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
         error = UnreachablePoseError
     elif singular[k] or jumps[k]:
         window = factors[max(k - 1, 0):k + 1].min(axis=0)
+        crossed = True
+        if not singular[k]:
+            crossed, closest = _crosses(geometry, T0, T1, conf, float(s[k - 1]),
+                                        float(s[k]), q[k - 1], q[k], reach)
+            window = np.minimum(window, closest)
         kind = _TYPES[int(np.argmin(window))]
         error = SingularityError
-        if (not singular[k] and kind != "elbow"
-                and not _crosses(geometry, T0, T1, conf, float(s[k - 1]), float(s[k]),
-                                 q[k - 1], q[k])):
+        if not crossed and float(window.min()) >= _NEAR:
+            # continuous, and no singular set nearby: the steps are too coarse
+            kind, error = None, ValueError
+            reason = (f"the joints move by {dq[k - 1]:.3g} rad from step {k - 1} to step {k} "
+                      f"of {s.size} (more than max_joint_step = {jump:.3g}) away from every "
+                      f"singularity (smallest factors {np.round(window, 6).tolist()}, all "
+                      f">= {_NEAR}): the steps are too coarse for this path; use more steps "
+                      "or a larger max_joint_step")
+        elif not singular[k] and kind != "elbow" and not crossed:
             # fast but continuous: the line passes close to the singular set, not through
             reason = (f"the joints move by {dq[k - 1]:.3g} rad from step {k - 1} to step {k} "
                       f"of {s.size} (more than max_joint_step = {jump:.3g}) passing close to "

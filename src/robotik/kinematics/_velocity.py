@@ -225,9 +225,11 @@ def resolved_rate(robot: ChainLike, q0: ArrayLike,
         and configuration ``q``, in ``frame`` coordinates. A straight line at constant speed
         is ``lambda t, q: np.r_[v, 0, 0, 0]``.
     t : float
-        Duration (s); the samples are ``0, dt, 2 dt, ..., t`` (``round(t / dt)`` steps).
+        Duration (s); the samples are ``0, dt, 2 dt, ..., N dt`` with ``N = round(t / dt)``
+        steps, so the last one is within ``dt / 2`` of ``t`` (exactly ``t`` when ``t`` is a
+        multiple of ``dt``).
     dt : float
-        Step (s).
+        Step (s), at most ``t``.
     method, damping, tol
         As in :func:`joint_velocities`.
     frame : {"world", "tool"}
@@ -242,7 +244,8 @@ def resolved_rate(robot: ChainLike, q0: ArrayLike,
     Raises
     ------
     ValueError
-        For bad shapes, a non-positive ``t`` or ``dt``, or an unknown method or frame.
+        For bad shapes, a non-positive ``t`` or ``dt``, ``dt > t``, or an unknown method or
+        frame.
 
     Warns
     -----
@@ -279,9 +282,11 @@ def resolved_rate(robot: ChainLike, q0: ArrayLike,
     q = check_array(q0, "q0", (n,), batch=False, what="joint values").copy()
     duration = check_scalar(t, "t", positive=True)
     step = check_scalar(dt, "dt", positive=True)
+    if step > duration:  # one step of dt would integrate past t (by up to dt - t)
+        raise ValueError(f"Expected dt <= t, got dt = {step:.6g} s > t = {duration:.6g} s")
     method = _check_method(method)
     frame = check_frame(frame)
-    steps = max(1, round(duration / step))
+    steps = round(duration / step)  # >= 1 for dt <= t
     ts, qs, qds, ws, twists = [], [], [], [], []
     residual, damped, message, success = 0.0, 0, "", True
     for k in range(steps + 1):
