@@ -8,6 +8,7 @@ in some direction, and the inverse ``J^-1`` needed for joint rates does not exis
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any, Literal
 
@@ -180,21 +181,25 @@ class Singularity:
     ----------
     kind : str
         ``"wrist"``, ``"elbow"`` or ``"shoulder"`` for an OPW arm (closed-form factors of
-        ``det J``); ``"rank"`` for any other arm (from the singular values).
+        ``det J``, any lateral offset ``b``); ``"rank"`` for any other arm, or for any arm
+        judged on a task (from the singular values).
     measure : float
         How close the configuration is to the singular set (0 on it): ``|sin theta5|``,
         ``|sin(theta3 + psi3)|``, ``|r| / reach`` for the OPW kinds; ``sigma_min /
-        sigma_max`` for ``"rank"``.
+        sigma_max`` (of the task Jacobian, with a task) for ``"rank"``.
     description : str
         A sentence for people.
     rank : int or None
-        Numerical rank of the Jacobian (``"rank"`` only).
+        Numerical rank of the Jacobian, or of the task Jacobian (``"rank"`` only).
     direction : ndarray, shape (n,), or None
         ``"rank"`` only: the unit joint-rate direction belonging to the smallest singular
         value, ``J @ direction ~ 0`` (a null-space direction of a non-redundant arm).
     twist : ndarray, shape (6,), or None
-        ``"rank"`` only: the unit tool twist ``[v; w]`` the arm cannot produce, in TCP-frame
-        coordinates (orthogonal to every column of ``jacobian(robot, q, frame="tool")``).
+        ``"rank"`` only: the unit tool twist ``[v; w]`` the arm cannot produce. Without a
+        task in TCP-frame coordinates (orthogonal to every column of ``jacobian(robot, q,
+        frame="tool")``); with a task in world coordinates, inside the task (``S.T @ u``
+        for task directions ``S``, zero in the rows a row-index task leaves out), orthogonal
+        to every column of ``S @ jacobian(robot, q)``.
     """
 
     kind: str
@@ -211,7 +216,7 @@ def opw_singularity_factors(opw: OPWParameters, q: ArrayLike) -> tuple[Any, Any,
     Parameters
     ----------
     opw : OPWParameters
-        The arm's OPW parameters (lateral offset ``b = 0``).
+        The arm's OPW parameters (any lateral offset ``b``; ``r`` does not depend on it).
     q : array_like, shape (..., 6)
         Robot joint angles; the OPW angles are ``theta_i = signs_i * q_i - offsets_i`` (the
         convention of the opw_kinematics reference implementation; with the IRB 1100's
@@ -220,22 +225,45 @@ def opw_singularity_factors(opw: OPWParameters, q: ArrayLike) -> tuple[Any, Any,
     Returns
     -------
     r, s3, s5 : float or ndarray, shape (...)
-        ``r`` (m): signed distance of the wrist centre from axis 1 in the arm plane;
+        ``r`` (m): signed distance of the wrist centre from axis 1 measured in the arm plane
+        (the plane in which joints 2 and 3 move the wrist centre, perpendicular to axis 2 at
+        the lateral offset ``b`` from axis 1), i.e. from the line in that plane parallel to
+        axis 1 (axis 1 itself when ``b = 0``); positive along the OPW model's heading
+        ``Rz(theta1) e_x`` (ahead of axis 1, cfx < 4). The wrist centre's distance from
+        axis 1 is ``sqrt(r**2 + b**2)``.
         ``s3 = sin(theta3 + psi3)``; ``s5 = sin theta5``.
 
     Notes
     -----
-    With :math:`\\kappa = \\sqrt{a_2^2 + c_3^2}` and :math:`\\psi_3 = \\operatorname{atan2}
-    (a_2, c_3)`:
+    With :math:`\\kappa = \\sqrt{a_2^2 + c_3^2}`, :math:`\\psi_3 = \\operatorname{atan2}
+    (a_2, c_3)` and :math:`\\varphi = \\theta_2 + \\theta_3 + \\psi_3`, the wrist centre is
+    :math:`C = R_z(\\theta_1) (r, b, z)^T + c_1 e_z` with
 
     .. math::
 
-        r = a_1 + c_2 \\sin\\theta_2 + \\kappa \\sin(\\theta_2 + \\theta_3 + \\psi_3),
-        \\qquad
-        \\det J = -c_2 \\, \\kappa \\, r \\, \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
+        r = a_1 + c_2 \\sin\\theta_2 + \\kappa \\sin\\varphi, \\qquad
+        z = c_2 \\cos\\theta_2 + \\kappa \\cos\\varphi.
 
-    (``shared/reference/irb1100.md``; verified against the determinant of the 6x6 Jacobian in
-    the tests).
+    Taken at the wrist centre, the Jacobian is block triangular (joints 4 to 6 do not move
+    the wrist centre), so :math:`\\det J = \\det J_{11} \\det J_{22}` (neither the reference
+    point nor the frame changes :math:`\\det J`). In the arm frame
+    :math:`R_z(\\theta_1)` the columns of :math:`J_{11} = \\partial C / \\partial\\theta`
+    are :math:`(-b, r, 0)`, :math:`(z, 0, a_1 - r)` and
+    :math:`\\kappa (\\cos\\varphi, 0, -\\sin\\varphi)`: only the first has a component
+    along axis 2, so ``b`` drops out of
+    :math:`\\det J_{11} = c_2 \\kappa \\, r \\sin(\\theta_3 + \\psi_3)`; the wrist axes
+    give :math:`\\det [z_4\\ z_5\\ z_6] = -\\sin\\theta_5`. With the joint signs
+    :math:`s_i` (:math:`\\partial\\theta_i / \\partial q_i = s_i`):
+
+    .. math::
+
+        \\det J = -\\Big(\\prod_i s_i\\Big) \\, c_2 \\, \\kappa \\, r \\,
+        \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
+
+    (``shared/reference/irb1100.md`` for ``b = 0``; verified against the determinant of the
+    6x6 Jacobian in the tests, for ``b = 0`` and ``b != 0``). At ``r = 0`` with
+    ``b != 0`` the wrist centre is off axis 1 (at the distance ``|b|``) but cannot move
+    along axis 2.
 
     Raises
     ------
@@ -251,6 +279,18 @@ def opw_singularity_factors(opw: OPWParameters, q: ArrayLike) -> tuple[Any, Any,
     ...                                     np.deg2rad([0, 0, -30, 0, 0, 0]))
     >>> round(float(r), 4), round(float(s3), 4), float(s5)
     (0.2548, 0.8489, 0.0)
+
+    The PUMA 560 (lateral offset ``b = 0.15005`` m): ``|r|`` is the wrist centre's distance
+    from axis 1 less the offset, ``sqrt(cx**2 + cy**2 - b**2)``:
+
+    >>> from robotik.models import puma560
+    >>> puma = puma560()
+    >>> q = np.deg2rad([10, 30, -40, 0, 50, 0])
+    >>> r, s3, s5 = opw_singularity_factors(puma.opw_parameters, q)
+    >>> c = puma.forward_kinematics(q)[:3, 3]          # the flange is the wrist centre
+    >>> b = puma.opw_parameters.b
+    >>> round(abs(float(r)), 6), round(float(np.sqrt(c[0]**2 + c[1]**2 - b**2)), 6)
+    (0.468923, 0.468923)
     """
     qa = check_array(q, "q", (6,), what="joint values")
     theta = qa * np.asarray(opw.signs, dtype=float) - np.asarray(opw.offsets, dtype=float)
@@ -276,14 +316,54 @@ def _opw_singularities(opw: OPWParameters, q: FloatArray, tol: float) -> list[Si
             f"elbow singularity: the arm is stretched (Strecklage), sin(theta3 + psi3) = "
             f"{s3:.3g}; the wrist centre cannot move along the arm"))
     if abs(r) <= tol * reach:
-        found.append(Singularity(
-            "shoulder", abs(r) / reach,
-            f"shoulder singularity: the wrist centre lies on axis 1 (r = {r:.3g} m); "
-            "q1 does not move the wrist centre"))
+        if opw.b == 0.0:
+            text = (f"shoulder singularity: the wrist centre lies on axis 1 (r = {r:.3g} m); "
+                    "q1 does not move the wrist centre")
+        else:
+            text = (f"shoulder singularity: the wrist centre lies on the line parallel to "
+                    f"axis 1 at the lateral offset b = {opw.b:.3g} m (r = {r:.3g} m in the "
+                    "arm plane); the wrist centre cannot move sideways (along axis 2)")
+        found.append(Singularity("shoulder", abs(r) / reach, text))
     return found
 
 
-def _rank_singularity(J: FloatArray, tol: float) -> list[Singularity]:
+#: rows of a task matrix must be orthonormal within this
+_TASK_TOL = 1e-9
+_TASK_ERROR = ("Expected task None, 'position', a sequence of distinct Jacobian row indices "
+               "in 0..5 or an array of shape (m, 6) with orthonormal rows, got ")
+
+
+def _task_matrix(task: object) -> FloatArray | None:
+    """The task directions S (m, 6) of ``task`` (None for the full Jacobian); ValueError."""
+    if task is None:
+        return None
+    if isinstance(task, str):
+        if task != "position":
+            raise ValueError(f"{_TASK_ERROR}{task!r}")
+        return np.eye(6)[:3]
+    try:
+        arr = np.asarray(task)
+    except (TypeError, ValueError):  # ragged nested sequences
+        raise ValueError(f"{_TASK_ERROR}{task!r}") from None
+    if arr.ndim == 1:
+        if (arr.size == 0 or arr.dtype.kind not in "iu" or len(set(arr.tolist())) != arr.size
+                or arr.min() < 0 or arr.max() > 5):
+            raise ValueError(f"{_TASK_ERROR}{task!r}")
+        return np.asarray(np.eye(6)[arr], dtype=np.float64)
+    if (arr.ndim != 2 or arr.shape[1] != 6 or not 1 <= arr.shape[0] <= 6
+            or arr.dtype.kind not in "iuf" or not np.all(np.isfinite(arr))):
+        raise ValueError(f"{_TASK_ERROR}{task!r}")
+    S = arr.astype(np.float64)
+    gap = float(np.abs(S @ S.T - np.eye(S.shape[0])).max())
+    if gap > _TASK_TOL:
+        raise ValueError(f"Expected task rows that are orthonormal (S @ S.T = I within "
+                         f"{_TASK_TOL:g}), got a deviation of {gap:.3g}")
+    return S
+
+
+def _rank_singularity(J: FloatArray, tol: float, S: FloatArray | None = None
+                      ) -> list[Singularity]:
+    """The "rank" record of J (m, n); with task directions S, J is the task Jacobian."""
     U, s, Vt = np.linalg.svd(J)
     k = s.shape[0]
     top = float(s[0])
@@ -292,31 +372,48 @@ def _rank_singularity(J: FloatArray, tol: float) -> list[Singularity]:
     if rank == k:
         return []
     direction, twist = Vt[k - 1].copy(), U[:, k - 1].copy()
+    if S is not None:
+        twist = S.T @ twist
     with np.printoptions(precision=3, suppress=True):
-        text = (f"rank {rank} of {k}: joint rates along {direction} hardly move the tool, "
+        text = (f"{'' if S is None else 'task '}rank {rank} of {k}: joint rates along "
+                f"{direction} hardly move the tool, "
                 f"which cannot move along the twist {twist} (sigma_min / sigma_max = "
                 f"{measure:.3g})")
     return [Singularity("rank", measure, text, rank=rank, direction=direction, twist=twist)]
 
 
 def singularities(robot: ChainLike, q: ArrayLike, *, tol: float = 1e-6,
-                  method: Literal["auto", "rank"] = "auto") -> list[Singularity]:
+                  method: Literal["auto", "rank"] = "auto",
+                  task: Literal["position"] | Sequence[int] | ArrayLike | None = None
+                  ) -> list[Singularity]:
     """The singularities of one configuration (an empty list at a regular configuration).
 
     Parameters
     ----------
     robot : SerialRobot or Chain
-        The arm. An OPW-shaped arm (``chain.opw``: 6R, ortho-parallel base, spherical wrist)
-        with lateral offset ``b = 0`` is checked with the closed-form factors of ``det J``;
-        any other arm with the singular values of its Jacobian.
+        The arm. An OPW-shaped arm (``chain.opw``: 6R, ortho-parallel base, spherical wrist;
+        any lateral offset ``b``, e.g. the PUMA 560) is checked with the closed-form factors
+        of ``det J``; any other arm with the singular values of its Jacobian.
     q : array_like, shape (n,)
         One configuration.
     tol : float
         Threshold on each ``measure`` (dimensionless): a kind is reported when its measure is
         at most ``tol``.
     method : {"auto", "rank"}
-        ``"auto"``: the closed-form factors where the arm has them (see above), else the
-        singular values; ``"rank"``: always the singular values (to compare the two).
+        ``"auto"``: the closed-form factors where the arm has them (see above, and only
+        without a ``task``), else the singular values; ``"rank"``: always the singular
+        values (to compare the two).
+    task : None, "position", sequence of int or array_like of shape (m, 6), keyword-only
+        Which tool motions the arm is judged on. None (default): the full twist, the
+        6 x n Jacobian (closed form for OPW arms). Otherwise the rank test runs on the task
+        Jacobian ``S @ jacobian(robot, q)`` (world frame, rows ``[v; w]``):
+        ``"position"`` = the three linear rows (the TCP position; rank independent of the
+        frame); a sequence of distinct row indices in 0..5 = those rows of the world
+        Jacobian, e.g. ``(0, 1)`` (x, y) for a 2R arm or ``(0, 1, 5)`` (x, y, rotation
+        about z) for a 3R arm in the world's x-y plane; an array ``S`` (m, 6) with
+        orthonormal rows = arbitrary task directions in world coordinates. Needed for an
+        arm with fewer than 6 joints whose full Jacobian never loses rank where the task
+        does (the stretched planar 2R arm), or always has (a planar 4R arm: rank <= 3 < 4).
 
     Returns
     -------
@@ -329,23 +426,28 @@ def singularities(robot: ChainLike, q: ArrayLike, *, tol: float = 1e-6,
     ------
     ValueError
         If ``q`` is not one finite configuration of the right length, ``tol`` is not
-        positive or ``method`` is unknown.
+        positive, ``method`` is unknown or ``task`` is not one of the forms above.
 
     Notes
     -----
-    OPW arms (``shared/reference/irb1100.md``):
+    OPW arms (``shared/reference/irb1100.md``; derivation, also for ``b != 0``, in
+    :func:`opw_singularity_factors`), with the product of the joint signs :math:`s_i`:
 
     .. math::
 
-        \\det J = -c_2 \\, \\kappa \\, r \\, \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
+        \\det J = -\\Big(\\prod_i s_i\\Big) \\, c_2 \\, \\kappa \\, r \\,
+        \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
 
     - wrist: :math:`\\sin\\theta_5 = 0`, axes 4 and 6 collinear;
     - elbow: :math:`\\sin(\\theta_3 + \\psi_3) = 0`, the arm is stretched ("Strecklage");
-    - shoulder: :math:`r = 0`, the wrist centre lies on axis 1 (measure ``|r| / reach``
-      with ``reach = |a1| + c2 + kappa``).
+    - shoulder: :math:`r = 0`, the wrist centre lies on axis 1 (``b = 0``), or on the line
+      parallel to axis 1 at the lateral offset ``b`` (``b != 0``: the PUMA 560's
+      :math:`a_2 c_2 + a_3 c_{23} - d_4 s_{23} = 0` in its standard-DH angles); measure
+      ``|r| / reach`` with ``reach = |a1| + c2 + kappa``.
 
-    Other arms: the Jacobian (6 x n, in the tool frame) has numerical rank
-    ``#{sigma_i > tol * sigma_max}``; a rank below ``min(6, n)`` is reported.
+    Other arms, or any arm with a ``task``: the Jacobian (6 x n in the tool frame, or the
+    m x n task Jacobian) has numerical rank ``#{sigma_i > tol * sigma_max}``; a rank below
+    ``min(m, n)`` is reported.
 
     Examples
     --------
@@ -362,14 +464,33 @@ def singularities(robot: ChainLike, q: ArrayLike, *, tol: float = 1e-6,
     >>> same_axis = arm.replace(placements=[np.eye(4), np.eye(4)], flange=np.eye(4))
     >>> [(s.kind, s.rank) for s in singularities(same_axis, [0.3, 0.0])]
     [('rank', 1)]
+
+    Judged on the task it serves, positioning the TCP in the x-y plane, the stretched 2R
+    arm is the textbook singular case (``det J_xy = l1 l2 sin q2 = 0``):
+
+    >>> [(s.kind, s.rank) for s in singularities(arm, [0.3, 0.0], task=(0, 1))]
+    [('rank', 1)]
+    >>> singularities(arm, [0.3, 0.0], task="position")[0].twist.round(3)  # along the arm
+    array([0.955, 0.296, 0.   , 0.   , 0.   , 0.   ])
+    >>> singularities(arm, [0.3, 0.5], task=(0, 1))
+    []
+
+    A PUMA 560 (``b != 0``) at ``q5 = 0`` gets the closed-form kind:
+
+    >>> from robotik.models import puma560
+    >>> [s.kind for s in singularities(puma560(), [0.1, 0.2, 0.3, 0.4, 0.0, 0.2])]
+    ['wrist']
     """
     chain = as_chain(robot)
     qa = check_array(q, "q", (chain.n_joints,), batch=False, what="one configuration")
     tol = check_scalar(tol, "tol", positive=True)
     if method not in ("auto", "rank"):
         raise ValueError(f"Expected method 'auto' or 'rank', got {method!r}")
+    S = _task_matrix(task)
+    if S is not None:
+        return _rank_singularity(S @ jacobian(chain, qa, frame="world"), tol, S)
     geometry = chain.opw if method == "auto" else None
-    if geometry is not None and geometry.parameters.b == 0.0:
+    if geometry is not None:
         return _opw_singularities(geometry.parameters, qa, tol)
     return _rank_singularity(jacobian(chain, qa, frame="tool"), tol)
 

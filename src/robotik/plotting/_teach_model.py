@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array
+from robotik.errors import UnreachablePoseError
 from robotik.kinematics import (
     Chain,
     analytic_inverse_kinematics,
@@ -42,6 +43,8 @@ EULER_EXTRINSIC = False
 NEAR_SINGULARITY = 0.05
 #: the platform sliders' rotation convention (no gimbal lock at the home pose)
 _RPY_SEQ = "xyz"
+#: (rad, as |sin|) joint axes this close to parallel / perpendicular make an arm planar
+_PLANAR_TOL = 1e-9
 
 Readout = dict[str, Any]
 
@@ -70,7 +73,8 @@ class TeachModel:
         Display value per SI value (``180 / pi`` or ``1000``).
     lower, upper : ndarray, shape (k,)
         Slider ranges (SI): the joint limits (unlimited revolute joints: +-180 deg), or a
-        box around the parallel robot's workspace.
+        box around the parallel robot's workspace (Delta: the bounds each arm's reach sets
+        on x and y, ``-(upper_arm + forearm) <= z <= 0``).
     limits : tuple of ndarray
         ``(lower, upper)`` limits a value must respect (inf where unlimited); outside them
         its slider turns red.
@@ -204,6 +208,35 @@ def _pose_readout(T: FloatArray) -> Readout:
 
 
 # ------------------------------------------------------------------------- serial arms
+def _planar_task(chain: Chain) -> FloatArray | None:
+    """Task directions S (m, 6) of a planar arm (see :func:`teach_model`), else None.
+
+    Planar: at least one revolute joint, all revolute axes parallel to one unit normal n,
+    all prismatic axes perpendicular to it (then the TCP moves in planes normal to n and
+    turns about n only, at every configuration). S holds two orthonormal in-plane linear
+    directions, and for 3 joints or more the rotation about n.
+    """
+    n = chain.n_joints
+    prismatic = np.asarray(chain.prismatic, dtype=bool)
+    if prismatic.all():
+        return None
+    J = jacobian(chain, np.zeros(n))  # world frame: a revolute column's w is its axis
+    w = J[3:, ~prismatic]
+    normal = w[:, 0] / np.linalg.norm(w[:, 0])
+    if np.abs(np.cross(normal, w.T)).max() > _PLANAR_TOL:
+        return None
+    if prismatic.any() and np.abs(normal @ J[:3, prismatic]).max() > _PLANAR_TOL:
+        return None
+    e1 = np.eye(3)[int(np.argmin(np.abs(normal)))]
+    e1 = e1 - (e1 @ normal) * normal
+    e1 /= np.linalg.norm(e1)
+    e2 = np.cross(normal, e1)
+    rows = [np.r_[e1, 0.0, 0.0, 0.0], np.r_[e2, 0.0, 0.0, 0.0]]
+    if n >= 3:
+        rows.append(np.r_[0.0, 0.0, 0.0, normal])
+    return np.array(rows)
+
+
 def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
     chain = _chain(robot)
     n = chain.n_joints
@@ -219,13 +252,15 @@ def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
     zero = np.clip(np.zeros(n), lower, upper)
     home = zero if q is None else check_array(q, "q", (n,), batch=False, what="joint values")
     opw = None if chain.opw is None else chain.opw.parameters  # a bare Chain has them too
+    task = _planar_task(chain)  # None (the full Jacobian) unless the arm is planar
 
     def readout(x: FloatArray) -> Readout:
         out = _pose_readout(np.asarray(forward_kinematics(chain, x), dtype=float))
         out["confdata"] = (tuple(int(c) for c in confdata_from_joints(opw, x))
                            if opw is not None else None)
         out["manipulability"] = float(manipulability(jacobian(chain, x)))
-        found = singularities(robot, x, tol=1.0)  # tol 1: every kind with its measure
+        # tol 1: every kind with its measure
+        found = singularities(robot, x, tol=1.0, task=task)
         out["singularity"] = _nearest({s.kind: s.measure for s in found})
         out["within_limits"] = (x >= lo - 1e-9) & (x <= hi + 1e-9)
         return out
@@ -238,13 +273,47 @@ def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
 
 
 # ---------------------------------------------------------------------- parallel robots
+def _delta_home(robot: Any) -> FloatArray:
+    """The effector position with all actuators at 0, or, where the arms cannot be
+    assembled there (forearms too short to reach the effector with the upper arms
+    horizontal), at the smallest equal angle below the base that brings each elbow within
+    0.9 forearm lengths of its effector joint (horizontally)."""
+    try:
+        return np.asarray(robot.forward_kinematics(np.zeros(3)), dtype=float)
+    except UnreachablePoseError:
+        pass
+    a, f = float(robot.upper_arm), float(robot.forearm)
+    offset = float(robot.base_radius - robot.effector_radius)  # elbow radius minus a cos(t)
+    t = math.acos(min(max((0.9 * f - offset) / a, -1.0), 1.0))
+    return np.asarray(robot.forward_kinematics(np.full(3, t)), dtype=float)
+
+
+def _delta_box(robot: Any) -> tuple[FloatArray, FloatArray]:
+    """Slider ranges: the smallest box the arm equations allow (it holds the workspace).
+
+    Effector joint ``i`` lies within a forearm length ``f`` of elbow ``i``, so the effector
+    centre lies within ``f`` of ``(r_b - r_e + a cos theta_i) u_i - a sin theta_i e_z``.
+    Along a direction ``d`` (``k_i = u_i . d``) arm ``i`` allows at most ``f + (r_b - r_e)
+    k_i + a |k_i|``; every arm must allow it. Vertically ``-(a + f) <= z <= 0``.
+    """
+    a, f = float(robot.upper_arm), float(robot.forearm)
+    offset = float(robot.base_radius - robot.effector_radius)
+    u = np.column_stack([np.cos(robot.actuator_angles), np.sin(robot.actuator_angles)])
+
+    def bound(d: FloatArray) -> float:
+        k = u @ d
+        return f + float(np.min(offset * k + a * np.abs(k)))
+
+    ex, ey = np.array([1.0, 0.0]), np.array([0.0, 1.0])
+    return (np.array([-bound(-ex), -bound(-ey), -(a + f)]),
+            np.array([bound(ex), bound(ey), 0.0]))
+
+
 def _delta_model(robot: Any, x: ArrayLike | None) -> TeachModel:
-    reach = float(robot.base_radius + robot.upper_arm - robot.effector_radius)
-    p_home = np.asarray(robot.forward_kinematics(np.zeros(3)), dtype=float)
+    p_home = _delta_home(robot)
     home = p_home if x is None else check_array(x, "q", (3,), batch=False,
                                                 what="effector position")
-    lower = np.array([-reach, -reach, -(robot.upper_arm + robot.forearm)])
-    upper = np.array([reach, reach, 0.0])
+    lower, upper = _delta_box(robot)
 
     def readout(p: FloatArray) -> Readout:
         T = np.eye(4)
@@ -333,8 +402,9 @@ def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
     q : array_like, optional
         The home coordinates: joint values (n,) of a serial arm (default: zeros, clipped
         into the limits), the effector position (3,) of a Delta robot (default: all
-        actuators at 0), ``(x, y, z, roll, pitch, yaw)`` of a Stewart platform (default:
-        its ``home_pose()``).
+        actuators at 0; where the arms cannot be assembled so, all at the smallest equal
+        angle below the base where they can), ``(x, y, z, roll, pitch, yaw)`` of a Stewart
+        platform (default: its ``home_pose()``).
 
     Returns
     -------
@@ -363,12 +433,21 @@ def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
     Notes
     -----
     The nearest singularity of a serial arm is the smallest ``measure`` of
-    ``singularities(robot, q, tol=1.0)``: for an OPW arm the closed-form factors of
+    ``singularities(robot, q, tol=1.0)``: for an OPW arm (any lateral offset ``b``, e.g. the
+    PUMA 560) the closed-form factors of
 
-    .. math:: \\det J = -c_2 \\, \\kappa \\, r \\, \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
+    .. math:: \\det J = \\mp c_2 \\, \\kappa \\, r \\, \\sin(\\theta_3 + \\psi_3) \\, \\sin\\theta_5
 
     (wrist ``|sin theta5|``, elbow ``|sin(theta3 + psi3)|``, shoulder ``|r| / reach``),
-    otherwise ``sigma_min / sigma_max`` of the Jacobian (kind ``"rank"``). Delta robot:
+    otherwise ``sigma_min / sigma_max`` of the Jacobian (kind ``"rank"``). A planar arm (at
+    least one revolute joint, all revolute axes parallel to a normal ``n``, all prismatic
+    axes perpendicular to it) is judged on its planar task instead,
+    ``singularities(robot, q, tol=1.0, task=S)`` with ``S`` (world coordinates) two
+    orthonormal in-plane linear directions, plus the rotation about ``n`` for three joints
+    or more: a 2R arm on its TCP position (singular when stretched, ``det J_xy = l1 l2 sin
+    q2``, which the full 6 x 2 Jacobian never shows, its angular row keeping rank 2), a 3R
+    arm on ``(x, y, phi)`` (the full Jacobian gives the same singular values), a 4R arm on
+    ``(x, y, phi)`` too (its full 6 x 4 Jacobian has rank 3 < 4 everywhere). Delta robot:
     the normalised determinants of its two Jacobian factors (type I and II). Stewart
     platform: ``1 / kappa``, the inverse condition number of its dimensionless Jacobian.
 
@@ -383,6 +462,16 @@ def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
     ((0, 0, 0, 0), 'wrist')
     >>> round(r["singularity"]["measure"], 6)          # |sin 30 deg|
     0.5
+
+    A planar 2R arm is singular when stretched:
+
+    >>> from robotik.models import planar
+    >>> arm = teach_model(planar([1.0, 0.5]))
+    >>> s = arm.readout([0.3, 0.0])["singularity"]
+    >>> s["kind"], abs(round(s["measure"], 12)), s["near"]
+    ('rank', 0.0, True)
+    >>> round(arm.readout([0.3, np.pi / 2])["singularity"]["measure"], 4)  # sigma2 / sigma1
+    0.382
     """
     if callable(getattr(robot, "elbows", None)):
         return _delta_model(robot, q)
