@@ -230,7 +230,9 @@ def distance_transform_path(grid: OccupancyGrid, start: ArrayLike, goal: ArrayLi
     Returns
     -------
     Path
-        Integer cells from start to goal; ``stats`` has ``"cost_to_goal"`` (= length) and
+        Integer cells from start to goal; ``length`` is ``D(start)`` exactly (the polyline
+        sum of the cells may differ in the last place); ``stats`` has ``"cost_to_goal"``
+        (= length) and
         ``"reachable_cells"``. ``start == goal`` gives the zero-length path ``[goal, goal]``.
 
     Raises
@@ -303,4 +305,7 @@ def distance_transform_path(grid: OccupancyGrid, start: ArrayLike, goal: ArrayLi
         cells.append(g)
     length = float(D[s])
     stats = {"cost_to_goal": length, "reachable_cells": int(np.isfinite(D).sum())}
-    return make_path(grid, np.array(cells, dtype=np.int64), stats)
+    # the length is D(start) itself: the polyline sum runs start -> goal, D was summed goal
+    # -> start, and the two may differ in the last place (5.242640687119286 for the D of
+    # 5.242640687119285 from (3, 4) to (0, 0) on an open 4 x 6 map)
+    return make_path(grid, np.array(cells, dtype=np.int64), stats, length=length)

@@ -172,8 +172,12 @@ class CompressedGraph:
         dist, pred = csgraph_dijkstra(self.matrix, directed=True, indices=self.index[source],
                                       return_predecessors=True)
         nodes = self.nodes
-        prev = [None if p < 0 else nodes[p] for p in pred.tolist()]
-        return dict(zip(nodes, dist.tolist(), strict=True)), dict(zip(nodes, prev, strict=True))
+        dl = dist.tolist()
+        # (an unreachable node has no predecessor; scipy before 1.16 names the node before it
+        # on an edge of infinite weight)
+        prev = [None if p < 0 or d == math.inf else nodes[p]
+                for p, d in zip(pred.tolist(), dl, strict=True)]
+        return dict(zip(nodes, dl, strict=True)), dict(zip(nodes, prev, strict=True))
 
 
 def _is_node(succ: Graph, node: Hashable) -> bool:
@@ -257,7 +261,10 @@ def dijkstra(graph: Any, source: Hashable, *, weight: Weight = "weight",
         ``dist[v]``: length of a shortest path source -> v; ``inf`` if v is unreachable.
     prev : dict
         ``prev[v]``: the node before v on that path; ``None`` for the source and for
-        unreachable nodes (the sheet's UNDEFINED).
+        unreachable nodes (the sheet's UNDEFINED). A weight of ``inf`` is allowed and acts
+        as no edge: a node reached only through one is unreachable (``prev`` None, and
+        :func:`shortest_path`, :func:`astar` raise ``NoPathFoundError``), where networkx
+        returns a path of length ``inf``.
 
     Raises
     ------
@@ -364,10 +371,11 @@ def astar_search(succ: Graph, wf: WeightFunction | None, source: Hashable,
     h: Callable[[Hashable], float] | None = None
     if heuristic is not None:
         def h(u: Hashable) -> float:
-            value = float(heuristic(u, target))
-            if math.isnan(value):
+            raw = heuristic(u, target)
+            value = _number(raw)  # text is no number: "3" is refused, as for weights
+            if value is None or math.isnan(value):
                 raise ValueError(f"Expected heuristic({u!r}, {target!r}) to be a number, "
-                                 "got nan")
+                                 f"got {raw!r}")
             return value
 
     settled, prev, expanded = search(succ, wf, source, target, h)
@@ -403,8 +411,8 @@ def astar(graph: Any, source: Hashable, target: Hashable,
         If ``target`` cannot be reached.
     ValueError
         A negative, NaN or non-numeric weight on any edge (checked before the search, also
-        off the part of the graph it explores), source or target not in the graph, or a NaN
-        heuristic value.
+        off the part of the graph it explores), source or target not in the graph, or a
+        heuristic value that is NaN or not a number (text such as ``"3"``, None).
     TypeError
         A ``weight`` that is neither an attribute name nor callable.
 

@@ -23,6 +23,7 @@ import math
 from dataclasses import KW_ONLY, dataclass, field
 from fractions import Fraction
 from pathlib import Path as FilePath
+from typing import Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -40,6 +41,15 @@ _FREE_CHARS = frozenset(".GS")
 _OCCUPIED_CHARS = frozenset("#@OTW")
 
 
+def _immutable(values: ArrayLike, dtype: type) -> NDArray[Any]:
+    """A read-only copy backed by ``bytes``: its ``WRITEABLE`` flag cannot be set again.
+
+    (A plain copy owns its memory, so ``arr.setflags(write=True)`` would make it writeable.)
+    """
+    arr: NDArray[Any] = np.ascontiguousarray(values, dtype=dtype)
+    return np.frombuffer(arr.tobytes(), dtype=dtype).reshape(arr.shape)
+
+
 @dataclass(frozen=True, eq=False)
 class OccupancyGrid:
     """A 2-D occupancy grid with (row, col) cells and a world (x, y) placement.
@@ -47,7 +57,10 @@ class OccupancyGrid:
     Parameters
     ----------
     occupied : array_like of bool, shape (n_rows, n_cols)
-        True where a cell is an obstacle. Stored as a read-only copy.
+        True where a cell is an obstacle. Stored as a read-only copy whose ``WRITEABLE``
+        flag cannot be set again (nor can ``origin``'s): a grid never changes, so nothing
+        built from it (a :class:`~robotik.mobile.PRM`, an :class:`~robotik.mobile.RRT`) can
+        go stale. Edit a copy and build a new grid instead.
     resolution : float
         Side of one cell in metres (> 0).
     origin : array_like, shape (2,)
@@ -93,10 +106,8 @@ class OccupancyGrid:
         if occ.dtype != np.bool_:
             if not np.issubdtype(occ.dtype, np.number) or not np.all(np.isin(occ, (0, 1))):
                 raise ValueError("Expected occupied to be a boolean array (or of 0 and 1)")
-        occ = np.array(occ, dtype=bool)
-        occ.setflags(write=False)
-        origin = check_array(self.origin, "origin", (2,), batch=False).copy()
-        origin.setflags(write=False)
+        occ = _immutable(occ, bool)
+        origin = _immutable(check_array(self.origin, "origin", (2,), batch=False), np.float64)
         object.__setattr__(self, "occupied", occ)
         object.__setattr__(self, "origin", origin)
         object.__setattr__(
@@ -199,7 +210,9 @@ class OccupancyGrid:
         path : str or pathlib.Path
             The image; read with ``matplotlib.image.imread`` (imported only here).
         threshold : float
-            Pixels with grey value (mean of R, G, B in [0, 1]) below it are occupied (finite).
+            Pixels with grey value (mean of R, G, B in [0, 1]) below it are occupied (finite);
+            a pixel exactly at it is free. A grey pixel ``(k, k, k)`` of an 8-bit image has
+            exactly the grey value ``k / 255`` of the same pixel in a one-channel image.
             The alpha channel of an RGBA image is ignored, so a transparent pixel counts by its
             colour (often black: occupied); flatten such images onto white first.
         resolution, origin
@@ -226,13 +239,23 @@ class OccupancyGrid:
         import matplotlib.image
 
         raw = np.asarray(matplotlib.image.imread(str(path)))
-        image = raw.astype(np.float64)
-        if raw.dtype.kind in "ui":  # 8- or 16-bit pixels (e.g. JPEG through Pillow)
-            image /= float(np.iinfo(raw.dtype).max)
-        if image.ndim == 3:
-            image = image[..., :3].mean(axis=-1)
-        if image.ndim != 2:
-            raise ValueError(f"Expected a grey or RGB(A) image, got shape {image.shape}")
+        if raw.ndim not in (2, 3):
+            raise ValueError(f"Expected a grey or RGB(A) image, got shape {raw.shape}")
+        channels = raw if raw.ndim == 2 else raw[..., :3]
+        count = 1 if raw.ndim == 2 else channels.shape[-1]
+        if raw.dtype.kind in "ui":  # 8- or 16-bit pixels (BMP, TIFF, JPEG through Pillow)
+            # the channels are summed as integers and divided once, so a grey pixel (k, k, k)
+            # has exactly the grey value k / max of the one-channel picture (a float mean
+            # of k/255 three times is one unit in the last place below it for 32 of the 256
+            # levels: at threshold=k/255 the RGB file would be occupied, the grey one free)
+            total = channels.astype(np.int64)
+            if raw.ndim == 3:
+                total = total.sum(axis=-1)
+            image = total / float(count * np.iinfo(raw.dtype).max)
+        else:  # floats in [0, 1] (PNG through matplotlib); float32 sums are exact
+            image = channels.astype(np.float64)
+            if raw.ndim == 3:
+                image = image.sum(axis=-1) / count
         return cls(image[::-1] < threshold, resolution=resolution,
                    origin=np.asarray(origin, dtype=float))
 
@@ -265,7 +288,9 @@ class OccupancyGrid:
         """
         chars = np.where(self.occupied, "#", ".").astype("<U1")
         if path is not None:
-            cells = np.rint(check_array(path, "path", (2,))).astype(np.int64).reshape(-1, 2)
+            # clipped first: a position beyond the int64 range stays outside (no wrap-round)
+            cells = np.clip(np.rint(check_array(path, "path", (2,))), -1,
+                            max(self.shape)).astype(np.int64).reshape(-1, 2)
             for i, (r, c) in enumerate(cells):
                 if self.contains_cell((r, c)):
                     chars[r, c] = "S" if i == 0 else ("G" if i == len(cells) - 1 else "*")
@@ -315,7 +340,9 @@ class OccupancyGrid:
         Returns
         -------
         ndarray of int64, shape (..., 2)
-            May lie outside the map; check with :meth:`contains_cell`. A point on the border
+            May lie outside the map; check with :meth:`contains_cell`. A point more than
+            2^62 cells from the origin raises ``ValueError`` (its index would not fit in
+            int64 and wrap round). A point on the border
             between two cells goes to the one with the larger index. Points within rounding
             of a border are decided exactly for the floats given (point, origin, resolution),
             so a point one float below a border stays in the lower cell.
@@ -344,6 +371,11 @@ class OccupancyGrid:
             for i in zip(*np.nonzero(near), strict=True):
                 exact = (Fraction(float(pr[i])) - Fraction(float(origin[i[-1]]))) / res
                 cells[i] = math.floor(exact + Fraction(1, 2))
+        if not (np.abs(cells) < 2.0**62).all():  # int64 would wrap round (1e300 -> -2^63)
+            bad = tuple(np.argwhere(~(np.abs(cells) < 2.0**62))[0].tolist())[:-1]
+            raise ValueError(f"Expected points whose cells fit in int64 (|x - origin_x| and "
+                             f"|y - origin_y| below 2^62 cells), got {p[bad].tolist()} "
+                             f"at resolution {self.resolution:g}")
         return cells.astype(np.int64)
 
     def contains_cell(self, cells: ArrayLike) -> BoolArray:
@@ -493,7 +525,9 @@ class OccupancyGrid:
         Parameters
         ----------
         radius : float
-            Robot radius in cells (>= 0).
+            Robot radius in cells (>= 0). Above ``(min(shape) - 1) // 2`` every cell is
+            within it of the outside, and the result is all occupied (decided at once, for a
+            radius of any size).
 
         Returns
         -------
@@ -515,6 +549,12 @@ class OccupancyGrid:
         radius = check_scalar(radius, "radius", nonnegative=True)
         if radius == 0:
             return OccupancyGrid(self.occupied, resolution=self.resolution, origin=self.origin)
+        # the square of cell (r, c) is min(r, n_rows - 1 - r, c, n_cols - 1 - c) from the
+        # outside, at most (min(shape) - 1) // 2: beyond that radius every cell is occupied
+        # (and the structuring element, (2 radius)^2 cells, is not built: 1e9 needs 4e18)
+        if radius > (min(self.shape) - 1) // 2:
+            return OccupancyGrid(np.ones(self.shape, dtype=bool), resolution=self.resolution,
+                                 origin=self.origin)
         from scipy.ndimage import binary_dilation
 
         k = int(np.ceil(radius)) + 1

@@ -378,7 +378,8 @@ class RRT:
             RRT the goal itself is added when it is within ``step`` of a node and the
             straight segment to it is free), their ``curvatures`` and ``arc_lengths``;
             ``cells``/``points`` sample the arcs at most half a cell apart; ``length`` is the
-            exact arc length in cells. ``stats`` has ``"iterations"`` and ``"tree_nodes"``.
+            exact arc length in cells. ``stats`` has ``"iterations"``, ``"tree_nodes"``
+            and ``"world_length"`` (m, exactly ``arc_lengths.sum()``).
             A start already within ``goal_tolerance`` of the goal (and not joined to it
             straight, holonomic) gives the zero-length path ``[start, start]`` after 0
             iterations.
@@ -482,6 +483,8 @@ class RRT:
             m = max(1, math.ceil(length / res / _SPACING))
             pieces.append(_edge_samples(tree, np.array([node]), m + 1)[0, 1:, :2])
         cells = self.grid.grid_from_world(np.vstack(pieces))
+        world_length = float(lengths.sum())  # metres, exactly the sum of arc_lengths
+        stats = {**stats, "world_length": world_length}
         return cast(RRTPath, make_path(
-            self.grid, cells, stats, length=float(lengths.sum() / res), cls=RRTPath,
+            self.grid, cells, stats, length=world_length / res, cls=RRTPath,
             poses=tree.poses[idx], curvatures=kappas, arc_lengths=lengths))
