@@ -203,8 +203,8 @@ def _inverse_kernel(ops: Ops, g: _Geometry, p: Sequence[Column], elbow_out: bool
         # the root with the larger cos(theta) (for z < 0), or the other one
         theta.append(atan2(mz * k - ar, a * k - zr) if elbow_out else
                      atan2(ar + mz * k, a * k + zr))
-        if reasons:
-            reach.append(k2 <= rho2 * _EDGE1)
+        if reasons:  # (k2 infinite: |p| overflowed, p is far out of reach)
+            reach.append((k2 <= rho2 * _EDGE1) & (k2 < math.inf))
     back, regular, _, _ = _intersect(ops, g, _sphere_centres(ops, g, theta)[2], tol, False,
                                      check=False)
     dx, dy, dz = back[0] - x, back[1] - y, back[2] - z

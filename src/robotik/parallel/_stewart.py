@@ -101,6 +101,10 @@ def _range_message(where: str, leg: int, length: float, lo: float, hi: float) ->
             f"({lo:g}, {hi:g})")
 
 
+#: sigma_min / sigma_max of the dimensionless Jacobian below which a pose counts as singular
+#: in :meth:`StewartPlatform.actuator_forces` (condition number above 1e12).
+_SINGULAR = 1e-12
+
 #: Largest entry of ``|R^T R - I|`` of a start rotation that counts as rigid to rounding.
 _RIGID = 8.0 * np.finfo(np.float64).eps
 
@@ -168,6 +172,26 @@ class StewartPlatform:
 
     Notes
     -----
+    **Reachability and assembly modes.** A pose is judged by its six leg lengths alone
+    (``inverse_kinematics(T, strict=True)`` and :meth:`within_range`): the model has legs
+    with a stroke, but no joint (cone) angle limits, no base or platform plate, and no
+    fixed "up" (any frame works: the published Wolfram System Modeler platform in the tests
+    has ``y`` up). The mirror image of a pose in the base plane, which for a planar base
+    and a planar platform has the same six lengths, is therefore reported in range as well.
+    It is a pose of the mirror *assembly mode*, not of the working mode: the reflection
+    turns :math:`\\det J` into :math:`-\\det J` (each row :math:`[u^T, (r \\times u)^T]`
+    becomes :math:`[(Mu)^T, -(M(r \\times u))^T]`, :math:`M` the reflection), so every
+    motion from one to the other passes a direct-kinematics singularity,
+    :math:`\\det J = 0` (for the home pose and its mirror image: the platform in the base
+    plane), and on a real machine through its base. Refusing such poses would need an
+    "up" direction or joint angle limits the model does not have (the Delta robot has
+    one: its frame puts the effector below the base, and its inverse kinematics refuses
+    ``z >= 0``). To stay in the working mode, check that :math:`\\det J` has the sign it
+    has at :meth:`home_pose` (a pose with the other sign is reachable from home only
+    through a singularity), or, for the ``z``-up layout of :meth:`hexagonal`, that the
+    platform joints lie above the base joints, ``leg_vectors(T)[..., 2] > 0``, as
+    ``all_solutions(..., above_base=True)`` keeps the poses above the base.
+
     Geometry for plotting: :attr:`base_points`, :attr:`platform_points`,
     :meth:`attachment_points` (platform joints in the base frame for a pose) and
     :meth:`leg_segments`. Frames and twist/wrench conventions are in the module docstring
@@ -368,6 +392,9 @@ class StewartPlatform:
     def within_range(self, lengths: ArrayLike) -> BoolArray:
         """Whether all six lengths lie in ``leg_range`` (inclusive), shape (...).
 
+        Lengths do not tell the assembly mode: a pose and its mirror image in the base plane
+        have the same ones (see the class notes).
+
         Examples
         --------
         >>> sp = StewartPlatform.hexagonal(0.5, 0.3, np.deg2rad(20), np.deg2rad(20),
@@ -390,7 +417,9 @@ class StewartPlatform:
         strict : bool
             If True (default), raise :class:`~robotik.errors.UnreachablePoseError` when a
             length falls outside ``leg_range``; if False, return the geometric lengths
-            anyway (use :meth:`within_range` for the mask).
+            anyway (use :meth:`within_range` for the mask). The lengths are all that is
+            checked: the mirror image of a pose in the base plane (same lengths) passes
+            too, see *Reachability and assembly modes* in the class notes.
 
         Returns
         -------
@@ -485,8 +514,27 @@ class StewartPlatform:
             out = run_batch(lambda ops, t: jacobian_kernel(ops, g, t),
                             [Ta.reshape(*Ta.shape[:-2], 16)], Ta.shape[:-2], 37)
         if np.any(out[..., 36] <= 0.0):
-            raise ValueError("Expected T with legs of nonzero length, got a leg of length 0")
+            raise self._zero_leg(Ta)
         return np.ascontiguousarray(out[..., :36]).reshape(*Ta.shape[:-2], 6, 6)
+
+    def _zero_leg(self, Ta: FloatArray) -> ValueError:
+        """The error of :meth:`jacobian` for poses ``Ta`` with a leg of length 0: which
+        pose, which leg."""
+        lengths = self.inverse_kinematics(Ta, strict=False)
+        idx = tuple(int(i) for i in np.argwhere(lengths <= 0.0)[0])
+        where = f" at index {idx[:-1]}" if len(idx) > 1 else ""
+        return ValueError(f"Expected T with legs of nonzero length (the leg direction u_i = "
+                          f"d_i / l_i is undefined), got leg {idx[-1]} of length "
+                          f"{float(lengths[idx])!r}{where}")
+
+    @cached_property
+    def _column_scale(self) -> FloatArray:
+        """``(1, 1, 1, 1/L, 1/L, 1/L)`` with ``L`` = :attr:`characteristic_length`: times
+        the columns of ``J``, all of them lengths, so that its conditioning does not depend
+        on the unit of length."""
+        scale = np.array([1.0, 1.0, 1.0, *(3 * [1.0 / self.characteristic_length])])
+        scale.setflags(write=False)
+        return scale
 
     def condition_number(self, T: ArrayLike) -> FloatArray:
         """Singularity measure: condition number of the dimensionless Jacobian.
@@ -500,8 +548,12 @@ class StewartPlatform:
         ndarray, shape (...)
             :math:`\\kappa = \\sigma_{max} / \\sigma_{min}` of :math:`J\\,\\mathrm{diag}(1,
             1, 1, 1/L, 1/L, 1/L)` with :math:`L` = :attr:`characteristic_length` (so
-            the rotational columns are lengths too); ``inf`` at a singular pose, where the
-            platform gains a freedom with all legs locked.
+            the rotational columns are lengths too), independent of the unit of length.
+            At a singular pose, where the platform gains a freedom with all legs locked,
+            rounding leaves :math:`\\sigma_{min}` at about :math:`10^{-16}\\,
+            \\sigma_{max}`, so :math:`\\kappa` is about :math:`10^{16}` (``inf`` only where
+            :math:`\\sigma_{min}` is exactly 0); :meth:`actuator_forces` treats
+            :math:`\\kappa > 10^{12}` as singular.
 
         References
         ----------
@@ -516,9 +568,7 @@ class StewartPlatform:
         >>> bool(1.0 < sp.condition_number(sp.home_pose()) < 20.0)
         True
         """
-        J = self.jacobian(T)
-        scale = np.array([1.0, 1.0, 1.0, *(3 * [1.0 / self.characteristic_length])])
-        sv = np.linalg.svd(J * scale, compute_uv=False)
+        sv = np.linalg.svd(self.jacobian(T) * self._column_scale, compute_uv=False)
         with np.errstate(divide="ignore"):
             return np.where(sv[..., -1] > 0.0, sv[..., 0] / np.where(sv[..., -1] > 0.0,
                                                                       sv[..., -1], 1.0), np.inf)
@@ -543,7 +593,9 @@ class StewartPlatform:
         Raises
         ------
         SingularityError
-            At a singular pose (some wrench cannot be balanced).
+            At a singular pose (some wrench cannot be balanced) or so close to one that
+            :meth:`condition_number` exceeds :math:`10^{12}`. The test is on that
+            dimensionless Jacobian, so it does not depend on the unit of length.
         ValueError
             ``T`` not rigid transforms, ``wrench`` of the wrong shape or not finite, or
             batch shapes of ``T`` and ``wrench`` that do not broadcast.
@@ -578,10 +630,17 @@ class StewartPlatform:
                 f"got {(*J.shape[:-2], 4, 4)} and {w.shape}") from exc
         Jt = np.broadcast_to(Jt, (*shape, 6, 6))
         w = np.broadcast_to(w, (*shape, 6))
-        sv = np.linalg.svd(Jt, compute_uv=False)
-        if np.any(sv[..., -1] <= 1e-12 * sv[..., 0]):
-            raise SingularityError("Stewart platform at a singular pose: J^T tau = w has no "
-                                   "unique solution")
+        # the rows of J^T scaled as the columns of J in condition_number: the same
+        # singular values, whatever the unit of length (the raw J mixes 1 and m columns)
+        sv = np.linalg.svd(Jt * self._column_scale[:, None], compute_uv=False)
+        singular = sv[..., -1] <= _SINGULAR * sv[..., 0]
+        if np.any(singular):
+            bad = tuple(int(i) for i in np.argwhere(singular)[0])
+            kappa = sv[bad][0] / sv[bad][-1] if sv[bad][-1] > 0.0 else math.inf
+            where = f" at index {bad}" if bad else ""
+            raise SingularityError(
+                f"Stewart platform at a singular pose{where}: J^T tau = w has no unique "
+                f"solution (expected condition_number <= 1e12, got {kappa:.3g})")
         tau = np.asarray(np.linalg.solve(Jt, w[..., None])[..., 0], dtype=np.float64)
         return tau
 
@@ -634,12 +693,13 @@ class StewartPlatform:
         .. math:: f_i(p, R) = \\lVert p + R a_i - b_i \\rVert - l_i, \\qquad
                   J \\begin{bmatrix} \\delta p \\\\ \\delta\\varphi \\end{bmatrix} = -f
 
-        Steps longer than the platform size are shortened (a simple trust region), which
-        matters only far from a solution; near one the convergence is quadratic. The
-        forward kinematics of a general Stewart platform has up to 40 (complex)
-        solutions, so it cannot be written in closed form (the sheet: *Gleichungen der
-        Vorwärtskinematik können i.A. nicht in symbolischer Form hergeleitet werden*); see
-        :meth:`all_solutions`.
+        Position steps longer than half the longest leg (or half the
+        :attr:`characteristic_length`, if larger) and rotation steps above 0.5 rad are
+        shortened (a simple trust region), which matters only far from a solution; near
+        one the convergence is quadratic. The forward kinematics of a general Stewart
+        platform has up to 40 (complex) solutions, so it cannot be written in closed
+        form (the sheet: *Gleichungen der Vorwärtskinematik können i.A. nicht in
+        symbolischer Form hergeleitet werden*); see :meth:`all_solutions`.
 
         References
         ----------
