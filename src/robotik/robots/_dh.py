@@ -440,8 +440,10 @@ def robot_fields_from_dh(
                           inertias=inertias, viscous=viscous, coulomb=coulomb, lower=lower,
                           upper=upper, velocity_limits=velocity_limits,
                           effort_limits=effort_limits, names=names)
+    # the position limits are on the chain already; given to SerialRobot too, they get its
+    # checks of given limits (a limit in degrees warns)
     return {"chain": chain, "name": name, "joint_names": tuple(joint_names), "dh": table,
-            "opw_parameters": opw_parameters}
+            "lower": lower, "upper": upper, "opw_parameters": opw_parameters}
 
 
 def _warn_if_degrees(table: DHTable) -> None:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import math
 import os
+import sys
+import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal
@@ -18,6 +20,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from robotik import kinematics
 from robotik._validation import check_array, check_scalar
+from robotik.errors import DegreesWarning
 from robotik.kinematics import Chain, OPWParameters
 
 from . import _describe, _dh, _urdf
@@ -30,6 +33,11 @@ if TYPE_CHECKING:
 __all__ = ["SerialRobot"]
 
 FloatArray = NDArray[np.float64]
+#: revolute position limits with a magnitude between these look like degrees: above two
+#: turns (4 pi = 720 deg; real joints reach 2 pi, ABB's axis 6 400 deg, ANYmal 3 pi, Solo
+#: 10 rad), below 1e4 (larger ones stand for "unlimited", as example_robot_data's 1e16)
+DEGREES_LIMIT_BAND = (4.0 * math.pi * (1.0 + 1e-9), 1e4)
+_HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 @dataclass(frozen=True, eq=False, repr=False, init=False)
@@ -49,8 +57,8 @@ class SerialRobot:
     joint_names : sequence of str, optional
         One distinct name per joint; ``joint1``, ``joint2``, ... by default.
     lower, upper : array_like, shape (n,), optional
-        Joint position limits (rad or m), ``lower <= upper``; unlimited (``-inf``/``inf``)
-        by default.
+        Joint position limits (rad or m), ``lower <= upper``, ``lower < inf`` and
+        ``upper > -inf``; unlimited (``-inf``/``inf``) by default.
     velocity_limits, effort_limits : array_like, shape (n,), optional
         Joint speed (rad/s or m/s) and effort (N m or N) limits, ``>= 0``; ``inf`` by
         default.
@@ -77,10 +85,25 @@ class SerialRobot:
     ------
     ValueError
         Naming the argument (and joint or link), for limits of the wrong shape or with NaN,
-        ``lower > upper``, negative speed or effort limits, wrong or repeated joint names,
-        link inertials that are not physical (negative mass or friction, an inertia that
-        is not symmetric positive semi-definite; see :func:`robotik.kinematics.check_inertials`),
-        or ``opw_parameters`` that do not describe the chain.
+        ``lower > upper``, a lower limit of ``+inf`` or an upper limit of ``-inf`` (no joint
+        value would lie within them), negative speed or effort limits, a wrong number of,
+        repeated or empty joint names, link inertials that are not physical (negative mass
+        or friction, an inertia that is not symmetric positive semi-definite; see
+        :func:`robotik.kinematics.check_inertials`), or ``opw_parameters`` that do not
+        describe the chain.
+    TypeError
+        If ``name`` or a joint name is not a str.
+
+    Warns
+    -----
+    DegreesWarning
+        If a given finite position limit of a revolute joint (``lower``, ``upper``, also
+        from :meth:`from_modified_dh`, :meth:`from_standard_dh` and :meth:`from_urdf`) has a
+        magnitude above 4 pi (two turns, 720 deg) and below 1e4: a limit in degrees by
+        mistake (``upper=170`` would be 27 turns). Real joints stay below: 2 pi (UR), 400 deg
+        (ABB axis 6), 3 pi (ANYmal), 10 rad (Solo); a magnitude of 1e4 or more stands for
+        "unlimited" (example_robot_data writes 1e16). The limits are kept as given: a joint
+        that truly turns further may ignore the warning.
 
     Examples
     --------
@@ -109,14 +132,9 @@ class SerialRobot:
         if not isinstance(chain, Chain):
             raise TypeError(f"Expected chain to be a Chain, got {type(chain).__name__}")
         n = chain.n_joints
-        if isinstance(joint_names, str):
-            raise TypeError(f"Expected joint_names as a sequence of str, got {joint_names!r}")
-        names = tuple(joint_names) or tuple(f"joint{i + 1}" for i in range(n))
-        if len(names) != n:
-            raise ValueError(f"Expected joint_names with {n} entries, got {len(names)}")
-        repeated = sorted({s for s in names if names.count(s) > 1})
-        if repeated:
-            raise ValueError(f"Expected distinct joint_names, got {repeated} more than once")
+        if not isinstance(name, str):
+            raise TypeError(f"Expected name to be a str, got {type(name).__name__} {name!r}")
+        names = _joint_names(joint_names, n)
         if dh is not None and dh.n_joints != n:
             raise ValueError(f"Expected dh with {n} rows, got {dh.n_joints}")
         # the limits live on the chain (the kernels read them there); given ones replace the
@@ -125,6 +143,8 @@ class SerialRobot:
             ("lower", lower), ("upper", upper), ("velocity_limits", velocity_limits),
             ("effort_limits", effort_limits)) if value is not None}
         chain = chain.replace(names=names, **limits)
+        if lower is not None or upper is not None:
+            _check_position_limits(chain, names, [k for k in ("lower", "upper") if k in limits])
         if opw_parameters is not None:
             _check_opw_parameters(chain, opw_parameters, name)
         visuals = tuple(visuals)
@@ -261,7 +281,8 @@ class SerialRobot:
         Raises
         ------
         ValueError
-            If q does not have shape (..., n) or is not finite, or tol is negative or NaN.
+            If q does not have shape (..., n) or is not finite, or tol is negative or not
+            finite (NaN, inf).
 
         Examples
         --------
@@ -326,7 +347,9 @@ class SerialRobot:
         Warns
         -----
         DegreesWarning
-            If an angle column holds a value larger than 2 pi (degrees given by mistake).
+            If an angle column holds a value larger than 2 pi (degrees given by mistake), or
+            a revolute joint's ``lower``/``upper`` looks like degrees (see
+            :class:`SerialRobot`).
 
         Examples
         --------
@@ -383,7 +406,9 @@ class SerialRobot:
         Warns
         -----
         DegreesWarning
-            If an angle column holds a value larger than 2 pi (degrees given by mistake).
+            If an angle column holds a value larger than 2 pi (degrees given by mistake), or
+            a revolute joint's ``lower``/``upper`` looks like degrees (see
+            :class:`SerialRobot`).
 
         Examples
         --------
@@ -405,7 +430,8 @@ class SerialRobot:
         Parameters
         ----------
         path_or_xml : str or path-like
-            A URDF file, or the URDF's XML text (a string starting with ``<``).
+            A URDF file, or the URDF's XML text (a string starting with ``<``, after
+            whitespace or a byte-order mark).
         base_link : str, optional
             The link whose frame becomes the robot's link-0 frame (base = identity). By
             default the URDF's root link.
@@ -425,9 +451,15 @@ class SerialRobot:
         Raises
         ------
         ValueError
-            For malformed XML or numbers, a missing link, unsupported joint types, or no
-            serial chain between ``base_link`` and ``tip_link`` (the message names the link
-            or joint).
+            For malformed XML or numbers, a missing link, unsupported joint types, a
+            ``<limit>`` with ``lower="inf"`` or ``upper="-inf"``, or no serial chain between
+            ``base_link`` and ``tip_link`` (the message names the link or joint).
+
+        Warns
+        -----
+        DegreesWarning
+            If a revolute joint's ``<limit>`` looks like degrees (see :class:`SerialRobot`):
+            URDF limits are in radians.
 
         Notes
         -----
@@ -525,20 +557,32 @@ class SerialRobot:
         """
         return kinematics.jacobian(self.chain, q, frame=frame, link=link)
 
-    def singularities(self, q: ArrayLike, *, tol: float = 1e-6
+    def singularities(self, q: ArrayLike, *, tol: float = 1e-6,
+                      method: Literal["auto", "rank"] = "auto", task: Any = None
                       ) -> list[kinematics.Singularity]:
         """The singularities at one configuration (empty list if regular).
 
-        OPW arms report ``"wrist"``, ``"elbow"``, ``"shoulder"``; others ``"rank"``. See
-        :func:`robotik.kinematics.singularities`.
+        OPW arms report ``"wrist"``, ``"elbow"``, ``"shoulder"``; others ``"rank"``.
+        ``method`` and ``task`` (the tool motions the arm is judged on, e.g. ``(0, 1)``
+        for a planar 2R arm) are those of :func:`robotik.kinematics.singularities`.
 
         Examples
         --------
         >>> r = SerialRobot.from_modified_dh([[0, 0, 0, 0], [0, 0.5, 0, 0]])
         >>> r.singularities([0.0, 1.0])
         []
+
+        Stretched, the planar 2R arm cannot move its tip along the arm (x here), although
+        its full 6 x 2 Jacobian keeps rank 2:
+
+        >>> tool = np.eye(4); tool[0, 3] = 0.4  # the tip 0.4 m beyond joint 2
+        >>> arm = SerialRobot.from_modified_dh([[0, 0, 0, 0], [0, 0.5, 0, 0]], tool=tool)
+        >>> arm.singularities([0.0, 0.0])
+        []
+        >>> [(s.kind, s.rank) for s in arm.singularities([0.0, 0.0], task=(0, 1))]
+        [('rank', 1)]
         """
-        return kinematics.singularities(self.chain, q, tol=tol)
+        return kinematics.singularities(self.chain, q, tol=tol, method=method, task=task)
 
     def manipulability(self, q: ArrayLike) -> FloatArray | float:
         """Yoshikawa's ``sqrt(det(J J^T))`` of the TCP Jacobian, shape (...).
@@ -757,6 +801,62 @@ class SerialRobot:
 
     def _repr_html_(self) -> str:
         return _describe.robot_html(self)
+
+
+def _joint_names(joint_names: Sequence[str], n: int) -> tuple[str, ...]:
+    """``n`` distinct, non-empty joint names as plain str (``joint1``, ... by default)."""
+    if isinstance(joint_names, str):
+        raise TypeError(f"Expected joint_names as a sequence of str, got {joint_names!r}")
+    names = tuple(joint_names)
+    if not names:
+        return tuple(f"joint{i + 1}" for i in range(n))
+    if len(names) != n:
+        raise ValueError(f"Expected joint_names with {n} entries, got {len(names)}")
+    for i, s in enumerate(names):
+        if not isinstance(s, str):
+            raise TypeError(f"Expected joint_names as str, got {type(s).__name__} {s!r} for "
+                            f"joint {i + 1}")
+        if not s:
+            raise ValueError(f"Expected non-empty joint_names, got '' for joint {i + 1}")
+    names = tuple(str(s) for s in names)  # plain str, also for numpy's str_
+    repeated = sorted({s for s in names if names.count(s) > 1})
+    if repeated:
+        raise ValueError(f"Expected distinct joint_names, got {repeated} more than once")
+    return names
+
+
+def _check_position_limits(chain: Chain, names: tuple[str, ...], keys: list[str]) -> None:
+    """Refuse a lower limit of +inf or an upper one of -inf (no value lies within); warn
+    (:class:`~robotik.errors.DegreesWarning`) for revolute limits that look like degrees
+    (magnitude in :data:`DEGREES_LIMIT_BAND`). Construction only, never on a hot path."""
+    low, high = DEGREES_LIMIT_BAND
+    suspicious = []
+    for key in keys:
+        empty = math.inf if key == "lower" else -math.inf
+        for i, v in enumerate(getattr(chain, key).tolist()):
+            if v == empty:
+                raise ValueError(
+                    f"Expected {key} {'< inf' if key == 'lower' else '> -inf'}, got joint "
+                    f"{i + 1} ({names[i]}): {v} (no joint value would lie within the limits); "
+                    f"an unlimited joint has lower = -inf and upper = inf")
+            if not chain.prismatic[i] and low < abs(v) < high:
+                suspicious.append(f"{key} of joint {i + 1} ({names[i]}) = {v:.4g}")
+    if suspicious:
+        more = f" and {len(suspicious) - 3} more" if len(suspicious) > 3 else ""
+        _warn_at_caller(
+            f"{', '.join(suspicious[:3])}{more}: looks like degrees (more than two turns, 4 pi = "
+            f"12.57 rad); revolute joint limits are in radians (in URDF too): pass "
+            f"np.radians of the limits. A joint that truly turns that far may ignore this "
+            f"DegreesWarning", DegreesWarning)
+
+
+def _warn_at_caller(message: str, category: type[Warning]) -> None:
+    """``warnings.warn`` pointing at the first caller outside ``robotik.robots`` (the
+    constructors call each other, so a fixed stacklevel would point into them)."""
+    level, frame = 2, sys._getframe(1)  # the caller of this function is at stacklevel 2
+    while os.path.dirname(frame.f_code.co_filename) == _HERE and frame.f_back is not None:
+        level, frame = level + 1, frame.f_back
+    warnings.warn(message, category, stacklevel=level)
 
 
 def _same_dh_geometry(old: Chain, new: object) -> bool:

@@ -27,8 +27,12 @@ Every element is either read, or skipped knowingly, or refused, never half-read:
   ``<inertial>`` without ``<mass value>`` or one of the six ``<inertia>`` attributes, an
   unnamed joint, two links or two joints of one name, a second ``<origin>``, ``<axis>``,
   ``<limit>``, ... in a joint or a second ``<inertial>``, ``<mass>``, ``<inertia>`` in a link,
-  numbers that are not decimal (``1_0``, which Python's ``float`` reads as 10), and a
-  ``base_link`` on a loop of joints.
+  numbers that are not decimal (``1_0``, which Python's ``float`` reads as 10), a ``<limit>``
+  with ``lower="inf"`` or ``upper="-inf"`` (no joint value would lie within it), and a
+  ``base_link`` on a loop of joints;
+- warned about (:class:`~robotik.errors.DegreesWarning`, by ``SerialRobot``): a revolute
+  ``<limit>`` that looks like degrees (magnitude above 4 pi and below 1e4; URDF limits are
+  radians).
 
 Conventions (URDF specification):
 
@@ -334,6 +338,10 @@ def _parse_joint(elem: ET.Element, source: str = "the URDF text") -> _Joint:
     if kind in ("revolute", "prismatic"):  # lower and upper default to 0 (URDF specification)
         joint.lower = _attr(limit, "lower", f"<limit> of {where}", 0.0)
         joint.upper = _attr(limit, "upper", f"<limit> of {where}", 0.0)
+        if joint.lower == math.inf or joint.upper == -math.inf:
+            raise ValueError(f"Expected <limit lower> < inf and upper > -inf in {where}, got "
+                             f"lower={joint.lower}, upper={joint.upper} (no joint value would "
+                             f"lie within them; an unlimited revolute joint is continuous)")
     missing = [key for key in ("effort", "velocity") if limit is not None and limit.get(key)
                is None]
     if kind in _MOVABLE and missing:
@@ -350,10 +358,20 @@ def _parse_joint(elem: ET.Element, source: str = "the URDF text") -> _Joint:
     return joint
 
 
+def _is_xml_text(source: str | os.PathLike[str]) -> bool:
+    """Whether ``source`` is URDF text (starts with ``<`` after whitespace and a byte-order
+    mark, as ``read_text()`` of a file saved with one keeps it), not a path."""
+    text = os.fspath(source)
+    if not isinstance(text, str):
+        raise TypeError(f"Expected a URDF path or XML text as str or path-like, got "
+                        f"{type(text).__name__}")
+    return text.lstrip("\ufeff").lstrip().startswith("<")
+
+
 def _read_root(source: str | os.PathLike[str]) -> ET.Element:
     text = os.fspath(source)
     try:
-        if text.lstrip().startswith("<"):
+        if _is_xml_text(source):
             root = ET.fromstring(text)
         else:
             path = Path(text)
@@ -368,8 +386,7 @@ def _read_root(source: str | os.PathLike[str]) -> ET.Element:
 
 
 def _source_label(source: str | os.PathLike[str]) -> str:
-    text = os.fspath(source)
-    return "the URDF text" if text.lstrip().startswith("<") else f"file {text!r}"
+    return "the URDF text" if _is_xml_text(source) else f"file {os.fspath(source)!r}"
 
 
 def _colour(material: ET.Element | None) -> tuple[float, float, float, float] | None:
@@ -384,7 +401,7 @@ def _parse(source: str | os.PathLike[str]) -> _Tree:
     root = _read_root(source)
     label = _source_label(source)
     text = os.fspath(source)
-    directory = "" if text.lstrip().startswith("<") else str(Path(text).resolve().parent)
+    directory = "" if _is_xml_text(source) else str(Path(text).resolve().parent)
     tree = _Tree(name=root.get("name", "robot"), source=label, directory=directory)
     _check_children(root, "robot", "<robot>", label)
     for material in root.findall("material"):
