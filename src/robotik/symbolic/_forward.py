@@ -13,10 +13,12 @@ from robotik.kinematics import Chain
 if TYPE_CHECKING:
     from robotik.robots import SerialRobot
 
-__all__ = ["chain_of", "joint_frames", "joint_symbols", "number", "symbolic_forward_kinematics"]
+__all__ = ["chain_of", "count", "joint_frames", "joint_symbols", "number",
+           "symbolic_forward_kinematics"]
 
 _TOL = 1e-12
 _MAX_DENOMINATOR = 24
+_MAX_DENOMINATOR_PI = 360  # every half degree: np.deg2rad(35) -> 7*pi/36
 
 
 def joint_symbols(n: int) -> tuple[Any, ...]:
@@ -35,7 +37,7 @@ def joint_symbols(n: int) -> tuple[Any, ...]:
     Raises
     ------
     ValueError
-        If ``n < 1``.
+        If ``n`` is not an integer >= 1 (``2.0`` or ``True`` included).
     ImportError
         If sympy is not installed.
 
@@ -46,18 +48,27 @@ def joint_symbols(n: int) -> tuple[Any, ...]:
     """
     import sympy as sp
 
+    return tuple(sp.symbols(f"q1:{count(n) + 1}", real=True))
+
+
+def count(n: Any) -> int:
+    """``n`` as an int >= 1 (a number of joints), else a ValueError naming it."""
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise ValueError(f"Expected an integer number of joints n >= 1, got n = {n!r}")
     if n < 1:
         raise ValueError(f"Expected at least one joint, got n = {n}")
-    return tuple(sp.symbols(f"q1:{n + 1}", real=True))
+    return int(n)
 
 
 def _number(x: float) -> Any:
     """A float as an exact sympy number.
 
-    Within ``1e-12`` (relative above 1) of 0, of a fraction ``p/k`` with ``k <= 24``, or of
-    such a fraction times pi, sqrt(2), sqrt(3) or sqrt(6) (the entries of rotations by
-    multiples of 30 and 45 deg), that short form; otherwise the exact decimal of the float's repr
-    (``0.4318 -> 2159/5000``), never an approximation.
+    Within ``1e-12`` (relative above 1) of 0, of a fraction ``p/k`` with ``k <= 24``, of
+    ``p/k`` times pi with ``k <= 360`` (every angle in whole or half degrees,
+    ``np.deg2rad(35) -> 7*pi/36``), or of ``p/k`` (``k <= 24``) times sqrt(2), sqrt(3) or
+    sqrt(6) (the entries of rotations by multiples of 30 and 45 deg), that short form;
+    otherwise the exact decimal of the float's repr (``0.4318 -> 2159/5000``), never an
+    approximation.
     """
     import sympy as sp
 
@@ -66,9 +77,12 @@ def _number(x: float) -> Any:
     if abs(x) < _TOL:
         return sp.Integer(0)
     tol = _TOL * max(1.0, abs(x))
-    for unit, value in ((sp.Integer(1), 1.0), (sp.pi, math.pi), (sp.sqrt(2), math.sqrt(2)),
-                        (sp.sqrt(3), math.sqrt(3)), (sp.sqrt(6), math.sqrt(6))):
-        fraction = Fraction(x / value).limit_denominator(_MAX_DENOMINATOR)
+    for unit, value, k in ((sp.Integer(1), 1.0, _MAX_DENOMINATOR),
+                           (sp.pi, math.pi, _MAX_DENOMINATOR_PI),
+                           (sp.sqrt(2), math.sqrt(2), _MAX_DENOMINATOR),
+                           (sp.sqrt(3), math.sqrt(3), _MAX_DENOMINATOR),
+                           (sp.sqrt(6), math.sqrt(6), _MAX_DENOMINATOR)):
+        fraction = Fraction(x / value).limit_denominator(k)
         if abs(float(fraction) * value - x) <= tol:
             return sp.Rational(fraction.numerator, fraction.denominator) * unit
     return sp.Rational(repr(float(x)))
@@ -105,15 +119,17 @@ def chain_of(robot: SerialRobot | Chain) -> Chain:
     return chain
 
 
-def joint_frames(chain: Chain, q: tuple[Any, ...]) -> tuple[list[Any], Any]:
+def joint_frames(chain: Chain, q: tuple[Any, ...], *,
+                 offsets: bool = True) -> tuple[list[Any], Any]:
     """The poses ``T_world_Ji`` (after the joint motion) of every joint frame and of the TCP.
 
-    Exact sympy matrices (not simplified) in the symbols ``q``.
+    Exact sympy matrices (not simplified) in the symbols ``q``; with ``offsets=False`` the
+    symbols are the joint angles ``q_i + o_i`` themselves (the offsets are left out).
     """
     frames = []
     T = _matrix(chain.base)
     for i in range(chain.n_joints):
-        x = q[i] + _number(float(chain.offsets[i]))
+        x = q[i] + _number(float(chain.offsets[i])) if offsets else q[i]
         T = T * _matrix(chain.placements[i]) * _motion(chain.axes[i], bool(chain.prismatic[i]),
                                                         x)
         frames.append(T)
@@ -129,9 +145,10 @@ def symbolic_forward_kinematics(robot: SerialRobot | Chain, *, simplify: bool = 
     robot : SerialRobot or Chain
         Any serial robot (DH or URDF built); its constant placements, base, flange and tool
         are turned into exact sympy numbers (entries within 1e-12 of 0, of a fraction with
-        denominator <= 24, or of such a fraction times pi, sqrt(2), sqrt(3) or sqrt(6) are
-        recognised, so ``cos(pi/2)`` becomes 0; any other entry is the exact decimal of its
-        repr, ``0.4318 -> 2159/5000``).
+        denominator <= 24, of such a fraction times sqrt(2), sqrt(3) or sqrt(6), or of a
+        fraction with denominator <= 360 times pi (offsets in whole or half degrees:
+        ``np.deg2rad(35) -> 7*pi/36``) are recognised, so ``cos(pi/2)`` becomes 0; any
+        other entry is the exact decimal of its repr, ``0.4318 -> 2159/5000``).
     simplify : bool
         Apply ``sympy.trigsimp`` to every entry (sums of angles collapse, e.g.
         ``cos(q2)cos(q3) - sin(q2)sin(q3) -> cos(q2 + q3)``). A 6R arm takes a few seconds.

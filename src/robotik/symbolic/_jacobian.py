@@ -58,7 +58,8 @@ def _float_form(M: Any) -> Any:
                                              if r.q != 1}))
 
 
-def symbolic_jacobian(robot: SerialRobot | Chain, *, simplify: bool = True) -> Any:
+def symbolic_jacobian(robot: SerialRobot | Chain, *, simplify: bool = True,
+                      frame: str = "world") -> Any:
     """The geometric Jacobian ``[J_v; J_w]`` of the TCP as a sympy 6 x n matrix.
 
     Parameters
@@ -68,17 +69,23 @@ def symbolic_jacobian(robot: SerialRobot | Chain, *, simplify: bool = True) -> A
         :func:`symbolic_forward_kinematics`.
     simplify : bool
         Apply ``sympy.trigsimp`` to every entry (a 6R arm takes some seconds).
+    frame : {"world", "tool"}
+        ``"world"``: both halves in the world (base-aligned) frame; ``"tool"``: both in the
+        TCP frame, :math:`\\operatorname{diag}(R^T, R^T) J_{world}`, as
+        ``robot.jacobian(q, frame="tool")``.
 
     Returns
     -------
     J : sympy.Matrix, shape (6, n)
-        Linear rows first, in the world (base-aligned) frame, in the symbols
-        ``joint_symbols(n)``: the same matrix as ``robot.jacobian(q)``.
+        Linear rows first, in the symbols ``joint_symbols(n)``: the same matrix as
+        ``robot.jacobian(q, frame=frame)``.
 
     Raises
     ------
     TypeError
         If ``robot`` is neither a robot nor a Chain.
+    ValueError
+        If ``frame`` is neither ``"world"`` nor ``"tool"``.
 
     Notes
     -----
@@ -104,23 +111,62 @@ def symbolic_jacobian(robot: SerialRobot | Chain, *, simplify: bool = True) -> A
     [ cos(q1) + cos(q1 + q2),  cos(q1 + q2)]])
     >>> J[5, :]
     Matrix([[1, 1]])
+
+    In the tool frame the lever of joint 2 no longer turns with q1:
+
+    >>> symbolic_jacobian(planar([1.0, 1.0]), frame="tool")[:2, :]
+    Matrix([
+    [    sin(q2), 0],
+    [cos(q2) + 1, 1]])
     """
     import sympy as sp
 
+    if frame not in ("world", "tool"):
+        raise ValueError(f"Expected frame 'world' or 'tool', got {frame!r}")
     chain = chain_of(robot)
-    frames, T_tcp = joint_frames(chain, joint_symbols(chain.n_joints))
-    axes, origins = _axes_and_origins(chain, frames)
-    p = T_tcp[:3, 3]
-    columns = []
-    for i, (z, o) in enumerate(zip(axes, origins, strict=True)):
-        if chain.prismatic[i]:
-            columns.append(sp.Matrix.vstack(z, sp.zeros(3, 1)))
-        else:
-            columns.append(sp.Matrix.vstack(z.cross(p - o), z))
-    J = sp.Matrix.hstack(*columns)
+    q = joint_symbols(chain.n_joints)
+    if frame == "tool":
+        J = _tool_jacobian(chain, q)
+    else:
+        frames, T_tcp = joint_frames(chain, q)
+        axes, origins = _axes_and_origins(chain, frames)
+        p = T_tcp[:3, 3]
+        columns = []
+        for i, (z, o) in enumerate(zip(axes, origins, strict=True)):
+            if chain.prismatic[i]:
+                columns.append(sp.Matrix.vstack(z, sp.zeros(3, 1)))
+            else:
+                columns.append(sp.Matrix.vstack(z.cross(p - o), z))
+        J = sp.Matrix.hstack(*columns)
     if simplify:
         J = J.applyfunc(sp.trigsimp)
     return _float_form(J)
+
+
+def _tool_jacobian(chain: Chain, q: tuple[Any, ...]) -> Any:
+    """The Jacobian in the TCP frame, column i from the pose ``T_Ji_TCP`` alone.
+
+    ``T_Ji_TCP`` is the product of the placements and motions after joint i (base and the
+    joints before i drop out), so the entries stay short for ``trigsimp``.
+    """
+    import sympy as sp
+
+    from robotik.symbolic._forward import _matrix, _motion
+
+    n = chain.n_joints
+    columns: list[Any] = [None] * n
+    T = _matrix(chain.flange @ chain.tool)  # T_Ji_TCP, from the last joint backwards
+    for i in range(n - 1, -1, -1):
+        Rt = T[:3, :3].T
+        a = sp.Matrix([number(float(v)) for v in chain.axes[i]])
+        if chain.prismatic[i]:
+            columns[i] = sp.Matrix.vstack(Rt * a, sp.zeros(3, 1))
+        else:
+            columns[i] = sp.Matrix.vstack(Rt * a.cross(T[:3, 3]), Rt * a)
+        x = q[i] + number(float(chain.offsets[i]))
+        T = _matrix(chain.placements[i]) * _motion(chain.axes[i], bool(chain.prismatic[i]),
+                                                   x) * T
+    return sp.Matrix.hstack(*columns)
 
 
 @dataclass(frozen=True)
@@ -241,14 +287,12 @@ def jacobian_determinant(robot: SerialRobot | Chain, *, factor: bool = True,
 
 def _check_shape(z: list[Any], p: list[Any], q: tuple[Any, ...]) -> None:
     """Axes 2, 3 parallel and axes 4, 5, 6 through the wrist centre, at random joints."""
-    import sympy as sp
-
     rng = np.random.default_rng(0)
     for _ in range(3):
         subs = dict(zip(q, rng.uniform(-3.0, 3.0, 6).tolist(), strict=True))
 
         def num(v: Any, subs: dict[Any, float] = subs) -> np.ndarray:
-            return np.array(sp.N(v.subs(subs)), dtype=float).ravel()
+            return np.array([float(e) for e in v.subs(subs)])
 
         if np.linalg.norm(np.cross(num(z[1]), num(z[2]))) > 1e-9:
             raise ValueError("factor=True needs parallel axes 2 and 3 (an OPW-shaped arm); "

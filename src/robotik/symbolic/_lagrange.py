@@ -9,7 +9,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from robotik._validation import check_array
-from robotik.symbolic._forward import chain_of, joint_frames, joint_symbols, number
+from robotik.symbolic._forward import chain_of, count, joint_frames, joint_symbols, number
 from robotik.symbolic._jacobian import _axes_and_origins, _float_form
 
 if TYPE_CHECKING:
@@ -18,9 +18,16 @@ if TYPE_CHECKING:
 
 __all__ = ["LagrangeDynamics", "joint_velocity_symbols", "lagrange_dynamics"]
 
+_DEFAULT_GRAVITY = np.array([0.0, 0.0, -9.81])
+
 
 def joint_velocity_symbols(n: int) -> tuple[Any, ...]:
     """The real sympy symbols ``qd1, ..., qdn`` of the joint velocities.
+
+    Raises
+    ------
+    ValueError
+        If ``n`` is not an integer >= 1.
 
     Examples
     --------
@@ -29,9 +36,7 @@ def joint_velocity_symbols(n: int) -> tuple[Any, ...]:
     """
     import sympy as sp
 
-    if n < 1:
-        raise ValueError(f"Expected at least one joint, got n = {n}")
-    return tuple(sp.symbols(f"qd1:{n + 1}", real=True))
+    return tuple(sp.symbols(f"qd1:{count(n) + 1}", real=True))
 
 
 @dataclass(frozen=True)
@@ -57,12 +62,27 @@ class LagrangeDynamics:
     q: tuple[Any, ...]
     qd: tuple[Any, ...]
 
-    def torques(self, qdd: tuple[Any, ...] | None = None) -> Any:
-        """``M qdd + C qd + G`` (n, 1), in the symbols ``qdd1..qddn`` by default."""
+    def torques(self, qdd: Any = None) -> Any:
+        """``M qdd + C qd + G`` (n, 1), in the symbols ``qdd1..qddn`` by default.
+
+        ``qdd`` is a sequence of n sympy expressions or numbers (numpy scalars and 1-D
+        arrays included); a ValueError names a wrong length.
+
+        Examples
+        --------
+        >>> from robotik.models import planar
+        >>> import numpy as np
+        >>> dyn = lagrange_dynamics(planar([1.0]), gravity=(0, -10, 0))
+        >>> dyn.torques(np.array([3.0]))
+        Matrix([[5*cos(q1) + 1.0]])
+        """
         import sympy as sp
 
-        acc = qdd if qdd is not None else tuple(sp.symbols(f"qdd1:{len(self.q) + 1}",
-                                                           real=True))
+        n = len(self.q)
+        acc = (tuple(sp.symbols(f"qdd1:{n + 1}", real=True)) if qdd is None else
+               tuple(v.item() if isinstance(v, np.generic) else v for v in qdd))
+        if len(acc) != n:
+            raise ValueError(f"Expected qdd with {n} entries, got {len(acc)}")
         return self.M * sp.Matrix(acc) + self.C * sp.Matrix(self.qd) + self.G
 
     def latex(self) -> str:
@@ -119,10 +139,15 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
         ``v``) the result is ``M = m``, ``C = 0``, ``G = g`` (its friction is not a term of
         Lagrange's equations).
     gravity : array_like, shape (3,)
-        Gravity in the world frame (m/s^2), as in ``robot.gravity_torques``.
+        Gravity in the world frame (m/s^2), as in ``robot.gravity_torques``. Not used for a
+        ``LinearDrive`` (its load force is its ``weight``): anything but the default is
+        refused there.
     simplify : bool
-        ``sympy.trigsimp`` every entry of M, C and G (fast for 2R/3R arms; a 6-DOF arm takes
-        long).
+        Write every entry of M, C and G as a sum of sines and cosines of integer
+        combinations of the joint angles ``q_i + o_i`` (products turned into sums, sympy's
+        ``TR8``, then expanded): exact, with cancelling terms gone (M does not show q1 when
+        it does not depend on it), a few seconds for a spatial 3R arm; a 6-DOF arm takes
+        long. If False, the raw products.
 
     Returns
     -------
@@ -136,7 +161,8 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
     TypeError
         For anything that is neither a robot, a Chain nor a linear drive.
     ValueError
-        If ``gravity`` does not have shape (3,) or is not finite.
+        If ``gravity`` does not have shape (3,) or is not finite, or is given (not the
+        default) for a ``LinearDrive``.
 
     Notes
     -----
@@ -173,14 +199,23 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
     """
     import sympy as sp
 
+    g_values = check_array(gravity, "gravity", (3,), batch=False)
     if all(hasattr(robot, a) for a in ("mass", "viscous", "coulomb", "weight")):
-        return _drive_dynamics(robot)
+        drive: Any = robot
+        if not np.array_equal(g_values, _DEFAULT_GRAVITY):
+            raise ValueError(f"Expected no gravity for a LinearDrive (its load force is "
+                             f"weight = {float(drive.weight)!r} N), got gravity = "
+                             f"{g_values.tolist()}")
+        return _drive_dynamics(drive)
     chain = chain_of(robot)
     n = chain.n_joints
     q, qd = joint_symbols(n), joint_velocity_symbols(n)
-    frames, _ = joint_frames(chain, q)
+    # derive in the joint angles t_i = q_i + o_i (the offsets left out), so that
+    # sin(t)^2 + cos(t)^2 collapses; d/dq_i = d/dt_i, and q_i + o_i goes back in at the end
+    t = tuple(sp.Dummy(f"t{i + 1}", real=True) for i in range(n))
+    frames, _ = joint_frames(chain, t, offsets=False)
     axes, _ = _axes_and_origins(chain, frames)
-    g = sp.Matrix([number(float(v)) for v in check_array(gravity, "gravity", (3,), batch=False)])
+    g = sp.Matrix([number(float(v)) for v in g_values])
     M = sp.zeros(n, n)
     V = sp.Integer(0)
     for i, T in enumerate(frames):
@@ -189,7 +224,7 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
             continue
         R = T[:3, :3]
         c = T[:3, :3] * sp.Matrix([number(float(v)) for v in chain.coms[i]]) + T[:3, 3]
-        Jv = c.jacobian(q)
+        Jv = c.jacobian(t)
         Jw = sp.zeros(3, n)
         for k in range(i + 1):
             if not chain.prismatic[k]:
@@ -198,10 +233,31 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
         M += m * Jv.T * Jv + Jw.T * (R * inertia * R.T) * Jw
         V -= m * (g.T * c)[0]
     if simplify:
-        M = M.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
-    G = sp.Matrix([V.diff(qi) for qi in q])
-    C = _christoffel(M, q, qd)
+        M = M.applyfunc(_sum_of_harmonics)
+    G = sp.Matrix([V.diff(ti) for ti in t])
+    C = _christoffel(M, t, qd)
     if simplify:
-        G = G.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
-        C = C.applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+        G = G.applyfunc(_sum_of_harmonics)
+        C = C.applyfunc(_sum_of_harmonics)
+    back = {ti: qi + number(float(o)) for ti, qi, o in zip(t, q, chain.offsets, strict=True)}
+    M, C, G = (A.xreplace(back) for A in (M, C, G))
     return LagrangeDynamics(_float_form(M), _float_form(C), _float_form(G), q, qd)
+
+
+def _sum_of_harmonics(e: Any) -> Any:
+    """``e`` as a sum of sines and cosines of integer combinations of the joint angles.
+
+    Products and powers of sines and cosines become sums (sympy's ``TR8``), which is exact,
+    canonical (terms that cancel vanish) and fast, unlike ``trigsimp`` on the expanded
+    products (minutes for a spatial 3R arm).
+    """
+    import sympy as sp
+    from sympy.simplify.fu import TR8
+
+    e = sp.expand(e)
+    for _ in range(8):  # a power cos(x)**4 needs two passes: cos(2 x)**2 in between
+        reduced = sp.expand(TR8(e))
+        if reduced == e:
+            break
+        e = reduced
+    return e
