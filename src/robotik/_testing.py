@@ -26,7 +26,9 @@ FloatArray = NDArray[np.float64]
 
 def answer_array(answer: Any, name: str, shape: str | None = None) -> FloatArray:
     """A student's answer as a float array; an AssertionError (not a crash inside numpy)
-    for None or anything that is not numbers. NaN and inf pass: the callers decide.
+    for None or anything that is not numbers. NaN and inf pass: the callers decide. Complex
+    values with a nonzero imaginary part fail (numpy would drop it with only a warning); a
+    zero imaginary part is dropped.
 
     ``shape`` (text, e.g. ``"(3,)"``) goes into the message. The helpers below and the
     exercises' graders convert answers with it.
@@ -43,12 +45,23 @@ def answer_array(answer: Any, name: str, shape: str | None = None) -> FloatArray
     Traceback (most recent call last):
     ...
     AssertionError: x is not a numeric array: '1 m'
+    >>> answer_array(np.array([1 + 2j, 3]), "x")
+    Traceback (most recent call last):
+    ...
+    AssertionError: x has complex values (largest |imaginary part| 2); expected real numbers
     """
     want = "" if shape is None else f" of shape {shape}"
     if answer is None:
         raise AssertionError(f"{name} is None (a missing return?); expected an array{want}")
     try:
-        return np.asarray(answer, dtype=np.float64)
+        raw = np.asarray(answer)
+        if raw.dtype.kind == "c":
+            imag = float(np.max(np.abs(raw.imag))) if raw.size else 0.0
+            if imag != 0.0:
+                raise AssertionError(f"{name} has complex values (largest |imaginary part| "
+                                     f"{imag:.3g}); expected real numbers{want}")
+            raw = raw.real
+        return np.asarray(raw, dtype=np.float64)
     except (TypeError, ValueError) as exc:
         raise AssertionError(f"{name} is not a numeric array{want}: {answer!r}") from exc
 
@@ -80,28 +93,76 @@ def _shape_hint(shape: tuple[int, ...], tail: tuple[int, ...]) -> str:
 
 
 def _likely(answer: FloatArray, mistakes: Mapping[str, Any] | None,
-            distance: Callable[[FloatArray, FloatArray], float], tol: float) -> str:
-    """The first hint whose wrong answer matches ``answer`` (as '; likely mistake: ...')."""
+            distance: Callable[[FloatArray, FloatArray], float], tol: float,
+            expected: FloatArray | None = None) -> str:
+    """The first hint whose wrong answer matches ``answer`` (as '; likely mistake: ...').
+
+    With ``expected``, a candidate is named only when ``answer`` is at most half as far from
+    it as from ``expected``: where the mistake gives the right answer (the transpose of a symmetric
+    rotation such as the identity or a half turn, degrees of 0 rad, the reversed order of a
+    palindromic triple), a near miss is no sign of that mistake.
+    """
     for hint, wrong in (mistakes or {}).items():
         try:
             candidate = np.asarray(wrong, dtype=np.float64)
             if np.broadcast_shapes(candidate.shape, answer.shape) != answer.shape:
                 continue
-            if distance(answer, candidate) <= tol:
+            d = distance(answer, candidate)
+            if d <= tol and (expected is None or d <= 0.5 * distance(answer, expected)):
                 return f"; likely mistake: {hint}"
         except (TypeError, ValueError):
             continue
     return ""
 
 
-def _precision_hint(answer: Any) -> str:
-    """The hint for an answer computed in float32 (or float16), else ''."""
+def _precision_hint(answer: Any, error: float | None = None, scale: float = 1.0) -> str:
+    """The hint for an answer computed in float32 (or float16), else ''.
+
+    With ``error`` (the answer's worst error, in units of ``scale``), the hint is given only
+    when the error is of the size that precision explains (below 1000 of its epsilons): a
+    float32 answer off by 0.5 rad has another mistake.
+    """
     dtype = getattr(answer, "dtype", None)
     if dtype is not None and dtype.kind == "f" and dtype.itemsize < 8:
+        if error is not None and error > 1e3 * float(np.finfo(dtype).eps) * max(1.0, scale):
+            return ""
         return (f"; likely mistake: the answer is {dtype} (about "
                 f"{int(np.finfo(dtype).precision)} significant digits), too coarse for "
                 "this tolerance: compute in float64, numpy's default")
     return ""
+
+
+def _check_tolerance(value: float, name: str) -> float:
+    """A tolerance as a float; ValueError for NaN (every comparison with it is False, so
+    any answer would pass) or a negative value (every answer would fail)."""
+    tol = float(value)
+    if not tol >= 0.0:
+        raise ValueError(f"Expected {name} >= 0 (a tolerance), got {value!r}")
+    return tol
+
+
+def _paired(answer: FloatArray, expected: FloatArray, name: str) -> bool:
+    """Check that ``answer`` has the shape of the comparison (``expected`` broadcasts
+    against it, never the other way round) and is not empty where ``expected`` is not.
+
+    Returns False when there is nothing to compare (both empty). A single answer against a
+    batch of expected items, or an empty answer, would otherwise compare too little (a
+    pass) or crash inside numpy.
+    """
+    try:
+        shape = np.broadcast_shapes(answer.shape, expected.shape)
+    except ValueError:
+        raise AssertionError(f"{name} has shape {answer.shape}, which does not match the "
+                             f"expected shape {expected.shape}") from None
+    if shape != answer.shape:
+        raise AssertionError(f"{name} should have shape {shape} (one per expected item), "
+                             f"got shape {answer.shape}")
+    if answer.size == 0:
+        if expected.size:
+            raise AssertionError(f"{name} is empty (shape {answer.shape}); expected shape "
+                                 f"{expected.shape}")
+        return False
+    return True
 
 
 def _max_abs(a: FloatArray, b: FloatArray) -> float:
@@ -142,19 +203,24 @@ def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 
     Parameters
     ----------
     R, R_expected : array_like, shape (..., 3, 3)
-        The answer and the expected rotation (broadcast against each other).
+        The answer and the expected rotation. ``R_expected`` broadcasts against ``R`` (one
+        expected rotation for a batch of answers), not the other way round: a single answer
+        for a batch of expected rotations, or an empty answer, fails.
     atol : float
-        Allowed angle of the relative rotation ``R_expected^T R`` in rad.
+        Allowed angle of the relative rotation ``R_expected^T R`` in rad. ``R`` must also be
+        orthonormal to ``max(atol, 1e-6)``, so a coarse tolerance accepts a rounded answer.
     mistakes : mapping of str to array_like, shape (..., 3, 3), optional
         Typical wrong answers of the exercise, keyed by a hint for the student; when ``R``
-        matches one of them (to 100 * atol), the message names it. The transpose of
-        ``R_expected`` is always checked.
+        matches one of them (to 100 * atol, and at most half as far as from ``R_expected``),
+        the message names it. The transpose of ``R_expected`` is always checked.
 
     Raises
     ------
     AssertionError
         With the angle error in degrees (and the batch index of the worst element) and the
         likely mistake, or when ``R`` is not a rotation matrix at all.
+    ValueError
+        ``atol`` is negative or NaN.
 
     Examples
     --------
@@ -166,9 +232,12 @@ def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 
     ...
     AssertionError: rotations differ by 61.6 deg ...; likely mistake: R is the transpose ...
     """
+    atol = _check_tolerance(atol, "atol")
     Ra = _as_array(R, "R", (3, 3))
     Re = _as_array(R_expected, "R_expected", (3, 3))
-    _check_is_rotation(Ra, "R")
+    if not _paired(Ra, Re, "R"):
+        return
+    _check_is_rotation(Ra, "R", max(atol, 1e-6))
     angle = _rotation_angle(Ra, Re)
     worst = float(np.max(angle))
     if worst > atol:
@@ -179,7 +248,7 @@ def assert_rotation_close(R: ArrayLike, R_expected: ArrayLike, *, atol: float = 
             "rotated frame are the columns, not the rows", np.swapaxes(Re, -1, -2))
         hint = _likely(Ra, candidates,
                        lambda a, b: float(np.max(_rotation_angle(a, b))),
-                       100.0 * atol) or _precision_hint(R)
+                       100.0 * atol, Re) or _precision_hint(R, worst)
         raise AssertionError(
             f"rotations differ by {np.rad2deg(worst):.3g} deg (angle of R_expected^T R)"
             f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg{hint}")
@@ -193,7 +262,8 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
     Parameters
     ----------
     T, T_expected : array_like, shape (..., 4, 4)
-        The answer and the expected transform.
+        The answer and the expected transform (``T_expected`` broadcasts against ``T``, as
+        in :func:`assert_rotation_close`).
     atol_position : float
         Allowed position error in m (the message prints mm).
     atol_angle : float
@@ -209,16 +279,21 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
     >>> assert_transform_close(tf.trans_x(0.1), tf.trans_x(0.102))
     Traceback (most recent call last):
     ...
-    AssertionError: positions differ by 2 mm, allowed 1e-06 mm
+    AssertionError: positions differ by 2 mm, allowed 1e-06 mm: p = [100.0, 0.0, 0.0] mm,
+    expected [102.0, 0.0, 0.0] mm
     """
+    atol_position = _check_tolerance(atol_position, "atol_position")
+    atol_angle = _check_tolerance(atol_angle, "atol_angle")
     Ta = _as_array(T, "T", (4, 4))
     Te = _as_array(T_expected, "T_expected", (4, 4))
+    if not _paired(Ta, Te, "T"):
+        return
     candidates = dict(mistakes or {})
     candidates.setdefault("T is the transpose of the expected transform: the translation "
                           "belongs in the last column, not the last row",
                           np.swapaxes(Te, -1, -2))
-    hint = _likely(Ta, candidates, _max_abs, 1e-6 + 100.0 * atol_position) or \
-        _precision_hint(T)
+    hint = _likely(Ta, candidates, _max_abs, 1e-6 + 100.0 * atol_position, Te) or \
+        _precision_hint(T, _max_abs(Ta, Te))
     if not hint and np.allclose(Ta[..., 3, :3], Te[..., :3, 3], atol=1e-6 + atol_position) \
             and np.any(np.abs(Te[..., :3, 3]) > 1e-12):
         hint = ("; likely mistake: the translation was written into the last row; it "
@@ -230,9 +305,12 @@ def assert_transform_close(T: ArrayLike, T_expected: ArrayLike, *, atol_position
     dist = np.linalg.norm(Ta[..., :3, 3] - Te[..., :3, 3], axis=-1)
     if np.max(dist) > atol_position:
         idx = np.unravel_index(int(np.argmax(dist)), dist.shape) if dist.ndim else ()
+        got = 1e3 * Ta[..., :3, 3][idx]
+        want = 1e3 * np.broadcast_to(Te, Ta.shape)[..., :3, 3][idx]
         raise AssertionError(
             f"positions differ by {1e3 * float(np.max(dist)):.3g} mm"
-            f"{_where(tuple(int(i) for i in idx))}, allowed {1e3 * atol_position:.3g} mm{hint}")
+            f"{_where(tuple(int(i) for i in idx))}, allowed {1e3 * atol_position:.3g} mm: "
+            f"p = {np.round(got, 6).tolist()} mm, expected {np.round(want, 6).tolist()} mm{hint}")
     rotation_mistakes = {k: np.asarray(v, dtype=np.float64)[..., :3, :3]
                          for k, v in (mistakes or {}).items()}
     assert_rotation_close(Ta[..., :3, :3], Te[..., :3, :3], atol=atol_angle,
@@ -246,12 +324,22 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
     Parameters
     ----------
     q, q_expected : array_like, shape (..., 4)
-        Scalar-first quaternions; ``q`` must have unit norm (to 1e-6).
+        Scalar-first quaternions; ``q`` must have unit norm (to ``max(atol, 1e-6)``) and is
+        normalised before the angle is measured. ``q_expected`` is normalised and broadcasts
+        against ``q`` (see :func:`assert_rotation_close`).
     atol : float
         Allowed rotation angle between them, rad.
     mistakes : mapping of str to array_like, shape (..., 4), optional
         Typical wrong answers keyed by a hint (see :func:`assert_rotation_close`); the
         scalar-last order (x, y, z, w) is always checked.
+
+    Raises
+    ------
+    AssertionError
+        ``q`` is not a unit quaternion of the right shape, or a different rotation; the
+        message gives the angle and, at the worst batch element, both quaternions.
+    ValueError
+        ``q_expected`` has a zero norm, or ``atol`` is negative or NaN.
 
     Notes
     -----
@@ -266,16 +354,21 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
     >>> assert_quaternion_close([1, 0, 0, 0], [0, 0, 0, 1])
     Traceback (most recent call last):
     ...
-    AssertionError: quaternions differ by a rotation of 180 deg, allowed 5.73e-08 deg
+    AssertionError: quaternions differ by a rotation of 180 deg, allowed 5.73e-08 deg:
+    q = [1.0, 0.0, 0.0, 0.0], expected [0.0, 0.0, 0.0, 1.0]
     >>> assert_quaternion_close([1e-9, 4e8, 0, 0], [0, 1, 0, 0])
     Traceback (most recent call last):
     ...
     AssertionError: q is not a unit quaternion: |q| = 4e+08; the expected rotation is 180 deg,
     ...normalising does not help; compute the largest of E0, E1, E2, E3 first...
     """
+    atol = _check_tolerance(atol, "atol")
     qa = answer_array(q, "q", "(..., 4)")
     qe = _as_array(q_expected, "q_expected", (4,))
-    qe = qe / np.linalg.norm(qe, axis=-1, keepdims=True)
+    norm_expected = np.linalg.norm(qe, axis=-1, keepdims=True)
+    if np.any(norm_expected == 0.0):  # it would normalise to NaN, and NaN passes any test
+        raise ValueError(f"Expected q_expected with a nonzero norm, got {qe.tolist()}")
+    qe = qe / norm_expected
     # the expected rotation angle, to tell a 180 deg breakdown from a plain non-unit q
     half_turn = float(np.min(np.abs(qe[..., 0]))) < 1e-3
     expected_deg = np.rad2deg(2.0 * np.arccos(np.clip(float(np.min(np.abs(qe[..., 0]))),
@@ -287,8 +380,10 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
     if qa.shape[-1:] == (4,) and not np.all(np.isfinite(qa)) and half_turn:
         raise AssertionError("q contains NaN or inf" + breakdown)
     qa = _as_array(qa, "q", (4,))
+    if not _paired(qa, qe, "q"):
+        return
     norm = np.linalg.norm(qa, axis=-1)
-    if np.any(np.abs(norm - 1.0) > 1e-6):
+    if np.any(np.abs(norm - 1.0) > max(atol, 1e-6)):
         worst = float(norm.flat[int(np.argmax(np.abs(norm - 1.0)))])
         if half_turn:
             raise AssertionError(f"q is not a unit quaternion: |q| = {worst:.6g}{breakdown}")
@@ -296,6 +391,7 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
                              "(normalize it, and remember the order is (w, x, y, z))")
 
     def angle_between(a: FloatArray, b: FloatArray) -> FloatArray:
+        a = a / np.linalg.norm(a, axis=-1, keepdims=True)
         b = b / np.linalg.norm(b, axis=-1, keepdims=True)
         dot = np.clip(np.abs(np.sum(a * b, axis=-1)), 0.0, 1.0)
         # angle of the relative rotation; the form with the difference is accurate near 0
@@ -310,11 +406,14 @@ def assert_quaternion_close(q: ArrayLike, q_expected: ArrayLike, *, atol: float 
         candidates.setdefault("the scalar-last order (x, y, z, w) as scipy uses it; robotik "
                               "and the sheet write (w, x, y, z) = (E0, E1, E2, E3)",
                               np.roll(qe, -1, axis=-1))
+        worst = float(np.max(angle))
         hint = _likely(qa, candidates, lambda a, b: float(np.max(angle_between(a, b))),
-                       100.0 * atol) or _precision_hint(q)
+                       100.0 * atol, qe) or _precision_hint(q, worst)
+        got, want = qa[idx], np.broadcast_to(qe, qa.shape)[idx]
         raise AssertionError(
-            f"quaternions differ by a rotation of {np.rad2deg(float(np.max(angle))):.3g} deg"
-            f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg{hint}")
+            f"quaternions differ by a rotation of {np.rad2deg(worst):.3g} deg"
+            f"{_where(tuple(int(i) for i in idx))}, allowed {np.rad2deg(atol):.3g} deg: "
+            f"q = {np.round(got, 6).tolist()}, expected {np.round(want, 6).tolist()}{hint}")
 
 
 def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: str, *,
@@ -330,7 +429,8 @@ def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: 
     Parameters
     ----------
     angles, angles_expected : array_like, shape (..., 3)
-        Angles in rad.
+        Angles in rad (``angles_expected`` broadcasts against ``angles``, as in
+        :func:`assert_rotation_close`).
     seq : str
         Axis sequence, e.g. ``"ZYZ"`` or ``"Z-Y-Z"``.
     extrinsic : bool
@@ -340,7 +440,9 @@ def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: 
     mistakes : mapping of str to array_like, shape (..., 3), optional
         Typical wrong answers (angle triples in ``seq``) keyed by a hint. Always checked:
         degrees for radians, the other of intrinsic/extrinsic, the angles in reversed order,
-        and the common other sequences (ZYZ, ZYX, XYZ, ZXZ, with the same mode).
+        and the common other sequences (ZYZ, ZYX, XYZ, ZXZ, with the same mode). A mistake
+        is named only when ``angles`` are at most half as far from it as from
+        ``angles_expected``.
 
     Examples
     --------
@@ -358,8 +460,11 @@ def assert_euler_equivalent(angles: ArrayLike, angles_expected: ArrayLike, seq: 
     """
     from robotik.rotations import matrix_from_euler
 
+    atol = _check_tolerance(atol, "atol")
     a = _as_array(angles, "angles", (3,))
     b = _as_array(angles_expected, "angles_expected", (3,))
+    if not _paired(a, b, "angles"):
+        return
     Ra = matrix_from_euler(a, seq, extrinsic=extrinsic)
     Rb = matrix_from_euler(b, seq, extrinsic=extrinsic)
     angle = _rotation_angle(Ra, Rb)
@@ -404,7 +509,7 @@ def _euler_hint(a: FloatArray, b: FloatArray, seq: str, extrinsic: bool, atol: f
                 candidates.setdefault(
                     f"these are the {mode} {other_seq} angles of the rotation, not {seq}",
                     euler_from_matrix(R_expected, other_seq, extrinsic=extrinsic))
-    return _likely(a, candidates, same_rotation, max(100.0 * atol, 1e-9))
+    return _likely(a, candidates, same_rotation, max(100.0 * atol, 1e-9), b)
 
 
 def _angle_difference(q: FloatArray, q_expected: FloatArray,
@@ -424,10 +529,11 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
     Parameters
     ----------
     q, q_expected : array_like, shape (..., n)
-        Joint values in rad (m for prismatic joints).
+        Joint values in rad (m for prismatic joints). ``q_expected`` broadcasts against
+        ``q`` (one expected configuration for a batch of answers), not the other way round.
     atol : float
         Allowed error per joint, rad (or m).
-    prismatic : sequence of bool, optional
+    prismatic : sequence of bool, shape (n,), optional
         Which joints are prismatic (compared without wrapping).
     mistakes : mapping of str to array_like, shape (..., n), optional
         Typical wrong answers keyed by a hint; degrees for radians is always checked.
@@ -438,25 +544,35 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
     >>> assert_joint_angles_close([0.0, 0.1], [0.0, 0.2])
     Traceback (most recent call last):
     ...
-    AssertionError: joint 2 differs by 5.73 deg (0.1 rad), allowed 5.73e-07 deg
+    AssertionError: joint 2 differs by 5.73 deg (0.1 rad), allowed 5.73e-07 deg: q[1] is
+    5.73 deg, expected 11.5 deg
 
     Raises
     ------
     AssertionError
-        ``q`` is not numbers, has another number of joints, NaN or inf, or differs.
+        ``q`` is not numbers, has another number of joints or another batch shape, NaN or
+        inf, or differs.
     ValueError
-        ``q_expected`` has NaN or inf (a reference without a solution).
+        ``q_expected`` has NaN or inf (a reference without a solution), ``prismatic`` does
+        not have one entry per joint, or ``atol`` is negative or NaN.
     """
+    atol = _check_tolerance(atol, "atol")
     qa = np.atleast_1d(answer_array(q, "q", "(..., n)"))
     qe = np.atleast_1d(np.asarray(q_expected, dtype=np.float64))
     if not np.all(np.isfinite(qe)):  # NaN compares as "close" to anything below
         raise ValueError(f"Expected q_expected with finite entries (nothing to compare with "
                          f"otherwise), got {qe.tolist()}")
     if qa.shape[-1] != qe.shape[-1]:
-        raise AssertionError(f"q has {qa.shape[-1]} joints, expected {qe.shape[-1]}")
+        hint = _shape_hint(qa.shape, qe.shape) if qe.ndim == 1 else ""
+        raise AssertionError(f"q has {qa.shape[-1]} joints, expected {qe.shape[-1]}{hint}")
     if not np.all(np.isfinite(qa)):
         raise AssertionError("q contains NaN or inf")
     mask = None if prismatic is None else np.asarray(prismatic, dtype=bool)
+    if mask is not None and mask.shape != qe.shape[-1:]:
+        raise ValueError(f"Expected prismatic with shape {qe.shape[-1:]} (one flag per "
+                         f"joint), got shape {mask.shape}")
+    if not _paired(qa, qe, "q"):
+        return
     err = _angle_difference(qa, qe, mask)
     if np.max(err) > atol:
         flat = int(np.argmax(err))
@@ -469,13 +585,18 @@ def assert_joint_angles_close(q: ArrayLike, q_expected: ArrayLike, *, atol: floa
                               np.rad2deg(qe))
         hint = _likely(qa, candidates,
                        lambda a, b: float(np.max(_angle_difference(a, b, mask))),
-                       max(100.0 * atol, 1e-9)) or _precision_hint(q)
+                       max(100.0 * atol, 1e-9), qe) or \
+            _precision_hint(q, value, float(np.max(np.abs(qe))))
+        got, want = float(qa[idx]), float(np.broadcast_to(qe, qa.shape)[idx])
+        entry = "q[" + ", ".join(str(int(i)) for i in idx) + "]"
         if mask is not None and mask[joint]:
             raise AssertionError(f"joint {joint + 1} differs by {1e3 * value:.3g} mm{where}, "
-                                 f"allowed {1e3 * atol:.3g} mm{hint}")
+                                 f"allowed {1e3 * atol:.3g} mm: {entry} is "
+                                 f"{1e3 * got:.6g} mm, expected {1e3 * want:.6g} mm{hint}")
         raise AssertionError(f"joint {joint + 1} differs by {np.rad2deg(value):.3g} deg "
-                             f"({value:.3g} rad){where}, allowed {np.rad2deg(atol):.3g} deg"
-                             f"{hint}")
+                             f"({value:.3g} rad){where}, allowed {np.rad2deg(atol):.3g} deg: "
+                             f"{entry} is {np.rad2deg(got):.6g} deg, expected "
+                             f"{np.rad2deg(want):.6g} deg{hint}")
 
 
 def _solution_rows(solutions: Any, name: str) -> FloatArray:
@@ -483,11 +604,17 @@ def _solution_rows(solutions: Any, name: str) -> FloatArray:
     if hasattr(solutions, "q") and hasattr(solutions, "valid"):
         q = np.asarray(solutions.q, dtype=np.float64)
         valid = np.asarray(solutions.valid, dtype=bool)
+        if q.ndim != 2 or valid.shape != q.shape[:1]:
+            # q[valid] would pool the solutions of all poses: another pose's would match
+            raise AssertionError(f"{name} should hold the solutions of one pose (q of shape "
+                                 f"(m, n), valid of shape (m,)), got q of shape {q.shape} "
+                                 f"and valid of shape {valid.shape}; compare a batch of "
+                                 "poses one pose at a time")
         rows = q[valid]
     else:
         rows = np.asarray(solutions, dtype=np.float64)
-        if rows.ndim == 1:
-            rows = rows[None, :]
+        if rows.ndim == 1:  # one solution, or [] for none (not one solution of no joints)
+            rows = rows[None, :] if rows.size else np.empty((0, 0))
         rows = rows[~np.any(np.isnan(rows), axis=-1)]
     if rows.ndim != 2:
         raise AssertionError(f"{name} should be a (k, n) array of solutions, got {rows.shape}")
@@ -501,8 +628,10 @@ def assert_ik_solutions_equal(solutions: Any, expected: Any, *, atol: float = 1e
     Parameters
     ----------
     solutions, expected : IKSolutions or array_like, shape (k, n)
-        Either objects with ``q`` and ``valid`` attributes (as returned by
-        ``robot.inverse_kinematics``), or arrays of solutions (rows with NaN are ignored).
+        The solutions of one pose: either objects with ``q`` and ``valid`` attributes (as
+        returned by ``robot.inverse_kinematics`` for a single pose; a batch of poses is
+        refused, compare it pose by pose), or arrays of solutions (rows with NaN are
+        ignored; ``[]`` is no solution, as for an unreachable pose).
     atol : float
         Allowed error per joint, rad.
     labels : sequence of str, optional
@@ -518,6 +647,7 @@ def assert_ik_solutions_equal(solutions: Any, expected: Any, *, atol: float = 1e
     ...
     AssertionError: 2 solutions given, 1 expected; not expected: solution [17.19, -22.92] deg
     """
+    atol = _check_tolerance(atol, "atol")
     got = _solution_rows(solutions, "solutions")
     want = _solution_rows(expected, "expected")
     if got.shape[1:] != want.shape[1:] and got.size and want.size:
@@ -574,12 +704,16 @@ def assert_array_close(x: ArrayLike, x_expected: ArrayLike, *, name: str = "x",
         Allowed error per entry: ``|x - x_expected| <= atol + rtol * |x_expected|``.
     mistakes : mapping of str to array_like, optional
         Typical wrong answers keyed by a hint; the message names the one ``x`` matches
-        (to 100 times the tolerance). The transpose of a matrix is always checked.
+        (to 100 times the tolerance, and at most half as far as from ``x_expected``). The
+        transpose of a matrix is always checked.
 
     Raises
     ------
     AssertionError
         With the worst entry, the expected and the actual value and the likely mistake.
+    ValueError
+        ``x_expected`` has NaN or inf (every error would compare as within the tolerance),
+        or ``atol`` or ``rtol`` is negative or NaN.
 
     Examples
     --------
@@ -596,7 +730,12 @@ def assert_array_close(x: ArrayLike, x_expected: ArrayLike, *, name: str = "x",
     AssertionError: F[0] is -1 N, expected 1 N (error 2 N); likely mistake: the sign of the
     friction term
     """
+    atol = _check_tolerance(atol, "atol")
+    rtol = _check_tolerance(rtol, "rtol")
     want = np.asarray(x_expected, dtype=np.float64)
+    if not np.all(np.isfinite(want)):  # NaN > bound and inf > inf are False: any x passes
+        raise ValueError(f"Expected x_expected with finite entries (nothing to compare with "
+                         f"otherwise), got {want.tolist()}")
     got = answer_array(x, name, str(want.shape))
     if got.shape != want.shape:
         hint = _shape_hint(got.shape, want.shape) if want.ndim in (1, 2) else ""
@@ -613,8 +752,8 @@ def assert_array_close(x: ArrayLike, x_expected: ArrayLike, *, name: str = "x",
         if want.ndim == 2 and want.shape[0] == want.shape[1]:
             candidates.setdefault("the transpose (rows and columns swapped)", want.T)
         scale = 1.0 + float(np.max(np.abs(want))) if want.size else 1.0
-        hint = _likely(got, candidates, _max_abs, 100.0 * (atol + rtol * scale)) or \
-            _precision_hint(x)
+        hint = _likely(got, candidates, _max_abs, 100.0 * (atol + rtol * scale), want) or \
+            _precision_hint(x, float(np.max(err)), scale)
         u = f" {unit}" if unit else ""
         raise AssertionError(f"{name}{where} is {float(got[k]):.6g}{u}, expected "
                              f"{float(want[k]):.6g}{u} (error {float(err[k]):.3g}{u}){hint}")
@@ -704,6 +843,14 @@ def assert_path_valid(grid: Any, path: Any, start: ArrayLike, goal: ArrayLike, *
     atol : float
         Allowed distance (in cells) between the path's ends and start/goal.
 
+    Raises
+    ------
+    AssertionError
+        The path is not (k, 2) finite waypoints, has fewer than two, misses start or goal,
+        leaves the map or crosses an obstacle.
+    ValueError
+        ``start`` or ``goal`` is not a finite (2,) cell, or ``atol`` is negative or NaN.
+
     Examples
     --------
     >>> from robotik.mobile import OccupancyGrid
@@ -721,8 +868,13 @@ def assert_path_valid(grid: Any, path: Any, start: ArrayLike, goal: ArrayLike, *
         raise AssertionError(f"path has {len(cells)} waypoint(s); a path needs at least two")
     if not np.all(np.isfinite(cells)):
         raise AssertionError("path contains NaN or inf waypoints")
+    atol = _check_tolerance(atol, "atol")
     s = np.asarray(start, dtype=np.float64)
     g = np.asarray(goal, dtype=np.float64)
+    for label, cell in (("start", s), ("goal", g)):
+        if cell.shape != (2,) or not np.all(np.isfinite(cell)):  # NaN: any path would do
+            raise ValueError(f"Expected {label} as a finite (row, col) cell with shape (2,), "
+                             f"got {cell.tolist()}")
     if np.linalg.norm(cells[0] - s) > atol:
         raise AssertionError(f"path starts at cell {cells[0].tolist()}, not at start {s.tolist()}")
     if np.linalg.norm(cells[-1] - g) > atol:
