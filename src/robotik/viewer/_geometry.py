@@ -7,6 +7,7 @@ Every body's geometry is expressed in its own joint frame, so moving the robot o
 from __future__ import annotations
 
 import os
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -99,28 +100,60 @@ def _arrays(mesh: Any) -> tuple[FloatArray, NDArray[np.int64]]:
             np.asarray(mesh.faces, dtype=np.int64))
 
 
-def _package_roots(start: Path, package: str,
-                   package_dirs: Mapping[str, str | os.PathLike[str]] | Sequence[str] | None,
-                   ) -> list[Path]:
+PackageDirs = Mapping[str, "str | os.PathLike[str]"] | Sequence["str | os.PathLike[str]"]
+
+
+def _is_package(folder: Path, package: str) -> bool:
+    """Whether ``folder`` is the ROS package ``package`` itself: named so, or its
+    ``package.xml`` says ``<name>package</name>``."""
+    if folder.name == package:
+        return True
+    manifest = folder / "package.xml"
+    if not manifest.is_file():
+        return False
+    try:
+        text = manifest.read_text(errors="replace")
+    except OSError:
+        return False
+    match = re.search(r"<name>\s*([^<\s]+)\s*</name>", text)
+    return match is not None and match.group(1) == package
+
+
+def _package_dirs(package_dirs: Any) -> PackageDirs | None:
+    """``package_dirs`` checked: a mapping, a sequence of folders, or one folder."""
+    if package_dirs is None or isinstance(package_dirs, Mapping):
+        return package_dirs
+    if isinstance(package_dirs, (str, os.PathLike)):  # one folder, not its characters
+        return [package_dirs]
+    if isinstance(package_dirs, Sequence) and all(isinstance(d, (str, os.PathLike))
+                                                  for d in package_dirs):
+        return package_dirs
+    raise ValueError("Expected package_dirs as a mapping {'<package>': '<folder>'}, a folder "
+                     f"or a sequence of folders, got {package_dirs!r}")
+
+
+def _package_roots(start: Path, package: str, package_dirs: PackageDirs | None) -> list[Path]:
     roots: list[Path] = []
     if isinstance(package_dirs, Mapping):
         if package in package_dirs:
             roots.append(Path(package_dirs[package]))
     elif package_dirs is not None:
-        roots += [Path(d) / package for d in package_dirs] + [Path(d) for d in package_dirs]
+        folders = [Path(d) for d in package_dirs]
+        roots += [d / package for d in folders] + [d for d in folders if _is_package(d, package)]
     for parent in [start, *start.parents]:  # the package folder above the URDF
         if parent.name == package:
             roots.append(parent)
         roots.append(parent / package)
     for entry in os.environ.get("ROS_PACKAGE_PATH", "").split(os.pathsep):
         if entry:
-            roots += [Path(entry) / package, Path(entry)]
+            folder = Path(entry)
+            roots += [folder / package] + ([folder] if _is_package(folder, package) else [])
     return roots
 
 
 def resolve_mesh_path(filename: str, urdf_dir: str = "", *,
-                      package_dirs: Mapping[str, str | os.PathLike[str]] | Sequence[str]
-                      | None = None) -> Path:
+                      package_dirs: PackageDirs | str | os.PathLike[str] | None = None,
+                      ) -> Path:
     """The file a URDF mesh name refers to.
 
     Parameters
@@ -130,11 +163,15 @@ def resolve_mesh_path(filename: str, urdf_dir: str = "", *,
         absolute path or one relative to the URDF's directory.
     urdf_dir : str
         Directory of the URDF file.
-    package_dirs : mapping or sequence, optional
-        Where ROS packages live: ``{"pkg": "/path/to/pkg"}``, or folders that contain
-        package folders. Also searched: the URDF's folder and its parents (a folder named
-        ``pkg``, or one containing ``pkg``; this finds example-robot-data's meshes), then
-        ``ROS_PACKAGE_PATH``.
+    package_dirs : mapping, sequence or path, optional
+        Where ROS packages live: ``{"pkg": "/path/to/pkg"}``, or folders (one, or a
+        sequence) that contain package folders or are a package folder themselves (named
+        ``pkg``, or with a ``package.xml`` naming it). Also searched: the URDF's folder and
+        its parents (a folder named ``pkg``, or one containing ``pkg``; this finds
+        example-robot-data's meshes), then ``ROS_PACKAGE_PATH`` (entries read the same
+        way as the folders of ``package_dirs``). A folder that is another package is
+        never taken for ``pkg``, so a mesh of the same relative path there is not loaded
+        instead.
 
     Returns
     -------
@@ -145,6 +182,8 @@ def resolve_mesh_path(filename: str, urdf_dir: str = "", *,
     ------
     FileNotFoundError
         Naming the mesh and the places searched.
+    ValueError
+        If ``package_dirs`` is neither a mapping, a folder nor a sequence of folders.
 
     Examples
     --------
@@ -156,11 +195,15 @@ def resolve_mesh_path(filename: str, urdf_dir: str = "", *,
     'link.stl'
     >>> resolve_mesh_path("../meshes/link.stl", str(d / "urdf")).name
     'link.stl'
+    >>> resolve_mesh_path("package://my_robot/meshes/link.stl", "/",
+    ...                   package_dirs=str(d.parent)).name     # one folder as a string
+    'link.stl'
     """
+    dirs = _package_dirs(package_dirs)
     start = Path(urdf_dir) if urdf_dir else Path.cwd()
     if filename.startswith("package://"):
         package, _, rest = filename[len("package://"):].partition("/")
-        candidates = [root / rest for root in _package_roots(start, package, package_dirs)]
+        candidates = [root / rest for root in _package_roots(start, package, dirs)]
     elif filename.startswith("file://"):
         candidates = [Path(filename[len("file://"):])]
     else:
@@ -169,9 +212,12 @@ def resolve_mesh_path(filename: str, urdf_dir: str = "", *,
     for candidate in candidates:
         if candidate.is_file():
             return candidate.resolve()
-    raise FileNotFoundError(f"Mesh {filename!r} not found (URDF folder {str(start)!r}); "
-                            "pass package_dirs={'<package>': '<folder>'} or set "
-                            "ROS_PACKAGE_PATH")
+    searched = list(dict.fromkeys(str(c) for c in candidates))
+    shown = ", ".join(searched[:6]) + (f" and {len(searched) - 6} more" if len(searched) > 6
+                                       else "")
+    raise FileNotFoundError(f"Mesh {filename!r} not found (URDF folder {str(start)!r}; "
+                            f"searched {shown}); pass package_dirs={{'<package>': "
+                            "'<folder>'} or set ROS_PACKAGE_PATH")
 
 
 def _primitive(visual: Any) -> Any:

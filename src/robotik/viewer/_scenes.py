@@ -14,7 +14,7 @@ import numpy as np
 import viser
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array
+from robotik._validation import check_array, check_scalar
 from robotik.kinematics import Chain, analytic_inverse_kinematics, solve_ik
 from robotik.plotting import TeachModel, format_readout, teach_model
 from robotik.rotations import matrix_from_euler, quaternion_from_matrix
@@ -293,14 +293,21 @@ class MapScene:
     tree : RRT or RRTTree, optional
         An RRT after ``plan`` (its ``tree``), or the tree itself.
     path : Path or array_like, shape (k, 2), optional
-        A planned path (its ``points``), or world points ``(x, y)``.
+        A planned path (its ``points``), or world points ``(x, y)`` (m, finite); one point
+        draws no line.
     poses : array_like, shape (k, 3), optional
         Vehicle poses ``(x, y, theta)`` (m, rad) over time, e.g. a simulation; the viewer
         starts at the first and loads them into its play controls (paused: press play).
     t : array_like, shape (k,), optional
         Their time stamps (s, non-decreasing; only with ``poses``); default one per 0.1 s.
     vehicle_length : float, optional
-        Length of the drawn vehicle (m); default 4 cells.
+        Length of the drawn vehicle (m, > 0); default 1.5 cells.
+
+    Raises
+    ------
+    ValueError
+        When the viewer is built: ``path`` or ``poses`` of the wrong shape, not numbers or
+        with NaN/inf, ``t`` not matching ``poses``, ``vehicle_length`` not a number > 0.
     """
 
     grid: Any
@@ -326,13 +333,17 @@ class MapSceneView:
         hi = grid.world_from_grid(np.array([[rows - 1.0, cols - 1.0]]))[0] + 0.5 * self.res
         self.extent = (lo, hi)
         self.size = float(max(hi - lo))
-        poses = None if spec.poses is None else np.asarray(spec.poses, dtype=float)
-        if poses is not None and (poses.ndim != 2 or poses.shape[1] != 3 or not len(poses)):
-            raise ValueError(f"Expected poses with shape (k, 3), k >= 1, got shape "
-                             f"{poses.shape}")
-        if poses is not None:
-            poses = check_array(poses, "poses", (3,), what="vehicle poses (x, y, theta)")
+        poses = None  # checked before any float conversion: no text or bools read as numbers
+        if spec.poses is not None:
+            poses = check_array(spec.poses, "poses", what="vehicle poses (x, y, theta)")
+            if poses.ndim != 2 or poses.shape[1] != 3 or not len(poses):
+                raise ValueError(f"Expected poses with shape (k, 3), k >= 1, got shape "
+                                 f"{poses.shape}")
         self.poses = poses
+        self.path = None if spec.path is None else self._path(spec.path)
+        self.vehicle_length = (1.5 * self.res if spec.vehicle_length is None
+                               else check_scalar(spec.vehicle_length, "vehicle_length",
+                                                 positive=True))
         self.t = self._times(spec.t, poses)
         start = (poses[0] if poses is not None
                  else np.array([*(0.5 * (lo + hi)), 0.0]))
@@ -340,6 +351,14 @@ class MapSceneView:
                                                    what="vehicle pose (x, y, theta)")
         self.model = _map_model(lo, hi, home)
         self.nodes: dict[str, Any] = {}
+
+    @staticmethod
+    def _path(path: Any) -> FloatArray:
+        """World points (k, 2) of a Path or an array; ``ValueError`` naming ``path`` else."""
+        pts = check_array(getattr(path, "points", path), "path", what="path points (x, y)")
+        if pts.ndim != 2 or pts.shape[1] != 2:
+            raise ValueError(f"Expected path with shape (k, 2), got shape {pts.shape}")
+        return pts
 
     @staticmethod
     def _times(t: Any, poses: FloatArray | None) -> FloatArray | None:
@@ -377,13 +396,13 @@ class MapSceneView:
             seg = np.stack([pts[:, :-1], pts[:, 1:]], axis=2).reshape(-1, 2, 2)
             server.scene.add_line_segments("/map/tree", _lifted(seg, lift), colors=(40, 160, 60),
                                            thickness=1.5, thickness_units="screen")
-        if spec.path is not None:
-            pts = np.asarray(getattr(spec.path, "points", spec.path), dtype=float)
+        if self.path is not None:
+            pts = self.path
             seg = np.stack([pts[:-1], pts[1:]], axis=1)
             server.scene.add_line_segments("/map/path", _lifted(seg, 2 * lift),
                                            colors=(220, 30, 30), thickness=4.0,
                                            thickness_units="screen")
-        length = spec.vehicle_length or 1.5 * self.res
+        length = self.vehicle_length
         verts = np.array([[0.6, 0.0, 0.0], [-0.4, 0.35, 0.0], [-0.4, -0.35, 0.0],
                           [0.6, 0.0, 0.3], [-0.4, 0.35, 0.3], [-0.4, -0.35, 0.3]]) * length
         faces = np.array([[0, 1, 2], [3, 5, 4], [0, 3, 4], [0, 4, 1], [1, 4, 5], [1, 5, 2],
@@ -502,7 +521,11 @@ def make_scene(robot: Any, q: ArrayLike | None, package_dirs: Any) -> Any:
     return SerialScene(robot, q, package_dirs)
 
 
-def readout_text(scene: Any, x: FloatArray) -> str:
-    """The read-out markdown (the teach pendant's lines in a code block)."""
-    text = map_text(x) if scene.kind == "map" else format_readout(scene.model.readout(x))
+def readout_text(scene: Any, x: FloatArray, readout: dict[str, Any] | None = None) -> str:
+    """The read-out markdown (the teach pendant's lines in a code block); ``readout`` is
+    ``scene.model.readout(x)`` when the caller has it already (one read-out per change)."""
+    if scene.kind == "map":
+        text = map_text(x)
+    else:
+        text = format_readout(scene.model.readout(x) if readout is None else readout)
     return "```\n" + text + "\n```"

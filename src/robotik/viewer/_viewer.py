@@ -63,7 +63,7 @@ class Viewer:
     q : array_like, optional
         Start coordinates (joint values; Delta effector position; Stewart pose
         coordinates; vehicle pose ``(x, y, theta)``).
-    package_dirs : mapping or sequence, optional
+    package_dirs : mapping, sequence or path, optional
         Where to find ``package://`` meshes (see :func:`resolve_mesh_path`).
     verbose : bool
         Print the URL.
@@ -93,7 +93,8 @@ class Viewer:
 
     def __init__(self, robot: Any, *, port: int | None = None, q: ArrayLike | None = None,
                  package_dirs: Any = None, verbose: bool = True) -> None:
-        if port is not None and not (isinstance(port, int) and 0 <= port < 65536):
+        if port is not None and (isinstance(port, bool) or not isinstance(port, int)
+                                 or not 0 <= port < 65536):
             raise ValueError(f"Expected port as an int in 0..65535 or None, got {port!r}")
         self._scene = make_scene(robot, q, package_dirs)
         self._model: TeachModel = self._scene.model
@@ -105,6 +106,7 @@ class Viewer:
         self._stop_play = threading.Event()
         self._paused = threading.Event()
         self._traj: tuple[FloatArray, FloatArray] | None = None
+        self._heading: tuple[FloatArray, FloatArray] | None = None
         self._speed = 1.0
         with contextlib.redirect_stdout(io.StringIO()):  # viser prints its own banner
             self.server = viser.ViserServer(host="127.0.0.1",
@@ -179,12 +181,16 @@ class Viewer:
     @property
     def q(self) -> FloatArray:
         """The shown coordinates (rad, m): joint values, the Delta effector position, the
-        Stewart pose coordinates or the vehicle pose. Setting it updates scene and GUI."""
+        Stewart pose coordinates or the vehicle pose. Setting it updates scene and GUI;
+        ``ValueError`` for a value of the wrong shape, with NaN/inf, or on a closed viewer
+        (nothing would show it). Values outside the limits are shown as they are."""
         with self._lock:
             return np.array(self._x, dtype=np.float64)
 
     @q.setter
     def q(self, value: ArrayLike) -> None:
+        if self._closed:
+            raise ValueError("Expected an open Viewer to set q, got one closed by close()")
         self._set(value)
 
     @property
@@ -222,7 +228,7 @@ class Viewer:
             r = self._model.readout(x)
             if self._scene.kind == "serial":
                 self._scene.warn(self.server, bool(r["singularity"]["near"]))
-            self._readout.content = readout_text(self._scene, x)
+            self._readout.content = readout_text(self._scene, x, r)
             if sliders:
                 m = self._model
                 for i, slider in enumerate(self.sliders):
@@ -293,7 +299,10 @@ class Viewer:
         Notes
         -----
         Between samples the coordinates are interpolated linearly (``np.interp`` per
-        coordinate); the last frame is exactly the last sample.
+        coordinate), a map scene's heading ``theta`` along the shorter arc (a heading
+        wrapped to (-pi, pi], e.g. by ``wrap_angle`` or ``atan2``, does not spin the vehicle
+        a full turn between two samples); every sample is shown as it is, the last frame
+        exactly.
         """
         if self._closed:
             raise ValueError("Expected an open Viewer for play, got one closed by close()")
@@ -311,6 +320,11 @@ class Viewer:
     def _load(self, ta: FloatArray, q: FloatArray) -> None:
         """Make ``(ta, q)`` the trajectory of the play controls (and the trail)."""
         self._traj = (ta, q)
+        # a vehicle heading is an angle: interpolated unwrapped, shown in each sample's branch
+        self._heading = None
+        if self._scene.kind == "map":
+            unwrapped = np.unwrap(q[:, 2])
+            self._heading = (unwrapped, q[:, 2] - unwrapped)
         step = max(1, q.shape[0] // 400)  # a trail of at most ~400 points
         self._trail_index = np.arange(0, q.shape[0], step)
         self._trail = np.array([self._scene.tcp_pose(q[k])[:3, 3] for k in self._trail_index])
@@ -366,7 +380,12 @@ class Viewer:
         s = ta[0] + time_from_start
         if s >= ta[-1]:
             return np.array(q[-1], dtype=float)
-        return np.array([np.interp(s, ta, q[:, j]) for j in range(q.shape[1])])
+        x = np.array([np.interp(s, ta, q[:, j]) for j in range(q.shape[1])])
+        if self._heading is not None:
+            unwrapped, branch = self._heading
+            k = max(int(np.searchsorted(ta, s, side="right")) - 1, 0)
+            x[2] = np.interp(s, ta, unwrapped) + branch[k]
+        return x
 
     def _show_time(self, time_from_start: float) -> None:
         assert self._traj is not None
