@@ -3,33 +3,16 @@ answers that passed, and answers that crashed inside numpy instead of failing cl
 
 from __future__ import annotations
 
-import importlib
-from collections.abc import Callable
-from types import ModuleType
 from typing import Any
 
 import numpy as np
 import pytest
+from exercise_helpers import grade, student_with
 
 from robotik.exercises import get_chapter
 from robotik.exercises.dynamics.solution import dynamics as dynamics_solution
 from robotik.exercises.mobile.solution import mobile as mobile_solution
 from robotik.models import irb1100
-
-
-def student_with(chapter: str, **functions: Callable[..., Any]) -> ModuleType:
-    """The reference solution with some functions replaced."""
-    solution = importlib.import_module(f"robotik.exercises.{chapter}.solution.{chapter}")
-    student = ModuleType(f"student_{chapter}")
-    student.__dict__.update({k: v for k, v in vars(solution).items() if not k.startswith("__")})
-    student.__dict__.update(functions)
-    return student
-
-
-def grade(chapter: str, test: str, student: ModuleType, seed: int | None) -> None:
-    grader = importlib.import_module(get_chapter(chapter).grader)
-    getattr(grader, test)(student, get_chapter(chapter).make_variant(seed))
-
 
 # seeds whose IRB 1100 joints were outside the joint ranges (25, 37) or whose step crossed
 # the shoulder singularity (86, 93, 496): no solution in the current configuration

@@ -4,37 +4,21 @@ line's handling of seeds and summaries."""
 
 from __future__ import annotations
 
-import importlib
 import io
 import re
 from collections.abc import Callable
 from pathlib import Path
-from types import ModuleType
 from typing import Any
 
 import numpy as np
 import pytest
+from exercise_helpers import grade, student_with
 
 import robotik.rotations as rot
 from robotik.__main__ import main
 from robotik.exercises import get_chapter, list_chapters, start
 from robotik.mobile import OccupancyGrid, distance_transform
 from robotik.parallel import DeltaRobot
-
-
-def student_with(chapter: str, **functions: Callable[..., Any]) -> ModuleType:
-    """The reference solution with some functions replaced."""
-    solution = importlib.import_module(f"robotik.exercises.{chapter}.solution.{chapter}")
-    student = ModuleType(f"student_{chapter}")
-    student.__dict__.update({k: v for k, v in vars(solution).items() if not k.startswith("__")})
-    student.__dict__.update(functions)
-    return student
-
-
-def grade(chapter: str, test: str, student: ModuleType, seed: int | None) -> None:
-    grader = importlib.import_module(get_chapter(chapter).grader)
-    getattr(grader, test)(student, get_chapter(chapter).make_variant(seed))
-
 
 # ----------------------------------------------------------------- every seed is gradable
 
