@@ -9,13 +9,17 @@ moves the drawn artists whenever a slider moves. What is shown comes from
 from __future__ import annotations
 
 import math
+import re
 from functools import partial
-from typing import TYPE_CHECKING, Any, Protocol, cast
+from typing import TYPE_CHECKING, Any, NamedTuple, Protocol, cast
 
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.colors import to_rgba
 from matplotlib.figure import Figure
+from matplotlib.font_manager import FontProperties, findfont, get_font
 from matplotlib.text import Text
+from matplotlib.transforms import offset_copy
 from matplotlib.widgets import Button, Slider
 from numpy.typing import ArrayLike, NDArray
 
@@ -53,6 +57,71 @@ SLIDER_COLOR = "tab:blue"
 LIMIT_COLOR = "tab:red"
 
 
+class _Field(NamedTuple):
+    """A value in a read-out line: its text and the columns it owns (right-aligned numbers,
+    left-aligned words)."""
+
+    text: str
+    width: int
+    right: bool
+    lead: int = 0  # spaces before a non-empty text (in the string; on screen, a shift)
+
+
+_Line = list["str | _Field"]
+
+
+def _number(text: str, width: int) -> _Field:
+    """A right-aligned number; a longer one widens its field (the labels move once)."""
+    return _Field(text, max(width, len(text)), True)
+
+
+def _word(text: str, width: int, lead: int = 0) -> _Field:
+    """A left-aligned word (``lead`` spaces before it when it is not empty)."""
+    return _Field(text, max(width, lead + len(text)), False, lead)
+
+
+def _readout_lines(readout: dict[str, Any]) -> list[_Line]:
+    """The read-out's lines: label texts and value fields (one definition for the string of
+    :func:`format_readout` and for the figure, whose labels stay still while values change)."""
+    p = np.round(readout["position_mm"], 1) + 0.0  # (+ 0.0: no "-0.0")
+    e = np.round(readout["euler_deg"], 1) + 0.0
+    lines: list[_Line] = [
+        ["TCP  x ", _number(f"{p[0]:.1f}", 8), "  y ", _number(f"{p[1]:.1f}", 8),
+         "  z ", _number(f"{p[2]:.1f}", 8), " mm"],
+        ["ZYZ  alpha ", _number(f"{e[0]:.1f}", 6), "  beta ", _number(f"{e[1]:.1f}", 6),
+         "  gamma ", _number(f"{e[2]:.1f}", 6), " deg",
+         _word("(gimbal lock)" if readout.get("gimbal_lock") else "", 15, lead=2)]]
+    cd = readout.get("confdata")
+    if cd is not None:
+        lines.append(["confdata [cf1, cf4, cf6, cfx] = [",
+                      _word(", ".join(str(c) for c in cd) + "]", 16)])
+    for key, label, unit, fmt, width, gap in (("actuators_deg", "actuators ", " deg", ".1f", 6,
+                                               "  "),
+                                              ("actuators_mm", "legs ", " mm", ".0f", 5, " ")):
+        if key in readout:
+            values = np.round(np.asarray(readout[key], dtype=float), 1 if fmt == ".1f" else 0)
+            line: _Line = [label]
+            for k, a in enumerate((values + 0.0).tolist()):
+                line += [gap] if k else []
+                line.append(_number(f"{a:{fmt}}", width))
+            lines.append([*line, unit])
+    if "reachable" in readout:  # (an empty line while reachable: not in the string)
+        lines.append([_word("" if readout["reachable"] else "UNREACHABLE", 11)])
+    w = readout.get("manipulability")
+    if w is not None:
+        lines.append(["manipulability w = ", _word(f"{w:.4g}", 10)])
+    s = readout["singularity"]
+    lines.append(["nearest singularity: ",
+                  _word(f"{s['kind']} (measure {s['measure']:.3g})"
+                        + ("  NEAR" if s["near"] else ""), 40)])
+    return lines
+
+
+def _joined(line: _Line) -> str:
+    return "".join(part if isinstance(part, str) else " " * part.lead * bool(part.text)
+                   + part.text for part in line)
+
+
 def format_readout(readout: dict[str, Any]) -> str:
     """The read-out as the few lines of text a teach pendant shows.
 
@@ -68,27 +137,77 @@ def format_readout(readout: dict[str, Any]) -> str:
     manipulability w = 0.0126
     nearest singularity: wrist (measure 0.5)
     """
-    p, e = np.round(readout["position_mm"], 1) + 0.0, np.round(readout["euler_deg"], 1) + 0.0
-    lines = [f"TCP  x {p[0]:.1f}  y {p[1]:.1f}  z {p[2]:.1f} mm",
-             f"ZYZ  alpha {e[0]:.1f}  beta {e[1]:.1f}  gamma {e[2]:.1f} deg"
-             + ("  (gimbal lock)" if readout.get("gimbal_lock") else "")]
-    cd = readout.get("confdata")
-    if cd is not None:
-        lines.append("confdata [cf1, cf4, cf6, cfx] = [" + ", ".join(str(c) for c in cd) + "]")
-    if "actuators_deg" in readout:
-        lines.append("actuators " + "  ".join(f"{a:.1f}" for a in readout["actuators_deg"])
-                     + " deg")
-    if "actuators_mm" in readout:
-        lines.append("legs " + " ".join(f"{a:.0f}" for a in readout["actuators_mm"]) + " mm")
-    if "reachable" in readout and not readout["reachable"]:
-        lines.append("UNREACHABLE")
-    w = readout.get("manipulability")
-    if w is not None:
-        lines.append(f"manipulability w = {w:.4g}")
-    s = readout["singularity"]
-    lines.append(f"nearest singularity: {s['kind']} (measure {s['measure']:.3g})"
-                 + ("  NEAR" if s["near"] else ""))
-    return "\n".join(lines)
+    return "\n".join(text for text in map(_joined, _readout_lines(readout)) if text)
+
+
+class _ReadoutText(Text):
+    """The read-out: ``get_text()`` is :func:`format_readout`'s string; on screen, labels in
+    fixed columns (plain texts, in the blitted background) and one short text per value
+    (drawn by this artist). A slider change renders only the values' glyphs: the labels
+    were two thirds of the characters, and each character costs the Agg renderer alike.
+    """
+
+    def __init__(self, ax: Axes, fontsize: float) -> None:
+        super().__init__(0.0, 1.0, "", family="monospace", fontsize=fontsize, va="top",
+                         transform=ax.transAxes)
+        ax._add_text(self)  # type: ignore[attr-defined]  # as ax.text() adds it
+        self._host = ax
+        font = get_font(findfont(FontProperties(family="monospace")))
+        font.set_size(fontsize, 72)  # points per character: the monospace advance
+        self._advance = font.load_char(ord("0")).linearHoriAdvance / 65536
+        self._size = float(fontsize)
+        self._root: Figure = cast(Figure, ax.get_figure(root=True))
+        self._layout: list[list[tuple[str, int, bool, int]]] | None = None
+        self._labels: list[Text] = []
+        self._values: list[Text] = []
+
+    def _place(self, text: str, column: float, line: int, ha: str) -> Text:
+        # baselines 1.2 font sizes apart, the first one font size below the top
+        transform = offset_copy(self._host.transAxes, fig=self._root, x=column * self._advance,
+                                y=-(1.0 + 1.2 * line) * self._size, units="points")
+        return Text(0.0, 1.0, text, family="monospace", fontsize=self._size, va="baseline",
+                    ha=ha, transform=transform)
+
+    def set_lines(self, lines: list[_Line]) -> bool:
+        """Show these lines; True if the labels changed (the background must be redrawn)."""
+        layout = [[(p, 0, False, 0) if isinstance(p, str) else ("", p.width, p.right, p.lead)
+                   for p in line] for line in lines]
+        rebuilt = layout != self._layout
+        if rebuilt:
+            for label in self._labels:
+                label.remove()
+            self._labels, self._values = [], []
+        k = 0
+        for row, line in enumerate(lines):
+            column = 0
+            for part in line:
+                if isinstance(part, str):
+                    # word by word, each in its own column: the renderer's advance differs
+                    # from the font's by a fraction of a pixel, which adds up along a line
+                    for word in re.finditer(r"\S+", part) if rebuilt else ():
+                        label = self._place(word.group(), column + word.start(), row, "left")
+                        self._host._add_text(label)  # type: ignore[attr-defined]
+                        self._labels.append(label)
+                    column += len(part)
+                    continue
+                if rebuilt:
+                    self._values.append(self._place(
+                        "", column + part.width if part.right else column + part.lead, row,
+                        "right" if part.right else "left"))
+                    self._values[-1].set_figure(self._root)
+                self._values[k].set_text(part.text)
+                k += 1
+                column += part.width
+        self._layout = layout
+        self.set_text("\n".join(t for t in map(_joined, lines) if t))
+        return rebuilt
+
+    def draw(self, renderer: Any) -> None:
+        if not self.get_visible():
+            return
+        for value in self._values:
+            value.draw(renderer)
+        self.stale = False
 
 
 class Teach:
@@ -136,11 +255,14 @@ class Teach:
         self._build_sliders()
         tax = fig.add_axes((0.58, 0.1, 0.4, self._text_top - 0.1), frameon=False)
         tax.set_axis_off()
-        self.text: Text = tax.text(0.0, 1.0, "", family="monospace", fontsize=8.5, va="top",
-                                   transform=tax.transAxes)
+        self.text: Text = _ReadoutText(tax, fontsize=8.5)
         self.buttons: dict[str, Button] = {}
         self._build_buttons()
         self._background: Any = None
+        #: the other sliders drawn onto the background while slider ``i`` is dragged:
+        #: ((i, the others' states), pixels)
+        self._layer: tuple[tuple[int, list[Any]], Any] | None = None
+        self._drawn: list[tuple[float, tuple[float, ...]]] = []
         self._blit = bool(getattr(fig.canvas, "supports_blit", False))
         if self._blit:
             for artist in self._dynamic_artists():
@@ -293,36 +415,48 @@ class Teach:
                 relabel = True
         if relabel:
             self._background = None
-        self.text.set_text(format_readout(r))
+        if cast(_ReadoutText, self.text).set_lines(_readout_lines(r)):  # new labels
+            self._background = None
         self._show()
 
     # ------------------------------------------------------------------ blitting
-    def _dynamic_artists(self) -> list[Any]:
-        """Everything that moves: drawn on top of a cached background (blitting)."""
+    def _scene_artists(self) -> list[Any]:
+        """The robot's moving artists."""
         art = self.artists
         if isinstance(art, RobotArtists):
-            moving = [*art.links, *art.joints, *art.joint_markers, *art.tcp.lines]
-        else:
-            moving = [art.platform, art.legs, *([art.arms] if art.arms is not None else []),
-                      *art.frame.lines, *self._markers.values()]
-        for slider in self.sliders:
-            knob = slider._handle  # type: ignore[attr-defined]  # the slider's knob (private)
-            moving += [slider.poly, knob, slider.valtext]
-        return [*moving, self.text]
+            return [*art.links, *art.joints, *art.joint_markers, *art.tcp.lines]
+        return [art.platform, art.legs, *([art.arms] if art.arms is not None else []),
+                *art.frame.lines, *self._markers.values()]
+
+    def _slider_artists(self, i: int) -> list[Any]:
+        slider = self.sliders[i]
+        knob = slider._handle  # type: ignore[attr-defined]  # the slider's knob (private)
+        return [slider.poly, knob, slider.valtext]
+
+    def _dynamic_artists(self) -> list[Any]:
+        """Everything that moves: drawn on top of a cached background (blitting)."""
+        sliders = [a for i in range(len(self.sliders)) for a in self._slider_artists(i)]
+        return [*self._scene_artists(), *sliders, self.text]
+
+    def _slider_states(self) -> list[tuple[float, tuple[float, ...]]]:
+        return [(float(s.val), to_rgba(s.poly.get_facecolor())) for s in self.sliders]
 
     def _on_draw(self, event: Any) -> None:
         """After a full draw (first show, resize, rotated view): new background."""
         canvas = self.figure.canvas
         if event is not None and event.canvas is not canvas:
             return
+        self._layer = None
         if canvas.is_saving():  # savefig draws animated artists itself, maybe at another dpi
             self._background = None
             return
         self._background = cast(_BlitCanvas, canvas).copy_from_bbox(self.figure.bbox)
-        self._draw_dynamic()
+        self._draw(self._dynamic_artists())
+        self._drawn = self._slider_states()
 
-    def _draw_dynamic(self) -> None:
-        for artist in self._dynamic_artists():
+    @staticmethod
+    def _draw(artists: list[Any]) -> None:
+        for artist in artists:
             do_3d = getattr(artist, "do_3d_projection", None)
             if callable(do_3d):
                 do_3d()
@@ -330,6 +464,9 @@ class Teach:
             axes.draw_artist(artist)
 
     def _show(self) -> None:
+        """Redraw what moved. While one slider is dragged, the others are still: they are
+        drawn once onto a copy of the background (a layer) and the frames restore that, so
+        a frame draws the robot, the read-out's values and the one slider."""
         canvas = self.figure.canvas
         if not self._blit:
             canvas.draw_idle()
@@ -337,8 +474,25 @@ class Teach:
         if self._background is None:
             canvas.draw()  # the draw_event handler caches the background
             return
-        cast(_BlitCanvas, canvas).restore_region(self._background)
-        self._draw_dynamic()
+        blit = cast(_BlitCanvas, canvas)
+        state = self._slider_states()
+        changed = [i for i, (a, b) in enumerate(zip(state, self._drawn, strict=True)) if a != b]
+        if len(changed) > 1 or not self.sliders:  # several at once (home, zero, next IK)
+            blit.restore_region(self._background)
+            self._draw(self._dynamic_artists())
+            self._layer = None
+        else:
+            i = changed[0] if changed else (self._layer[0][0] if self._layer else 0)
+            key = (i, [st for j, st in enumerate(state) if j != i])
+            if self._layer is None or self._layer[0] != key:
+                blit.restore_region(self._background)
+                self._draw([a for j in range(len(self.sliders)) if j != i
+                            for a in self._slider_artists(j)])
+                self._layer = (key, blit.copy_from_bbox(self.figure.bbox))
+            else:
+                blit.restore_region(self._layer[1])
+            self._draw([*self._scene_artists(), *self._slider_artists(i), self.text])
+        self._drawn = state
         canvas.blit(self.figure.bbox)
 
     def _move_serial(self, r: dict[str, Any]) -> None:
