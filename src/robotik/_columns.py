@@ -48,10 +48,13 @@ import itertools
 import math
 import re
 from collections.abc import Callable, Sequence
+from operator import mul
 from typing import Protocol, TypeAlias, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+from robotik.errors import SingularityError
 
 __all__ = [
     "ARRAY",
@@ -64,13 +67,17 @@ __all__ = [
     "Entry",
     "GeneratedKernel",
     "Ops",
+    "Pivot",
     "Traced",
     "TracingOps",
     "assemble",
     "central_difference",
+    "cholesky_factor",
+    "cholesky_substitute",
     "clean",
     "columns",
     "compile_kernel",
+    "positive_pivot",
     "run_batch",
     "run_batch_flagged",
     "run_items",
@@ -260,8 +267,9 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     are returned as a flat list of Python floats (row-major), ready for a kernel run with
     :data:`FLOAT`.
 
-    Anything else returns None: a batch, but also a wrong shape, NaN or an unusual type, so
-    the caller's full validation (which raises the proper messages) runs for everything that
+    Anything else returns None: a batch, but also a wrong shape, NaN, an int beyond the
+    float range (``10**400``) or an unusual type, so the caller's full validation (which
+    raises the proper messages, a ValueError naming the argument) runs for everything that
     is not a clean single item.
 
     Examples
@@ -272,6 +280,8 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
     (True, True)
     >>> single(0.5, ()), single(np.zeros(1), ()) is None
     ([0.5], True)
+    >>> single([10**400, 0.0], (2,)) is None, single(10**400, ()) is None
+    (True, True)
     """
     if type(x) is np.ndarray:
         kind = x.dtype.kind
@@ -285,10 +295,13 @@ def single(x: object, shape: tuple[int, ...]) -> list[float] | None:
         try:  # (a float is taken as it is; float() would read True or "1.5" as a number)
             values = [v if type(v) is float else float(v) if type(v) in _NUMBER_TYPES
                       else _number(v) for v in x]
-        except (TypeError, ValueError):
+        except (TypeError, ValueError, OverflowError):  # (an int beyond the float range)
             return None
     elif not shape and isinstance(x, (float, int)) and not isinstance(x, bool):
-        values = [float(x)]
+        try:
+            values = [float(x)]
+        except OverflowError:  # (an int beyond the float range: the caller's check names it)
+            return None
     else:
         return None
     # one pass: a sum of finite values is finite unless it overflows (then the batch path,
@@ -450,6 +463,120 @@ def run_items(kernel: Callable[[list[Column]], Sequence[Column]], arr: FloatArra
     size = math.prod(arr.shape[arr.ndim - item_ndim:])
     return run_batch(lambda ops, c: kernel(c), [arr.reshape(*batch, size)], batch, n_out,
                      chunk=chunk)
+
+
+# --------------------------------------------------------------------- SPD factorization
+#: ``pivot(ops, d, s)``: a caller's test of the pivot ``d`` of row j (``s`` is ``M_jj``), run
+#: before the pivot is used; it raises to refuse the matrix (see :func:`cholesky_factor`).
+Pivot: TypeAlias = Callable[["Ops", Column, Column], None]
+
+def positive_pivot(ops: Ops, d: Column, s: Column) -> None:
+    """:func:`cholesky_factor`'s own pivot test: SingularityError if a pivot is not positive
+    (for any item of a batch; a NaN pivot passes and spreads)."""
+    if ops.any(d <= 0.0):
+        raise SingularityError("matrix is not positive definite")
+
+
+def cholesky_factor(ops: Ops, M: Sequence[Sequence[Column]], *, unit: bool = False,
+                    pivot: Pivot | None = None) -> list[list[Column]]:
+    """The Cholesky factorization of a symmetric positive definite M, on floats or columns.
+
+    Parameters
+    ----------
+    ops : Ops
+        :data:`FLOAT` (the entries are floats), :data:`ARRAY` (columns) or a tracer.
+    M : sequence of sequences of Column
+        The lower rows of M: row i holds ``M_i0 .. M_ii`` (the upper triangle is not read).
+    unit : bool
+        False: ``M = L L^T``, row i of the result holds ``L_i0 .. L_ii``. True: the
+        square-root-free ``M = L D L^T`` with L unit lower triangular; row i holds
+        ``L_i0 .. L_i(i-1), d_i`` (the pivot in the place of the unit diagonal).
+    pivot : callable, optional
+        ``pivot(ops, d, M_jj)`` is called with each pivot ``d`` (the ``d_j`` of L D L^T,
+        ``L_jj^2`` of L L^T) before it is used and raises to refuse the matrix (the caller's
+        own rounding test or message). Default :func:`positive_pivot`.
+
+    Returns
+    -------
+    list of lists of Column
+        The rows of the factor, for :func:`cholesky_substitute` (with the same ``unit``).
+
+    Raises
+    ------
+    SingularityError
+        (default ``pivot``) If a pivot is not positive, for any item of a batch.
+
+    Notes
+    -----
+    Row by row (Cholesky-Banachiewicz), with :math:`w_{ij} = M_{ij} - \\sum_{k<j} w_{ik}
+    L_{jk}` and :math:`L_{ij} = w_{ij} / L_{jj}` (L L^T; there :math:`w_{ik} = L_{ik}`) or
+    :math:`L_{ij} = w_{ij} / d_j` (L D L^T, :math:`w_{ik} = L_{ik} d_k`); the pivot is
+    :math:`d_i = M_{ii} - \\sum_{k<i} w_{ik} L_{ik}` and :math:`L_{ii} = \\sqrt{d_i}`. Golub and
+    Van Loan, Matrix Computations, sections 4.1-4.2.
+
+    Examples
+    --------
+    >>> cholesky_factor(FLOAT, [[4.0], [2.0, 5.0]])
+    [[2.0], [1.0, 2.0]]
+    >>> cholesky_factor(FLOAT, [[4.0], [2.0, 5.0]], unit=True)
+    [[4.0], [0.5, 4.0]]
+    >>> c = np.array
+    >>> cholesky_factor(ARRAY, [[c([4.0, 1.0])], [c([2.0, 2.0]), c([5.0, 3.0])]])
+    Traceback (most recent call last):
+    ...
+    robotik.errors.SingularityError: matrix is not positive definite
+    """
+    check = positive_pivot if pivot is None else pivot
+    L: list[list[Column]] = []
+    for Mi in M:
+        Li: list[Column] = []
+        Wi: list[Column] = [] if unit else Li  # w_ik: L_ik d_k (L D L^T), or L_ik itself (L L^T)
+        for j, Lj in enumerate(L):
+            w = Mi[j] - sum(map(mul, Wi, Lj))
+            if unit:
+                Wi.append(w)
+            Li.append(w / Lj[j])
+        s = Mi[-1]
+        d = s - sum(map(mul, Wi, Li))
+        check(ops, d, s)
+        Li.append(d if unit else ops.sqrt(d))
+        L.append(Li)
+    return L
+
+
+def cholesky_substitute(L: Sequence[Sequence[Column]], b: Sequence[Column], *,
+                        unit: bool = False) -> list[Column]:
+    """``x`` with ``M x = b`` for the factor ``L`` of :func:`cholesky_factor` (same ``unit``).
+
+    Forward :math:`L y = b`, then backward :math:`L^T x = y` (L L^T), or for L D L^T
+    :math:`L^T x = D^{-1} y`: there each :math:`y_i / d_i` is one division, so where M is
+    diagonal every entry of x is one correctly rounded division. The entries of ``b`` may
+    have more axes than those of L where they broadcast (e.g. L's columns with a trailing
+    axis of length 1 and ``b`` rows of k right-hand sides).
+
+    Examples
+    --------
+    >>> cholesky_substitute(cholesky_factor(FLOAT, [[4.0], [2.0, 5.0]]), [4.0, 7.0])
+    [0.375, 1.25]
+    >>> L = cholesky_factor(FLOAT, [[4.0], [2.0, 5.0]], unit=True)
+    >>> cholesky_substitute(L, [4.0, 7.0], unit=True)
+    [0.375, 1.25]
+    """
+    x: list[Column] = []
+    if unit:
+        for Li, bi in zip(L, b):  # noqa: B905 (hot: zip's strict= keyword costs a parse per call)
+            x.append(bi - sum(map(mul, Li, x)))
+        x = [xi / Li[-1] for xi, Li in zip(x, L)]  # noqa: B905
+    else:
+        for Li, bi in zip(L, b):  # noqa: B905
+            x.append((bi - sum(map(mul, Li, x))) / Li[-1])
+    for i in range(len(x) - 1, -1, -1):
+        Li = L[i]
+        xi = x[i] if unit else x[i] / Li[i]
+        x[i] = xi
+        for k in range(i):
+            x[k] = x[k] - Li[k] * xi
+    return x
 
 
 # --------------------------------------------------------------------- code generation

@@ -23,12 +23,21 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Sequence
-from operator import mul
 from typing import TypeAlias, cast
 
 import numpy as np
 
-from robotik._columns import FLOAT, Column, GeneratedKernel, Ops, Traced, TracingOps, trace_kernel
+from robotik._columns import (
+    FLOAT,
+    Column,
+    GeneratedKernel,
+    Ops,
+    Traced,
+    TracingOps,
+    cholesky_substitute,
+    trace_kernel,
+)
+from robotik._columns import cholesky_factor as factor_spd
 from robotik.errors import SingularityError
 from robotik.kinematics import Chain
 
@@ -306,36 +315,21 @@ def full_matrix(lower: Sequence[Sequence[Column]]) -> list[Column]:
     return [lower[i][j] if j <= i else lower[j][i] for i in range(n) for j in range(n)]
 
 
+def _mass_pivot(ops: Ops, d: Column, s: Column) -> None:
+    """The pivot test of :func:`cholesky_factor`: the mass matrix's message."""
+    if ops.any(d <= 0.0):
+        raise SingularityError(NOT_POSITIVE_DEFINITE)
+
+
 def cholesky_factor(ops: Ops, M: Sequence[Sequence[Column]]) -> list[list[Column]]:
     """The Cholesky factor of ``M = L L^T`` from the lower rows of M: the rows of L.
 
-    Row i of either holds entries 0..i. Raises ``SingularityError`` if a pivot is not
-    positive (M not positive definite), for any item of a batch.
+    Row i of either holds entries 0..i: the one factorization
+    :func:`robotik._columns.cholesky_factor`, which raises ``SingularityError``
+    (:data:`NOT_POSITIVE_DEFINITE`) if a pivot is not positive (M not positive definite),
+    for any item of a batch. Solve with :func:`cholesky_substitute`.
     """
-    L: list[list[Column]] = []
-    for Mi in M:
-        Li: list[Column] = []
-        for j, Lj in enumerate(L):
-            Li.append((Mi[j] - sum(map(mul, Li, Lj))) / Lj[j])
-        d = Mi[-1] - sum(map(mul, Li, Li))
-        if ops.any(d <= 0.0):
-            raise SingularityError(NOT_POSITIVE_DEFINITE)
-        Li.append(ops.sqrt(d))
-        L.append(Li)
-    return L
-
-
-def cholesky_substitute(L: Sequence[Sequence[Column]], b: Sequence[Column]) -> list[Column]:
-    """``x`` with ``L L^T x = b`` (L from :func:`cholesky_factor`): forward, then backward."""
-    x: list[Column] = []
-    for Li, bi in zip(L, b):  # noqa: B905 (hot: zip's strict= keyword costs a parse per call)
-        x.append((bi - sum(map(mul, Li, x))) / Li[-1])
-    for i in range(len(x) - 1, -1, -1):
-        Li = L[i]
-        xi = x[i] = x[i] / Li[i]
-        for k in range(i):
-            x[k] = x[k] - Li[k] * xi
-    return x
+    return factor_spd(ops, M, pivot=_mass_pivot)
 
 
 def friction(ops: Ops, chain: Chain, qd: Sequence[Column],
@@ -348,7 +342,7 @@ def friction(ops: Ops, chain: Chain, qd: Sequence[Column],
     inertials = chain.canonical_inertials
     if direction is None:
         direction = [ops.sign(v) for v in qd]
-    return [fv * v + fc * d for fv, fc, v, d in zip(  # noqa: B905 (hot: see cholesky_substitute)
+    return [fv * v + fc * d for fv, fc, v, d in zip(  # noqa: B905 (hot: strict= costs a parse)
         inertials.viscous, inertials.coulomb, qd, direction)]
 
 

@@ -4,9 +4,10 @@ numpy's batched ``matmul`` is quick for contiguous operands but slow when one op
 transposed view, and ``np.linalg.solve`` on a stack of 2x2 matrices spends most of its time
 per matrix. These helpers pick the quick path: ``ndarray.dot`` for single matrices, a stack
 times one matrix as a single BLAS product of the reshaped stack, contiguous transposes,
-LAPACK for one system, and a column-wise (structure of arrays) square-root-free Cholesky
-factorization :math:`S = L D L^T` for stacks of small systems. None of them inverts a
-matrix.
+LAPACK for one system, and for stacks of small systems the square-root-free Cholesky
+factorization :math:`S = L D L^T` on S's entries as columns (structure of arrays): the one
+kernel :func:`robotik._columns.cholesky_factor` (``unit=True``), which the dynamics run as
+:math:`M = L L^T`. None of them inverts a matrix.
 
 The gain solves are square-root free on purpose, and divide by the diagonal last: where S is
 diagonal (a scalar measurement, or independent measurement components) every gain entry is
@@ -23,10 +24,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from robotik._columns import ARRAY, Column, Ops, cholesky_factor, cholesky_substitute
 from robotik.errors import SingularityError
 
 FloatArray = NDArray[np.float64]
-
 
 
 @cache
@@ -159,15 +160,47 @@ def _lu_solve(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
         raise _singular(what) from None
 
 
+class _NotDefiniteError(Exception):
+    """A pivot of S = L D L^T failed the relative test (raised by :func:`_relative_pivot`)."""
+
+
+def _relative_pivot(ops: Ops, d: Column, s: Column) -> None:
+    """The pivot test of the stack solves: ``d_j > _PIVOT S_jj`` for every item."""
+    if not np.all(d > _PIVOT * s):
+        raise _NotDefiniteError
+
+
+def _ldl_columns(S: FloatArray, b: list[FloatArray], what: tuple[str, str]
+                 ) -> list[Column] | None:
+    """``x`` with ``S x = b`` for a stack S (..., m, m) and the rows ``b_i`` (..., k) of the
+    right-hand sides: the one square-root-free kernel :func:`robotik._columns.cholesky_factor`
+    (``unit=True``) on S's entries, each a column over the stack with a trailing axis for the
+    k right-hand sides. Raises :class:`SingularityError` if a pivot fails the relative test
+    and S is singular to rounding (:func:`_rounding_singular`); None if S is clearly not
+    positive definite (the caller solves by LU).
+    """
+    m = S.shape[-1]
+    lower = [[S[..., i, j, None] for j in range(i + 1)] for i in range(m)]
+    try:
+        L = cholesky_factor(ARRAY, lower, unit=True, pivot=_relative_pivot)
+    except _NotDefiniteError:
+        if (S.diagonal(axis1=-2, axis2=-1) > 0).all() and _rounding_singular(S):
+            raise _singular(what) from None
+        return None
+    return cholesky_substitute(L, b, unit=True)
+
+
 def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
     """``B S^-1`` for B (..., k, m) and symmetric positive definite S (..., m, m).
 
     The gain ``K = P H^T S^-1``, square-root free, so that where S is diagonal every entry
-    is one correctly rounded division: for m = 1 a division; for m = 2 the factorization
-    :math:`S = L D L^T` (on Python floats for one filter, column by column on a whole stack,
-    the same formulas); for a stack with m = 3, 4 :func:`solve_spd`; otherwise an LU solve of
-    S scaled to a unit diagonal, the diagonal divided out last (LAPACK's triangular solves
-    multiply by reciprocals, which a division avoids).
+    is one correctly rounded division: for m = 1 a division; for a stack with m = 2..4 the
+    factorization :math:`S = L D L^T` of :func:`robotik._columns.cholesky_factor` on the
+    columns of the stack (as :func:`solve_spd`); for one filter with m = 2 the same formulas
+    written out on Python floats (the kernel's loops would cost several times this solve in
+    a single filter step); otherwise an LU solve of S scaled to a unit diagonal, the
+    diagonal divided out last (LAPACK's triangular solves multiply by reciprocals, which a
+    division avoids).
     Raises :class:`robotik.errors.SingularityError` for a singular S, also for one singular
     only to rounding (for m >= 2: a relative pivot of rounding size; e.g. R = 0 with more
     measurement components than states), whose gain would have no correct digit.
@@ -179,7 +212,8 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
             if S[0, 0] > 0:
                 out = B / S
                 return out
-        elif m == 2:  # S = L D L^T on Python floats, the stack's formulas below row by row
+        elif m == 2:  # S = L D L^T on Python floats, the kernel's formulas written out (a
+            # call of cholesky_factor/cholesky_substitute per row of B costs ~5x this)
             (s11, _), (s21, s22) = S.tolist()
             if s11 > 0:
                 l21 = s21 / s11
@@ -188,7 +222,7 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
                     flat = []  # (a flat list converts quicker than a list of rows)
                     for b1, b2 in B.tolist():
                         x2 = (b2 - l21 * b1) / d
-                        flat.append((b1 - s21 * x2) / s11)
+                        flat.append(b1 / s11 - l21 * x2)
                         flat.append(x2)
                     out = np.array(flat).reshape(B.shape)
                     return out
@@ -216,28 +250,15 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
             return out
         result = _lu_solve(S, tr(B)).swapaxes(-1, -2)
         return result
-    if B.ndim > 2 and m == 2:
-        s11 = S[..., 0, 0]
-        if (s11 > 0).all():
-            # L = [[1, 0], [l21, 1]], D = diag(s11, d); X S = B for the columns x1, x2 of X
-            s21, s22 = S[..., 1, 0], S[..., 1, 1]
-            l21 = s21 / s11
-            d = s22 - l21 * s21
-            tol = _PIVOT * s22
-            if (d > tol).all():
-                b1, b2 = B[..., 0], B[..., 1]
-                x2 = b2 - l21[..., None] * b1
-                x2 /= d[..., None]
-                x1 = b1 - s21[..., None] * x2
-                x1 /= s11[..., None]
-                out = np.empty((*x1.shape, 2))
-                out[..., 0] = x1
-                out[..., 1] = x2
-                return out
-            if (np.abs(d) <= tol).any():  # singular to rounding (as for one filter above)
-                raise _singular(_S_HINT)
-    if B.ndim > 2 and 0 < m <= 4:
-        return tr(solve_spd(S, tr(B)))
+    if B.ndim > 2 and 0 < m <= 4:  # X S = B, i.e. S X^T = B^T: B's columns are the rows
+        x = _ldl_columns(S, [B[..., i] for i in range(m)], _S_HINT)
+        if x is None:
+            result = _lu_solve(S, tr(B)).swapaxes(-1, -2)
+            return result
+        out = np.empty((*np.shape(x[0]), m))
+        for i, xi in enumerate(x):
+            out[..., i] = xi
+        return out
     # Y (D^-1 S) = B with D = diag(S), then K = Y D^-1; (D^-1 S)^T = S D^-1 (S symmetric)
     scale = S.diagonal(axis1=-2, axis2=-1)[..., None, :]
     if not (scale > 0).all():
@@ -253,11 +274,12 @@ def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
     """``S^-1 B`` for symmetric positive definite S (..., m, m) and B (..., m, k).
 
     One 2-D system: a Cholesky solve (LAPACK ``dposv``). A stack with m <= 4: the
-    square-root-free Cholesky factorization :math:`S = L D L^T`, entry by entry on the whole
-    stack. Raises :class:`robotik.errors.SingularityError` when S is singular, also when
-    only to rounding (a relative pivot of rounding size, or an S indefinite only by
-    rounding, see :func:`_rounding_singular`); a clearly indefinite S (and m > 4 on a stack)
-    is solved by LU.
+    square-root-free Cholesky factorization :math:`S = L D L^T` of
+    :func:`robotik._columns.cholesky_factor`, entry by entry on the whole stack. Raises
+    :class:`robotik.errors.SingularityError` when S is singular, also when only to rounding
+    (a relative pivot of rounding size, or an S indefinite only by rounding, see
+    :func:`_rounding_singular`); a clearly indefinite S (and m > 4 on a stack) is solved by
+    LU.
     """
     if S.ndim == 2 and B.ndim == 2 and S.size:
         factor, X, info = _dposv(S, B)
@@ -277,34 +299,9 @@ def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
             raise _singular(what)
         return _lu_solve(S, B, what)
     shape = np.broadcast_shapes(S.shape[:-2], B.shape[:-2])
-    # S = L D L^T entry by entry (L unit lower triangular), each entry an array over the batch
-    L: list[list[FloatArray]] = [[] for _ in range(m)]
-    D: list[FloatArray] = []
-    for j in range(m):
-        d = S[..., j, j] - sum((L[j][k] ** 2 * D[k] for k in range(j)), start=np.zeros(()))
-        if not (d > _PIVOT * S[..., j, j]).all():
-            if (S.diagonal(axis1=-2, axis2=-1) > 0).all() and _rounding_singular(S):
-                raise _singular(what)
-            return _lu_solve(np.broadcast_to(S, (*shape, m, m)),
-                             np.broadcast_to(B, (*shape, *B.shape[-2:])), what)
-        D.append(d)
-        for i in range(j + 1, m):
-            s = S[..., i, j] - sum((L[i][k] * L[j][k] * D[k] for k in range(j)),
-                                   start=np.zeros(()))
-            L[i].append(s / d)
-        L[j].append(np.ones(()))
-    # forward L Y = B, scale by D, back L^T X = Y (rows are (..., k) arrays)
-    Y: list[FloatArray] = []
-    for i in range(m):
-        r = B[..., i, :]
-        for k in range(i):
-            r = r - L[i][k][..., None] * Y[k]
-        Y.append(r)
-    rows: list[FloatArray] = [np.zeros(())] * m
-    for i in range(m - 1, -1, -1):
-        r = Y[i] / D[i][..., None]
-        for k in range(i + 1, m):
-            r = r - L[k][i][..., None] * rows[k]
-        rows[i] = r
-    out = np.stack(rows, axis=-2)
+    x = _ldl_columns(S, [B[..., i, :] for i in range(m)], what)
+    if x is None:
+        return _lu_solve(np.broadcast_to(S, (*shape, m, m)),
+                         np.broadcast_to(B, (*shape, *B.shape[-2:])), what)
+    out = np.stack(x, axis=-2)
     return np.broadcast_to(out, (*shape, *out.shape[-2:])) if out.shape[:-2] != shape else out
