@@ -30,8 +30,10 @@ with ``motion_k`` a rotation about (revolute) or a translation along (prismatic)
 from __future__ import annotations
 
 import math
+import os
+import sys
 import warnings
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from functools import cached_property
 from typing import Any, Protocol, TypeAlias
@@ -58,6 +60,13 @@ GEOMETRY_FIELDS = ("placements", "axes", "prismatic", "offsets", "flange", "base
 #: a non-physical inertia (a principal moment below -tol) does not.
 INERTIA_RTOL = 1e-6
 INERTIA_ATOL = 1e-12
+#: revolute position limits with a magnitude between these look like degrees: above two
+#: turns (4 pi = 720 deg; real joints reach 2 pi, ABB's axis 6 400 deg, ANYmal 3 pi, Solo
+#: 10 rad), below 1e4 (larger ones stand for "unlimited", as example_robot_data's 1e16)
+DEGREES_LIMIT_BAND = (4.0 * math.pi * (1.0 + 1e-9), 1e4)
+#: the robotik package directory: warnings about a chain's data point at the first caller
+#: outside it (the constructors of robots and models call each other)
+_PACKAGE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 FloatArray = NDArray[np.float64]
 
@@ -94,7 +103,8 @@ class Chain:
     viscous, coulomb : array_like, shape (n,), optional
         Joint friction coefficients (zeros by default), >= 0.
     lower, upper : array_like, shape (n,), optional
-        Joint position limits (rad or m), ``lower <= upper``; ``-inf``/``inf`` by default.
+        Joint position limits (rad or m), ``lower <= upper``, ``lower < inf`` and
+        ``upper > -inf``; unlimited (``-inf``/``inf``) by default.
     velocity_limits, effort_limits : array_like, shape (n,), optional
         Joint speed (rad/s or m/s) and effort (N m or N) limits, >= 0; ``inf`` by default.
     names : sequence of str, optional
@@ -105,8 +115,20 @@ class Chain:
     ValueError
         Naming the argument, for wrong shapes, NaN or inf, non-unit axes, joint types other
         than booleans or 0/1, transforms that are not rigid, limits with NaN or
-        ``lower > upper``, negative speed or effort limits, or inertials that are not
-        physical (naming the link, see :func:`check_inertials`).
+        ``lower > upper``, a lower limit of ``+inf`` or an upper limit of ``-inf`` (no joint
+        value would lie within them), negative speed or effort limits, or inertials that are
+        not physical (naming the link, see :func:`check_inertials`).
+
+    Warns
+    -----
+    DegreesWarning
+        If a finite position limit of a revolute joint has a magnitude above 4 pi (two
+        turns, 720 deg) and below 1e4 (:data:`DEGREES_LIMIT_BAND`): a limit in degrees by
+        mistake (``upper=170`` would be 27 turns). Real joints stay below: 2 pi (UR), 400 deg
+        (ABB axis 6), 3 pi (ANYmal), 10 rad (Solo); a magnitude of 1e4 or more stands for
+        "unlimited" (example_robot_data writes 1e16). The limits are kept as given: a joint
+        that truly turns further may ignore the warning. A chain derived from a checked one
+        (:meth:`replace`, a copy, a pickle) warns only about limits that changed.
 
     Examples
     --------
@@ -119,6 +141,13 @@ class Chain:
     Traceback (most recent call last):
     ...
     ValueError: Expected prismatic with booleans (or 0/1), got ['P']
+    >>> import warnings
+    >>> with warnings.catch_warnings(record=True) as w:
+    ...     warnings.simplefilter("always")
+    ...     c = Chain(placements=[np.eye(4)], axes=[[0, 0, 1]], prismatic=[False],
+    ...               lower=[-170], upper=[170], names=["elbow"])
+    >>> print(w[0].message)  # doctest: +ELLIPSIS
+    lower of joint 1 (elbow) = -170, upper of joint 1 (elbow) = 170: looks like degrees ...
     """
 
     placements: FloatArray
@@ -158,7 +187,10 @@ class Chain:
         effort_limits: ArrayLike | None = None,
         *,
         names: Sequence[str] | None = None,
+        _checked: Mapping[str, ArrayLike] | None = None,
     ) -> None:
+        # _checked (internal; replace and unpickling): the arrays of a chain already checked;
+        # only position limits that differ from its warn as degrees
         placements_a = check_array(placements, "placements", (None, 4, 4), batch=False)
         check_transform(placements_a, name="placements")
         n = placements_a.shape[0]
@@ -206,6 +238,7 @@ class Chain:
         _check_inertial_arrays(values, labels)
         for key, value in values.items():
             object.__setattr__(self, key, _readonly(value))
+        _warn_if_degree_limits(values, labels, _checked)
 
     @cached_property
     def n_joints(self) -> int:
@@ -293,8 +326,9 @@ velocity_limits, effort_limits
             raise TypeError(f"Chain has no array {unknown[0]!r}; its arrays are "
                             f"{', '.join(fields)}")
         values: dict[str, Any] = {k: getattr(self, k) for k in fields}
+        checked = dict(values)
         values.update(changes)
-        new = Chain(**values, names=names)
+        new = Chain(**values, names=names, _checked=checked)
         if not any(k in GEOMETRY_FIELDS for k in changes):
             cache = vars(self)
             cache.setdefault("kernels", ChainKernels(self))  # built lazily, shared by both
@@ -303,10 +337,16 @@ velocity_limits, effort_limits
                     vars(new)[key] = cache[key]
         return new
 
-    def __reduce__(self) -> tuple[type[Chain], tuple[Any, ...]]:
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
         # pickle and deepcopy through __init__, so copies are checked and read-only too (and
         # the cached derived data is recomputed, not copied)
-        return (Chain, tuple(getattr(self, k) for k in self.__dataclass_fields__))
+        return (_restore, (tuple(getattr(self, k) for k in self.__dataclass_fields__),))
+
+
+def _restore(arrays: tuple[Any, ...]) -> Chain:
+    """Unpickle (or deep-copy) a chain: checked again, no second degrees warning."""
+    values = dict(zip(Chain.__dataclass_fields__, arrays, strict=True))
+    return Chain(**values, _checked=values)
 
 
 #: Cached properties of a chain that depend on its :data:`GEOMETRY_FIELDS` only.
@@ -382,7 +422,54 @@ def _check_limits(n: int, labels: list[str], **limits: ArrayLike | None) -> dict
         if np.any(out[key] < 0):
             i = int(np.argmax(out[key] < 0))
             raise ValueError(f"Expected {key} >= 0, got {labels[i]}: {out[key][i]}")
+    for key, empty in (("lower", np.inf), ("upper", -np.inf)):
+        if np.any(out[key] == empty):
+            i = int(np.argmax(out[key] == empty))
+            raise ValueError(
+                f"Expected {key} {'< inf' if key == 'lower' else '> -inf'}, got {labels[i]}: "
+                f"{out[key][i]} (no joint value would lie within the limits); an unlimited "
+                f"joint has lower = -inf and upper = inf")
     return out
+
+
+def _degree_like_limits(values: Mapping[str, Any]) -> dict[tuple[str, int], float]:
+    """The revolute position limits (by ``(key, joint index)``) whose magnitude lies in
+    :data:`DEGREES_LIMIT_BAND`, from the arrays ``lower``, ``upper``, ``prismatic``."""
+    low, high = DEGREES_LIMIT_BAND
+    prismatic = np.asarray(values["prismatic"]).tolist()
+    return {(key, i): v for key in ("lower", "upper")
+            for i, v in enumerate(np.asarray(values[key], dtype=float).tolist())
+            if not prismatic[i] and low < abs(v) < high}
+
+
+def _warn_if_degree_limits(values: Mapping[str, Any], labels: list[str],
+                           checked: Mapping[str, ArrayLike] | None) -> None:
+    """Warn (:class:`~robotik.errors.DegreesWarning`, at the caller outside robotik) for
+    checked revolute limits that look like degrees, except those already in ``checked``
+    (the same value of the same revolute joint of a chain checked before)."""
+    suspicious = _degree_like_limits(values)
+    if suspicious and checked is not None and np.shape(checked["prismatic"]) == (len(labels),):
+        known = _degree_like_limits(checked)  # a chain of as many joints, checked before
+        suspicious = {k: v for k, v in suspicious.items() if known.get(k) != v}
+    if not suspicious:
+        return
+    what = [f"{key} of {labels[i]} = {v:.4g}" for (key, i), v in suspicious.items()]
+    more = f" and {len(what) - 3} more" if len(what) > 3 else ""
+    _warn_at_caller(
+        f"{', '.join(what[:3])}{more}: looks like degrees (more than two turns, 4 pi = "
+        f"12.57 rad); revolute joint limits are in radians (in URDF too): pass np.radians of "
+        f"the limits. A joint that truly turns that far may ignore this DegreesWarning",
+        DegreesWarning)
+
+
+def _warn_at_caller(message: str, category: type[Warning]) -> None:
+    """``warnings.warn`` pointing at the first caller outside the robotik package (robot
+    and model constructors call each other, so a fixed stacklevel would point into them)."""
+    level, frame = 2, sys._getframe(1)  # the caller of this function is at stacklevel 2
+    while (os.path.abspath(frame.f_code.co_filename).startswith(_PACKAGE + os.sep)
+           and frame.f_back is not None):
+        level, frame = level + 1, frame.f_back
+    warnings.warn(message, category, stacklevel=level)
 
 
 def _check_inertial_arrays(values: dict[str, Any], labels: list[str]) -> None:

@@ -440,8 +440,8 @@ def robot_fields_from_dh(
                           inertias=inertias, viscous=viscous, coulomb=coulomb, lower=lower,
                           upper=upper, velocity_limits=velocity_limits,
                           effort_limits=effort_limits, names=names)
-    # the position limits are on the chain already; given to SerialRobot too, they get its
-    # checks of given limits (a limit in degrees warns)
+    # the position limits are on the chain already (it checked them: a limit in degrees warns
+    # there); given to SerialRobot too, the same values do not warn again
     return {"chain": chain, "name": name, "joint_names": tuple(joint_names), "dh": table,
             "lower": lower, "upper": upper, "opw_parameters": opw_parameters}
 

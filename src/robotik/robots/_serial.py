@@ -9,8 +9,6 @@ from __future__ import annotations
 
 import math
 import os
-import sys
-import warnings
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal
@@ -20,8 +18,8 @@ from numpy.typing import ArrayLike, NDArray
 
 from robotik import kinematics
 from robotik._validation import check_array, check_scalar
-from robotik.errors import DegreesWarning
 from robotik.kinematics import Chain, OPWParameters
+from robotik.kinematics._chain import DEGREES_LIMIT_BAND  # noqa: F401 (kept importable here)
 
 from . import _describe, _dh, _urdf
 from ._dh import DHTable
@@ -33,11 +31,6 @@ if TYPE_CHECKING:
 __all__ = ["SerialRobot"]
 
 FloatArray = NDArray[np.float64]
-#: revolute position limits with a magnitude between these look like degrees: above two
-#: turns (4 pi = 720 deg; real joints reach 2 pi, ABB's axis 6 400 deg, ANYmal 3 pi, Solo
-#: 10 rad), below 1e4 (larger ones stand for "unlimited", as example_robot_data's 1e16)
-DEGREES_LIMIT_BAND = (4.0 * math.pi * (1.0 + 1e-9), 1e4)
-_HERE = os.path.dirname(os.path.abspath(__file__))
 
 
 @dataclass(frozen=True, eq=False, repr=False, init=False)
@@ -139,12 +132,11 @@ class SerialRobot:
             raise ValueError(f"Expected dh with {n} rows, got {dh.n_joints}")
         # the limits live on the chain (the kernels read them there); given ones replace the
         # chain's, and the chain's checks run again with the joint names in the messages
+        # (limits that look like degrees warn, once: only those the chain did not have)
         limits = {key: value for key, value in (
             ("lower", lower), ("upper", upper), ("velocity_limits", velocity_limits),
             ("effort_limits", effort_limits)) if value is not None}
         chain = chain.replace(names=names, **limits)
-        if lower is not None or upper is not None:
-            _check_position_limits(chain, names, [k for k in ("lower", "upper") if k in limits])
         if opw_parameters is not None:
             _check_opw_parameters(chain, opw_parameters, name)
         visuals = tuple(visuals)
@@ -823,40 +815,6 @@ def _joint_names(joint_names: Sequence[str], n: int) -> tuple[str, ...]:
     if repeated:
         raise ValueError(f"Expected distinct joint_names, got {repeated} more than once")
     return names
-
-
-def _check_position_limits(chain: Chain, names: tuple[str, ...], keys: list[str]) -> None:
-    """Refuse a lower limit of +inf or an upper one of -inf (no value lies within); warn
-    (:class:`~robotik.errors.DegreesWarning`) for revolute limits that look like degrees
-    (magnitude in :data:`DEGREES_LIMIT_BAND`). Construction only, never on a hot path."""
-    low, high = DEGREES_LIMIT_BAND
-    suspicious = []
-    for key in keys:
-        empty = math.inf if key == "lower" else -math.inf
-        for i, v in enumerate(getattr(chain, key).tolist()):
-            if v == empty:
-                raise ValueError(
-                    f"Expected {key} {'< inf' if key == 'lower' else '> -inf'}, got joint "
-                    f"{i + 1} ({names[i]}): {v} (no joint value would lie within the limits); "
-                    f"an unlimited joint has lower = -inf and upper = inf")
-            if not chain.prismatic[i] and low < abs(v) < high:
-                suspicious.append(f"{key} of joint {i + 1} ({names[i]}) = {v:.4g}")
-    if suspicious:
-        more = f" and {len(suspicious) - 3} more" if len(suspicious) > 3 else ""
-        _warn_at_caller(
-            f"{', '.join(suspicious[:3])}{more}: looks like degrees (more than two turns, 4 pi = "
-            f"12.57 rad); revolute joint limits are in radians (in URDF too): pass "
-            f"np.radians of the limits. A joint that truly turns that far may ignore this "
-            f"DegreesWarning", DegreesWarning)
-
-
-def _warn_at_caller(message: str, category: type[Warning]) -> None:
-    """``warnings.warn`` pointing at the first caller outside ``robotik.robots`` (the
-    constructors call each other, so a fixed stacklevel would point into them)."""
-    level, frame = 2, sys._getframe(1)  # the caller of this function is at stacklevel 2
-    while os.path.dirname(frame.f_code.co_filename) == _HERE and frame.f_back is not None:
-        level, frame = level + 1, frame.f_back
-    warnings.warn(message, category, stacklevel=level)
 
 
 def _same_dh_geometry(old: Chain, new: object) -> bool:
