@@ -288,3 +288,17 @@ def test_huge_python_ints_are_value_errors() -> None:
     with pytest.raises(ValueError, match="Expected d to be a numeric array, got int"):
         check_array(10**400, "d")
     assert check_scalar(-(2**1023), "mass") == -(2.0**1023)
+
+
+def test_single_item_path_refuses_bool_and_text_arrays_inside_lists() -> None:
+    # the fast single-item path (robotik._columns.single) read np.array(True) inside a list
+    # as 1.0; it now leaves it to the full check, which names it
+    from robotik.models import irb1100
+
+    robot = irb1100()
+    for bad in (np.array(True), np.array("0.5")):
+        with pytest.raises(ValueError, match="Expected q to be a numeric array"):
+            robot.forward_kinematics([bad, 0.0, 0.0, 0.0, 0.0, 0.0])
+    # a 0-d float array stays a number: the same pose as the float
+    np.testing.assert_array_equal(robot.forward_kinematics([np.array(0.5), 0, 0, 0, 0, 0]),
+                                  robot.forward_kinematics([0.5, 0, 0, 0, 0, 0]))

@@ -315,8 +315,10 @@ _NUMBER_TYPES = frozenset({int, np.float64, np.float32, np.int64, np.int32})
 
 def _number(v: object) -> float:
     """``float(v)`` for an entry of a list, but TypeError for a bool or text (which float()
-    would read as 1.0 or the number written): the caller's validation then names it."""
-    if isinstance(v, (bool, np.bool_, str, bytes)):
+    would read as 1.0 or the number written), also for an array of bools or text (a 0-d
+    ``np.array(True)``): the caller's validation then names it."""
+    if isinstance(v, (bool, np.bool_, str, bytes)) or (
+            isinstance(v, np.ndarray) and v.dtype.kind not in "fiu"):
         raise TypeError(v)
     return float(v)  # type: ignore[arg-type]
 

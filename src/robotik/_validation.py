@@ -8,6 +8,7 @@ so these are refused as numbers (see :func:`check_array`).
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 from typing import Any
@@ -114,9 +115,8 @@ def check_array(
         input that numpy would read as a number although it is none: a bool (1.0), a
         string or bytes (``"1.5"`` as 1.5), None (NaN; with a ``tail`` the message names the
         shape that was due), an array of dtype bool, str or bytes, and an object array or
-        list with such an entry. A list whose entries are all bools
-        or any of whose entries is a string is refused too (numpy's dtype for it says so);
-        a bool among numbers, ``[1.0, True]``, is read by numpy as a number and not seen.
+        a (nested) list or tuple with such an entry, also a bool among numbers (``[1.0,
+        True]``, which numpy reads as ``[1.0, 1.0]``; see :func:`bool_entry`).
 
     Examples
     --------
@@ -134,11 +134,20 @@ def check_array(
     Traceback (most recent call last):
     ...
     ValueError: Expected q to be a numeric array, got list with string entries (dtype <U1)
+    >>> check_array([0.5, True], "z")
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected z to be a numeric array, got list with entry bool True
     """
     try:
         arr = np.asarray(x)  # numpy's own reading first: its dtype tells bools and text apart
     except (TypeError, ValueError, OverflowError) as exc:  # (a ragged list, ...)
         raise ValueError(f"Expected {name} to be a numeric array, got {_describe(x)}") from exc
+    if isinstance(x, (list, tuple)) and arr.dtype.kind in "fiu":
+        bad = bool_entry(x)  # (numpy read every entry as a number, a bool among them too)
+        if bad is not None:
+            raise ValueError(f"Expected {name} to be a numeric array, got {_describe(x)} with "
+                             f"entry {bad}")
     tail = tuple(tail)
     if arr.dtype is not _FLOAT64:  # (one test on the usual float64 input)
         if arr.dtype.kind in "iu":
@@ -169,6 +178,48 @@ _FLOAT64 = np.dtype(np.float64)
 _NOT_NUMBERS = (bool, np.bool_, str, bytes, type(None))
 
 _KIND_NOUNS = {"b": "bool", "U": "string", "S": "bytes"}
+
+#: entry types of a list that are numbers without a further look (as Python's and numpy's
+#: usual float and int types)
+_PLAIN_NUMBERS = frozenset({float, int, np.float64, np.float32, np.int64, np.int32})
+_SEQUENCES = frozenset({list, tuple})
+
+
+def bool_entry(x: list[Any] | tuple[Any, ...]) -> str | None:
+    """The first bool among the entries of a (nested) list or tuple, described for a
+    message (``"bool True"``), or None if it has none.
+
+    numpy reads a list of numbers with a bool among them as numbers (``[1.0, True]`` as
+    ``[1.0, 1.0]``, ``[2, np.False_]`` as ``[2, 0]``), so its dtype does not show the bool;
+    entries counted as bools are ``bool``, ``np.bool_`` and arrays of dtype bool. A list of
+    plain floats and ints (or of nested lists of them) costs a pass over the entry types
+    (about 0.2 us for a few entries, 20 ns an entry for many).
+
+    Examples
+    --------
+    >>> bool_entry([1.0, 2]) is None, bool_entry([[0.5, 1.0], (2.0, np.True_)])
+    (True, 'bool True')
+    """
+    # the usual list of numbers, or of lists of numbers: one C-level pass over the entry
+    # types of each level (about 20 ns an entry)
+    level: Any = x
+    types = set(map(type, level))
+    while types and types <= _SEQUENCES:
+        types = set(map(type, itertools.chain.from_iterable(level)))
+        if types and types <= _SEQUENCES:  # (one more level: flatten this one)
+            level = list(itertools.chain.from_iterable(level))
+    if types <= _PLAIN_NUMBERS:
+        return None
+    for v in x:
+        if isinstance(v, (bool, np.bool_)):
+            return _describe(v)
+        if isinstance(v, (list, tuple)):
+            bad = bool_entry(v)
+            if bad is not None:
+                return bad
+        elif isinstance(v, np.ndarray) and v.dtype.kind == "b":
+            return _describe(v)
+    return None
 
 
 def _describe(x: Any) -> str:

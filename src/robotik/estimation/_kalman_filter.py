@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from typing import NamedTuple
+from typing import Any, NamedTuple, cast
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import single
-from robotik._validation import all_finite
+from robotik._validation import all_finite, bool_entry, check_array
 
 from ._base import _FLOAT64, FilterBase, measurement_or_nan, new_history
 from ._checks import check_covariance, check_matrix, check_not_column, check_state
@@ -285,18 +285,19 @@ class KalmanFilter(FilterBase):
         """``z`` as a float array if it is complete and finite with the filter's shape, else
         None (then :func:`measurement_or_nan` validates it and marks missing components)."""
         if not self._x.ndim == 1:
-            try:
-                zf = np.asarray(z)
-            except (TypeError, ValueError):
+            if z is None:  # (a skipped correction)
                 return None
-            if zf.dtype.kind not in "fiu":  # (bools, text: refused by measurement_or_nan)
-                return None
-            zf = zf.astype(np.float64, copy=False)
+            # (check_array refuses bools, also among numbers in a list, text and None entries)
+            zf = z if type(z) is np.ndarray and z.dtype is _FLOAT64 else check_array(
+                z, "z", finite=False)
             return zf if zf.shape == self._zshape and zf.size and all_finite(zf) else None
         values = single(z, self._zshape)
         if not values:  # (also m = 0: no measurement, recorded as a skip)
             return None
-        return z if type(z) is np.ndarray and z.dtype == np.float64 else np.array(values)
+        if type(z) is np.ndarray:
+            return z if z.dtype == np.float64 else np.array(values)
+        # (single reads a 0-d bool array entry, [np.array(True), 1.0], as a number)
+        return None if bool_entry(cast(list[Any], z)) is not None else np.array(values)
 
 
 class SmoothedRun(NamedTuple):
