@@ -43,6 +43,9 @@ class Case:
     scaling: Callable[[int], Callable[[], Any]] | None = field(default=None, repr=False)
     sizes: tuple[int, ...] = ()
     size_unit: str = ""
+    #: robotik's callable measures itself and returns its time in seconds (a latency
+    #: timed inside a browser page, where the call's own round trip is not the quantity)
+    self_timed: bool = False
 
 
 def fit_exponent(sizes: tuple[int, ...], times: list[float]) -> float:
@@ -86,6 +89,13 @@ def run_case(case: Case, *, quick: bool = False) -> dict[str, Any]:
     if case.setup is not None:
         case.setup()
     min_total, repeat = (0.05, 3) if quick else (0.2, 5)
+    if case.self_timed:  # the best of the times the callable reports
+        t = min(float(case.robotik()) for _ in range(2 * repeat))
+        ok = case.max_seconds is None or t / case.per <= case.max_seconds
+        return {"name": case.name, "robotik": t, "reference": None, "ref_name": "",
+                "ratio": None, "target": None, "max_seconds": case.max_seconds,
+                "max_extra_seconds": None, "per": case.per, "ok": ok, "note": case.note,
+                "scaling": None}
     t_r_timer, n_r = _timer(case.robotik, min_total)
     timers = [(t_r_timer, n_r)]
     if case.reference is not None:

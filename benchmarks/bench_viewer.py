@@ -9,7 +9,13 @@ No other library offers these to compare with, so the targets are the issue's ab
   into the page's slider field to the first rendered frame whose pixels show the moved arm
   (Python callback, scene update over the websocket and rendering included), goal <= 50 ms
   for the 6R arm with meshes (the UR5's URDF meshes). Each call is one such round trip,
-  measured from Python around a page-side wait for the changed frame.
+  timed in the page (``performance.now()``, from the input event to the changed frame; the
+  call's own overhead, e.g. reading the frame before the change, is not counted);
+- the part of that latency before the rendering: from the input event to the viewer's
+  flush of the scene update (the websocket message, the Python callback with forward
+  kinematics and read-out, the scene nodes), timed on the system clock that the page and
+  Python share. With software WebGL the frame itself takes hundreds of milliseconds for
+  the UR5's meshes; a graphics card draws it in a few.
 
 The browser and the viewer are started once (case setup) and closed at exit.
 """
@@ -80,6 +86,7 @@ class _BrowserSession:
             project,
             set_camera,
             slider_latency,
+            slider_update_latency,
             wait_for_frames,
         )
 
@@ -95,9 +102,15 @@ class _BrowserSession:
                 region = [int(u) - 60, int(v) - 60, 120, 120]
                 ready.put(None)
                 while (job := self.jobs.get()) is not None:
-                    value, answer = job
-                    answer.put(float(slider_latency(page, "shoulder_pan_joint (deg)", [value],
-                                                    region, timeout=30.0)[0]))
+                    value, rendered, answer = job
+                    label = "shoulder_pan_joint (deg)"
+                    try:
+                        answer.put(float((slider_latency(page, label, [value], region,
+                                                         timeout=30.0) if rendered
+                                          else slider_update_latency(
+                                              page, viewer, label, [value], timeout=30.0))[0]))
+                    except Exception as exc:  # to the caller waiting for the answer
+                        answer.put(exc)
         except BaseException as exc:  # reported to the caller waiting for the page
             ready.put(exc)
 
@@ -114,12 +127,22 @@ class _BrowserSession:
             raise RuntimeError(f"the browser session did not start: {error}") from error
 
     def latency(self, value: float) -> float:
-        answer: queue.Queue[float] = queue.Queue()
-        self.jobs.put((value, answer))
+        """Slider input to the first frame that shows the change (s)."""
+        return self._ask(value, True)
+
+    def update_latency(self, value: float) -> float:
+        """Slider input to the viewer's scene update sent to the page (s)."""
+        return self._ask(value, False)
+
+    def _ask(self, value: float, rendered: bool) -> float:
+        answer: queue.Queue[Any] = queue.Queue()
+        self.jobs.put((value, rendered, answer))
         ms = answer.get()
+        if isinstance(ms, Exception):
+            raise RuntimeError(f"the viewer page did not answer: {ms}") from ms
         if ms < 0:
             raise RuntimeError("the viewer page did not show the slider change")
-        return ms
+        return ms / 1000.0
 
     def close(self) -> None:
         if self.thread is not None:
@@ -137,12 +160,17 @@ def make_cases(quick: bool) -> list[Case]:
     arm_move = _Slider(arm.sliders[1].set_val, (25.0, 35.0))
     delta_move = _Slider(delta.sliders[0].set_val, (20.0, -20.0))
     ur5_move = _Slider(BROWSER.latency, (5.0, -5.0))
+    # (other values than the row above: every call is a change, whichever row ran last)
+    ur5_update = _Slider(BROWSER.update_latency, (10.0, -10.0))
     return [
         Case("teach: slider to redraw, IRB 1100 (6R)", robotik=arm_move, max_seconds=0.030,
              setup=arm.figure.canvas.draw, note="blitted, Agg canvas"),
         Case("teach: slider to redraw, Delta robot", robotik=delta_move, max_seconds=0.030,
              setup=delta.figure.canvas.draw, note="legs by IK"),
         Case("viewer: slider to scene in the browser, UR5 with meshes", robotik=ur5_move,
-             max_seconds=0.050, setup=BROWSER.start,
+             max_seconds=0.050, setup=BROWSER.start, self_timed=True,
              note="headless Chromium, software WebGL"),
+        Case("viewer: slider to scene update sent, UR5 with meshes", robotik=ur5_update,
+             max_seconds=0.050, setup=BROWSER.start, self_timed=True,
+             note="input event to the viewer's flush; the frame rendering follows"),
     ]

@@ -74,3 +74,14 @@ def test_instruction_counts_run_a_case_and_read_callgrinds_report(capsys) -> Non
     assert collected("==42== Events    : Ir\n==42== Collected : 123456789\n") == 123456789
     with pytest.raises(RuntimeError, match="no instruction count"):
         collected("valgrind: command not found")
+
+
+def test_a_self_timed_case_reports_the_best_time_it_measured() -> None:
+    from benchmarks._harness import Case, run_case
+
+    reported = iter([0.04, 0.02, 0.03] * 10)
+    row = run_case(Case("self-timed", lambda: next(reported), max_seconds=0.025,
+                        self_timed=True), quick=True)
+    assert row["robotik"] == 0.02 and row["reference"] is None and row["ok"]
+    row = run_case(Case("too slow", lambda: 0.04, max_seconds=0.025, self_timed=True))
+    assert row["robotik"] == 0.04 and not row["ok"]

@@ -28,6 +28,7 @@ __all__ = [
     "set_camera",
     "set_slider",
     "slider_latency",
+    "slider_update_latency",
     "wait_for_frames",
 ]
 
@@ -316,6 +317,42 @@ def slider_latency(page: Any, label: str, values: Sequence[float],
         region = (0, 0, int(size[0]), int(size[1]))
     out = [page.evaluate(_LATENCY, [label, float(v), [int(r) for r in region],
                                     1000.0 * timeout]) for v in values]
+    return np.asarray(out, dtype=float)
+
+
+_TYPE_VALUE = """([label, value]) => {
+  const field = (SLIDER_INPUT)(label);
+  const setter = Object.getOwnPropertyDescriptor(HTMLInputElement.prototype, "value").set;
+  const t0 = performance.timeOrigin + performance.now();
+  setter.call(field, String(value));
+  field.dispatchEvent(new Event("input", {bubbles: true}));
+  field.dispatchEvent(new KeyboardEvent("keydown", {key: "Enter", bubbles: true}));
+  return t0;
+}""".replace("SLIDER_INPUT", _SLIDER_INPUT)
+
+
+def slider_update_latency(page: Any, viewer: Any, label: str, values: Sequence[float], *,
+                          timeout: float = 5.0) -> FloatArray:
+    """Milliseconds from typing a slider value in the page to the moment the viewer has
+    sent the moved scene to the browser, one per value.
+
+    The part of :func:`slider_latency` that robotik and viser control: the input event,
+    the websocket message to Python, the viewer's callback (forward kinematics, read-out,
+    scene nodes) and the flush of the scene update. What follows, the browser rendering
+    the frame, is the graphics card's work (with software WebGL in a headless browser,
+    hundreds of milliseconds for meshes). Both ends read the same system clock: the page
+    ``performance.timeOrigin + performance.now()``, Python ``time.time()``.
+
+    Raises
+    ------
+    TimeoutError
+        If the viewer sent nothing within ``timeout`` seconds of a value.
+    """
+    out = []
+    for v in values:
+        t0 = float(page.evaluate(_TYPE_VALUE, [label, float(v)])) / 1000.0
+        _wait(lambda t0=t0: viewer.sent_at is not None and viewer.sent_at > t0, timeout)
+        out.append(1000.0 * (viewer.sent_at - t0))
     return np.asarray(out, dtype=float)
 
 

@@ -76,6 +76,9 @@ class Viewer:
         The underlying server (add your own scene nodes or GUI elements).
     sliders : list
         The GUI sliders, one per coordinate, in display units (degrees, millimetres).
+    sent_at : float or None
+        When the last change of the scene went out to the browsers (``time.time()``, s);
+        None before the first one.
 
     Notes
     -----
@@ -101,6 +104,7 @@ class Viewer:
         self._x: FloatArray = np.array(self._model.home, dtype=float)
         self._time_folder: Any = None
         self._lock = threading.RLock()
+        self.sent_at: float | None = None
         self._closed = False
         self._play_thread: threading.Thread | None = None
         self._stop_play = threading.Event()
@@ -237,6 +241,7 @@ class Viewer:
             if gizmo and self._gizmo is not None:
                 self._place_gizmo(self._scene.tcp_pose(x))
         self.server.flush()
+        self.sent_at = time.time()  # (read by browser.slider_update_latency)
 
     def _place_gizmo(self, T: FloatArray) -> None:
         from robotik.viewer._scenes import wxyz_position

@@ -25,6 +25,7 @@ from robotik.viewer._browser import (
     set_camera,
     set_slider,
     slider_latency,
+    slider_update_latency,
     wait_for_frames,
 )
 
@@ -40,5 +41,6 @@ __all__ = [
     "set_camera",
     "set_slider",
     "slider_latency",
+    "slider_update_latency",
     "wait_for_frames",
 ]
