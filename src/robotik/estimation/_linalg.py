@@ -133,23 +133,34 @@ def _singular(what: tuple[str, str]) -> SingularityError:
 
 
 def _rounding_singular(S: FloatArray) -> bool:
-    """Whether S (..., m, m), symmetric with a positive diagonal, is singular to rounding.
+    """Whether S (..., m, m), symmetric, is singular to rounding; for a stack, some item.
 
-    The test is on the correlation matrix :math:`C = D^{-1/2} S D^{-1/2}` (unit diagonal):
-    the squared diagonal of its Cholesky factor are the relative pivots :math:`d_j / S_{jj}`
-    of the square-root-free factorization, and a pivot of rounding size (``_PIVOT``) leaves
-    the solution no correct digit. Where the factorization fails (C not positive definite),
-    an eigenvalue of C above ``-m _PIVOT`` means a positive semi-definite S of lower rank,
-    indefinite only by rounding (the usual case: R = 0 and redundant measurements); a
-    clearly indefinite S is left to the caller's LU solve (False).
+    The test is on the correlation matrix :math:`C = D^{-1/2} S D^{-1/2}` (unit diagonal)
+    of each item: the squared diagonal of its Cholesky factor are the relative pivots
+    :math:`d_j / S_{jj}` of the square-root-free factorization, and a pivot of rounding size
+    (``_PIVOT``) leaves the solution no correct digit. Where the factorization fails (C not
+    positive definite), an eigenvalue of C above ``-m _PIVOT`` means a positive
+    semi-definite S of lower rank, indefinite only by rounding (the usual case: R = 0 and
+    redundant measurements); a clearly indefinite item, and one with a diagonal entry that
+    is not positive, is left to the caller's LU solve. So a stack whose items are each
+    clearly positive definite or clearly indefinite is not singular to rounding (False).
     """
-    scale = np.sqrt(S.diagonal(axis1=-2, axis2=-1))
+    diag = S.diagonal(axis1=-2, axis2=-1)
+    if not (diag > 0).all():
+        positive = (diag > 0).all(axis=-1)
+        S, diag = S[positive], diag[positive]
+    scale = np.sqrt(diag)
     C = S / (scale[..., :, None] * scale[..., None, :])
     try:
         L = np.linalg.cholesky(C)
     except np.linalg.LinAlgError:
+        # (numpy does not say which item failed: the clearly indefinite items are set
+        # aside, and one of the others failing again is singular to rounding)
         lowest = np.linalg.eigvalsh(C)[..., 0]
-        return bool((lowest >= -S.shape[-1] * _PIVOT).any())
+        try:
+            L = np.linalg.cholesky(C[lowest >= -S.shape[-1] * _PIVOT])
+        except np.linalg.LinAlgError:
+            return True
     return bool((L.diagonal(axis1=-2, axis2=-1) ** 2 <= _PIVOT).any())
 
 
@@ -184,7 +195,7 @@ def _ldl_columns(S: FloatArray, b: list[FloatArray], what: tuple[str, str]
     try:
         L = cholesky_factor(ARRAY, lower, unit=True, pivot=_relative_pivot)
     except _NotDefiniteError:
-        if (S.diagonal(axis1=-2, axis2=-1) > 0).all() and _rounding_singular(S):
+        if _rounding_singular(S):
             raise _singular(what) from None
         return None
     return cholesky_substitute(L, b, unit=True)
@@ -260,12 +271,12 @@ def solve_right_spd(B: FloatArray, S: FloatArray) -> FloatArray:
             out[..., i] = xi
         return out
     # Y (D^-1 S) = B with D = diag(S), then K = Y D^-1; (D^-1 S)^T = S D^-1 (S symmetric)
+    if m and _rounding_singular(S):
+        raise _singular(_S_HINT)
     scale = S.diagonal(axis1=-2, axis2=-1)[..., None, :]
     if not (scale > 0).all():
         result = _lu_solve(S, tr(B)).swapaxes(-1, -2)
         return result
-    if m and _rounding_singular(S):
-        raise _singular(_S_HINT)
     out = _lu_solve(S / scale, tr(B)).swapaxes(-1, -2) / scale
     return out
 
@@ -295,7 +306,7 @@ def solve_spd(S: FloatArray, B: FloatArray, what: tuple[str, str] = _S_HINT) -> 
         return _lu_solve(S, B, what)
     m = S.shape[-1]
     if m > 4 or m == 0:  # (m = 0: no measurement, an empty solution)
-        if m and (S.diagonal(axis1=-2, axis2=-1) > 0).all() and _rounding_singular(S):
+        if m and _rounding_singular(S):
             raise _singular(what)
         return _lu_solve(S, B, what)
     shape = np.broadcast_shapes(S.shape[:-2], B.shape[:-2])
