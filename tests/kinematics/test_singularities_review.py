@@ -20,6 +20,7 @@ import math
 import numpy as np
 import pinocchio as pin
 import pytest
+from test_ik_opw_robots import ROBOTS
 from test_jacobian_helpers import chain_from_pinocchio, load_model
 
 import robotik.interop.pinocchio
@@ -37,21 +38,10 @@ from robotik.robots import SerialRobot
 
 HALF_PI = math.pi / 2
 
-#: published OPW parameter sets (as in test_ik_opw_robots), b != 0 for the Staubli TX40
-PUBLISHED = {
-    "IRB 2400-10": OPWParameters(
-        a1=0.100, a2=-0.135, b=0.0, c1=0.615, c2=0.705, c3=0.755, c4=0.085,
-        offsets=(0, 0, -HALF_PI, 0, 0, 0)),
-    "KUKA KR 6 R700 sixx": OPWParameters(
-        a1=0.025, a2=-0.035, b=0.0, c1=0.400, c2=0.315, c3=0.365, c4=0.080,
-        offsets=(0, -HALF_PI, 0, 0, 0, 0), signs=(-1, 1, 1, -1, 1, -1)),
-    "FANUC LR Mate 200iD": OPWParameters(
-        a1=0.050, a2=-0.035, b=0.0, c1=0.330, c2=0.330, c3=0.335, c4=0.080,
-        offsets=(0, 0, -HALF_PI, 0, 0, math.pi), signs=(1, 1, -1, -1, -1, -1)),
-    "Staubli TX40": OPWParameters(
-        a1=0.0, a2=0.0, b=0.035, c1=0.320, c2=0.225, c3=0.225, c4=0.065,
-        offsets=(0, 0, -HALF_PI, 0, 0, 0)),
-}
+#: published OPW parameter sets (test_ik_opw_robots' data), b != 0 for the Staubli TX40
+PUBLISHED = {name: ROBOTS[full] for name, full in (
+    ("IRB 2400-10", "ABB IRB 2400-10"), ("KUKA KR 6 R700 sixx", "KUKA KR 6 R700 sixx"),
+    ("FANUC LR Mate 200iD", "FANUC LR Mate 200iD"), ("Staubli TX40", "Staubli TX40"))}
 
 
 def _translation(x: float, y: float, z: float) -> np.ndarray:
