@@ -76,6 +76,11 @@ _EDGE = 1e-12
 _EDGE1 = 1.0 + _EDGE
 #: Default tolerance of the final checks, relative to max(1, robot size) (see ``tol``).
 TOL = 1e-9
+#: Widest actuator-angle interval :meth:`DeltaRobot.workspace` takes: one full turn (rad),
+#: with a relative allowance for the rounding of ``(lo, lo + 2 pi)`` or ``np.radians((0,
+#: 360))``. A wider interval only repeats configurations (angles a whole turn apart are
+#: the same), so it is refused: it is almost surely in degrees.
+_FULL_TURN = 2.0 * math.pi * (1.0 + 1e-9)
 
 
 
@@ -258,6 +263,32 @@ def _type_two(where: str, direct: float) -> str:
     return (f"Delta at a direct-kinematics (type II) singularity{where}: the forearms are "
             f"coplanar, the effector velocity is not determined by the actuator rates "
             f"(expected |det A| / r_e^3 >= 1e-12, got {direct:.3g})")
+
+
+def _angle_interval(angle_range: object) -> tuple[float, float]:
+    """``angle_range`` of :meth:`DeltaRobot.workspace` as ``(lo, hi)``: two finite floats
+    with ``lo < hi`` at most one full turn apart (radians; see :data:`_FULL_TURN`).
+
+    Examples
+    --------
+    >>> _angle_interval((-np.pi, np.pi))
+    (-3.141592653589793, 3.141592653589793)
+    """
+    try:
+        lo_raw, hi_raw = cast(tuple[object, object], angle_range)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"Expected angle_range as (low, high), got {angle_range!r}"
+                         ) from exc
+    lo = check_scalar(lo_raw, "angle_range[0]")
+    hi = check_scalar(hi_raw, "angle_range[1]")
+    if not hi > lo:
+        raise ValueError(f"Expected angle_range with low < high, got ({lo}, {hi})")
+    if hi - lo > _FULL_TURN:
+        raise ValueError(
+            f"Expected angle_range at most one full turn wide (high - low <= 2 pi rad), got "
+            f"({lo!r}, {hi!r}), {hi - lo:.9g} rad wide: angles are in radians (if these "
+            f"are degrees, pass angle_range=np.radians(({lo:g}, {hi:g})))")
+    return lo, hi
 
 
 def _where(batch: tuple[int, ...], index: tuple[int, ...]) -> str:
@@ -969,9 +1000,13 @@ class DeltaRobot:
         rng : numpy.random.Generator, int or None
             Random source (seed or Generator; None = fresh).
         angle_range : (float, float)
-            Limits of each actuator angle (rad); the default -40..80 degrees is typical
-            for industrial Delta robots. Any interval works: angles that differ by whole
-            turns are the same configuration.
+            Limits ``(low, high)`` of each actuator angle (rad, ``low < high``, at most one
+            full turn wide: ``high - low <= 2 pi``); the default -40..80 degrees is
+            typical for industrial Delta robots, ``(-np.pi, np.pi)`` samples every angle.
+            The interval may lie anywhere: angles that differ by whole turns are the same
+            configuration. For the same reason a wider interval would only repeat
+            configurations, so it is refused: it is almost surely in degrees (write
+            ``np.radians((-40, 80))``).
 
         Returns
         -------
@@ -985,7 +1020,9 @@ class DeltaRobot:
         Raises
         ------
         ValueError
-            ``samples`` not a count >= 1, or a bad ``angle_range``.
+            ``samples`` not a count >= 1, or a bad ``angle_range``: not two finite
+            numbers with ``low < high``, or wider than one full turn (``high - low > 2
+            pi``, e.g. degrees by mistake).
 
         Examples
         --------
@@ -993,17 +1030,18 @@ class DeltaRobot:
         >>> cloud = robot.workspace(1000, rng=0)
         >>> cloud.shape[1], bool(np.all(cloud[:, 2] < 0)), bool(robot.reachable(cloud).all())
         (3, True, True)
+
+        Angles are in radians; an interval in degrees is refused:
+
+        >>> robot.workspace(1000, rng=0, angle_range=(-40, 80))
+        Traceback (most recent call last):
+        ...
+        ValueError: Expected angle_range at most one full turn wide (high - low <= 2 pi
+        rad), got (-40.0, 80.0), 120 rad wide: angles are in radians (if these are
+        degrees, pass angle_range=np.radians((-40, 80)))
         """
         n = check_count(samples, "samples", minimum=1)
-        try:
-            lo_raw, hi_raw = angle_range
-        except (TypeError, ValueError) as exc:
-            raise ValueError(f"Expected angle_range as (low, high), got {angle_range!r}"
-                             ) from exc
-        lo = check_scalar(lo_raw, "angle_range[0]")
-        hi = check_scalar(hi_raw, "angle_range[1]")
-        if not hi > lo:
-            raise ValueError(f"Expected angle_range with low < high, got ({lo}, {hi})")
+        lo, hi = _angle_interval(angle_range)
         gen = rng_from(rng)
         th = gen.uniform(lo, hi, size=(n, 3))
         p = self.forward_kinematics(th, strict=False)
