@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable, Sequence
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
@@ -13,6 +16,37 @@ from ._spatial import crf, crm, world_axes_and_inertias
 __all__ = ["coriolis_matrix", "mass_matrix_derivatives"]
 
 FloatArray = NDArray[np.float64]
+
+#: Bytes the intermediates of one chunk of a batch may take (see :func:`_chunked`): a 6-joint
+#: state needs about 176 kB of them, so 10^4 states at once would take 1.7 GB.
+CHUNK_BYTES = 32 * 2**20
+
+
+def _states_per_chunk(n: int) -> int:
+    """States per chunk, so the intermediates of :func:`_derivatives` stay within
+    :data:`CHUNK_BYTES` (its measured peak, about 2.3 n^3 + 2.4 n^2 + 5.4 n 6x6 blocks of
+    floats per state, rounded up: 147 states for n = 6)."""
+    return max(1, CHUNK_BYTES // (8 * 36 * (3 * n**3 + 3 * n**2 + 6 * n)))
+
+
+def _chunked(kernel: Callable[..., FloatArray], states: Sequence[FloatArray],
+             item: tuple[int, ...]) -> FloatArray:
+    """``kernel(*states)``, shape (*batch, *item), chunk by chunk of the flattened batch.
+
+    ``states`` are joint arrays of one shape (*batch, n). A batch of at most one chunk runs
+    the kernel once, on the arrays as given; a larger one runs it on consecutive chunks of
+    :func:`_states_per_chunk` states, each written into one preallocated result. The kernel
+    treats every state alone, so the result is the same to the bit either way.
+    """
+    batch, n = states[0].shape[:-1], states[0].shape[-1]
+    size, chunk = math.prod(batch), _states_per_chunk(n)
+    if size <= chunk:
+        return kernel(*states)
+    flat = [s.reshape(size, n) for s in states]  # (a copy only for broadcast views)
+    out = np.empty((size, *item))
+    for start in range(0, size, chunk):
+        out[start:start + chunk] = kernel(*(f[start:start + chunk] for f in flat))
+    return out.reshape(*batch, *item)
 
 
 def _derivatives(chain: Chain, q: FloatArray) -> FloatArray:
@@ -36,6 +70,16 @@ def _derivatives(chain: Chain, q: FloatArray) -> FloatArray:
     t3 = np.einsum("...ia,...kijab,...jb->...kij", S, DM, S, optimize=True)
     dM: FloatArray = t1 + np.swapaxes(t1, -1, -2) + t3
     return dM
+
+
+def _christoffel(chain: Chain, q: FloatArray, qd: FloatArray) -> FloatArray:
+    """The Coriolis matrix (..., n, n) for validated q and qd of one shape (..., n)."""
+    dM = _derivatives(chain, q)
+    a = np.einsum("...kij,...k->...ij", dM, qd)
+    b = np.einsum("...jik,...k->...ij", dM, qd)
+    c = np.einsum("...ijk,...k->...ij", dM, qd)
+    C: FloatArray = 0.5 * (a + b - c)
+    return C
 
 
 def mass_matrix_derivatives(chain: ChainLike, q: ArrayLike) -> FloatArray:
@@ -66,6 +110,10 @@ def mass_matrix_derivatives(chain: ChainLike, q: ArrayLike) -> FloatArray:
     S_k \\times S_i` (k < i) and :math:`\\partial I/\\partial q_k = S_k \\times^* I -
     I\\, S_k \\times` for every body that joint k moves.
 
+    A large batch runs chunk by chunk (about 150 states of 6 joints each), so the
+    intermediates (176 kB per 6-joint state) stay within tens of MB whatever the batch size;
+    the result is the same to the bit as for each state alone.
+
     Examples
     --------
     >>> import numpy as np
@@ -76,9 +124,9 @@ def mass_matrix_derivatives(chain: ChainLike, q: ArrayLike) -> FloatArray:
     (1, 1, 1)
     """
     chain = as_chain(chain)
-    _, a = check_states(chain.n_joints, q=q)
-    qa = a["q"]
-    return _derivatives(chain, qa)
+    n = chain.n_joints
+    _, a = check_states(n, q=q)
+    return _chunked(lambda x: _derivatives(chain, x), [a["q"]], (n, n, n))
 
 
 def coriolis_matrix(chain: ChainLike, q: ArrayLike, qd: ArrayLike) -> FloatArray:
@@ -116,6 +164,9 @@ def coriolis_matrix(chain: ChainLike, q: ArrayLike, qd: ArrayLike) -> FloatArray
     O(n^3) 6x6 products per state: meant for analysis, not for hot loops (use
     :func:`velocity_torques` for ``C qd``).
 
+    A large batch runs chunk by chunk, as in :func:`mass_matrix_derivatives`, so the memory
+    stays within tens of MB besides the result.
+
     Examples
     --------
     >>> import numpy as np
@@ -135,9 +186,4 @@ def coriolis_matrix(chain: ChainLike, q: ArrayLike, qd: ArrayLike) -> FloatArray
     qa, qda = a["q"], a["qd"]
     qa = np.broadcast_to(qa, (*batch, n))
     qda = np.broadcast_to(qda, (*batch, n))
-    dM = _derivatives(chain, qa)
-    a = np.einsum("...kij,...k->...ij", dM, qda)
-    b = np.einsum("...jik,...k->...ij", dM, qda)
-    c = np.einsum("...ijk,...k->...ij", dM, qda)
-    C: FloatArray = 0.5 * (a + b - c)
-    return C
+    return _chunked(lambda x, xd: _christoffel(chain, x, xd), [qa, qda], (n, n))
