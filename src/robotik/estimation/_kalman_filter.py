@@ -97,7 +97,9 @@ class KalmanFilter(FilterBase):
     Notes
     -----
     All inputs are validated once here; ``predict`` and ``correct`` then only check the
-    shapes of ``u`` and ``z``, so a step costs little more than its matrix products.
+    shapes of ``u`` and ``z``, so a step costs little more than its matrix products. Models
+    given for one step (``predict(u, A=, Q=, B=)``, ``correct(z, H=, R=)``) are validated at
+    that call.
 
     Examples
     --------
@@ -194,9 +196,18 @@ class KalmanFilter(FilterBase):
         u_ = u if type(u) is np.ndarray and u.dtype is _FLOAT64 else check_state(u, "u", self._p)
         if u_.ndim == 0 or u_.shape[-1] != self._p or not all_finite(u_):
             check_state(u_, "u", self._p)  # raises the standard message
+        if u_.shape[:-1] != self._x.shape[:-1]:  # (a stack of u would grow x alone)
+            check_batch(u_.shape, self._x.shape[:-1], "u")
         return mv(self._B, u_)
 
-    def predict(self, u: ArrayLike | None = None) -> Prediction:
+    def predict(
+        self,
+        u: ArrayLike | None = None,
+        *,
+        A: ArrayLike | None = None,
+        Q: ArrayLike | None = None,
+        B: ArrayLike | None = None,
+    ) -> Prediction:
         """Predict one step (the sheet's Prädiktion), see :func:`kf_predict`.
 
         Parameters
@@ -204,11 +215,26 @@ class KalmanFilter(FilterBase):
         u : array_like, shape (..., p), optional
             Control input :math:`u_{k-1}` (needs ``B``); omitted, the step has no input
             (u = 0, e.g. a time step without a command).
+        A, Q, B : array_like, optional
+            Models for this step only, shapes (..., n, n), (..., n, n) and (..., n, p): a
+            time-varying step (a varying dt, a model linearised at each step). Validated as
+            the constructor validates them (finite, Q symmetric positive semi-definite), and
+            their leading axes must fit the filter's batch. The filter's own ``A``, ``Q`` and
+            ``B`` stay unchanged (``run`` uses those). A ``B`` given here needs ``u``. The
+            result equals :func:`kf_predict` with the same matrices.
 
         Returns
         -------
         Prediction
             The new ``(x, P)``, also stored in ``self.x``, ``self.P``.
+
+        Raises
+        ------
+        ValueError
+            On a ``u`` without ``B``, a ``B`` given without ``u``, or an ``A``, ``Q``, ``B``
+            or ``u`` of the wrong shape (or batch), with non-finite entries, or a ``Q`` that
+            is not symmetric positive semi-definite (the message names the argument, the
+            expected and the actual value). The filter is left unchanged.
 
         Examples
         --------
@@ -221,13 +247,66 @@ class KalmanFilter(FilterBase):
         >>> x, P
         (array([1., 2.]), array([[2., 1.],
                [1., 1.]]))
+
+        Samples at irregular times: each step gets the A and Q of its own dt.
+
+        >>> from robotik.estimation import white_noise_acceleration
+        >>> kf = KalmanFilter(A=[[1, 0.1], [0, 1]], H=[[1, 0]],
+        ...                   Q=white_noise_acceleration(0.1, 0.5, 2), R=[[0.01]],
+        ...                   x0=[0.0, 1.0], P0=np.eye(2))
+        >>> t = 0.0
+        >>> for t_k, z in [(0.1, 0.11), (0.35, 0.34), (0.4, 0.41), (0.9, 0.92)]:
+        ...     dt, t = t_k - t, t_k
+        ...     _ = kf.predict(A=[[1, dt], [0, 1]], Q=white_noise_acceleration(dt, 0.5, 2))
+        ...     _ = kf.correct([z])
+        >>> kf.x.round(3)
+        array([0.916, 1.023])
+        >>> kf.A  # the filter's own model is unchanged
+        array([[1. , 0.1],
+               [0. , 1. ]])
         """
+        if A is not None or Q is not None or B is not None:
+            return self._predict_with(u, A, Q, B)
         Bu = None if u is None else self._Bu(u)
         x, P = predict_kernel(self._x, self._P, self._A, self._Q, Bu, self._At, self._AA)
         self._x, self._P = x, P
         # tuple.__new__ skips the NamedTuples' Python-level __new__ (hot path)
         self.history.append(_tuple_new(FilterStep, ("predict", x, P, None, None, None)))
         return _tuple_new(Prediction, (x, P))
+
+    def _predict_with(
+        self,
+        u: ArrayLike | None,
+        A: ArrayLike | None,
+        Q: ArrayLike | None,
+        B: ArrayLike | None,
+    ) -> Prediction:
+        """``predict`` with models for this step: checked as in the constructor, then the
+        kernel run as :func:`kf_predict` runs it (so the results agree exactly)."""
+        n, batch = self._n, self._x.shape[:-1]
+        A_ = self._A if A is None else check_matrix(A, "A", n, n)
+        Q_ = self._Q if Q is None else check_covariance(Q, "Q", n)
+        B_ = self._B if B is None else check_matrix(B, "B", n, None)
+        for name, M, given in (("A", A_, A), ("Q", Q_, Q), ("B", B_, B)):
+            # (a stack would grow x alone, as in correct)
+            if given is not None and M is not None and M.shape[:-2] != batch:
+                check_batch(M.shape, batch, name, core=2)
+        Bu = None
+        if u is not None:
+            if B_ is None:
+                raise ValueError("Expected no control input u: the filter was built without "
+                                 "B and none was given for this step")
+            u_ = check_state(u, "u", B_.shape[-1])
+            if u_.shape[:-1] != batch:
+                check_batch(u_.shape, batch, "u")
+            Bu = mv(B_, u_)
+        elif B is not None:
+            raise ValueError("Expected a control input u with the B of this step, got "
+                             "u=None (omit B for a step without input)")
+        x, P = predict_kernel(self._x, self._P, A_, Q_, Bu)
+        self._x, self._P = x, P
+        self.history.append(FilterStep("predict", x, P))
+        return Prediction(x, P)
 
     def correct(
         self, z: ArrayLike | None, *, H: ArrayLike | None = None, R: ArrayLike | None = None
