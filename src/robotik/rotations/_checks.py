@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import ARRAY, FLOAT, Ops, columns, run_items
-from robotik._validation import check_array, check_finite, check_flag
+from robotik._validation import bool_entry, check_array, check_finite, check_flag
 
 __all__ = [
     "ATOL",
@@ -61,7 +61,8 @@ def as_float_array(
     an overflow). ``finite=False`` skips that test for a float64 ndarray, for a caller whose
     own pass over the values rejects NaN and inf anyway (other inputs are always tested).
     A list or tuple is read by numpy with the dtype it infers, so one of bools or with a
-    string is refused by :func:`robotik._validation.check_array` as it is there.
+    string is refused by :func:`robotik._validation.check_array` as it is there, and so is
+    a bool among numbers (``[0.1, True, 0.2]``, which numpy reads as ``[0.1, 1.0, 0.2]``).
     """
     if type(x) is not np.ndarray or x.dtype != np.float64:
         if type(x) not in _PLAIN:
@@ -74,6 +75,8 @@ def as_float_array(
             if arr.dtype.kind not in "iu":
                 return check_array(x, name, tail, what=what)  # raises, or a big-int list
             arr = arr.astype(np.float64)
+        if isinstance(x, (list, tuple)) and bool_entry(x) is not None:
+            return check_array(x, name, tail, what=what)  # raises, naming the bool
         x = arr
     k = len(tail)
     if x.ndim >= k and x.shape[x.ndim - k :] == tuple(tail):

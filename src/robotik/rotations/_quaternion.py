@@ -17,7 +17,13 @@ from numpy.typing import ArrayLike, NDArray
 
 from robotik._columns import ARRAY, FLOAT, Ops, assemble, columns, run_batch_flagged, run_items
 from robotik.rotations._axis_angle import DEFAULT_AXIS, axis_and_angle
-from robotik.rotations._checks import ATOL, as_float_array, check_flag, check_rotation_matrix
+from robotik.rotations._checks import (
+    ATOL,
+    as_float_array,
+    check_atol,
+    check_flag,
+    check_rotation_matrix,
+)
 
 __all__ = [
     "axis_angle_from_quaternion",
@@ -51,8 +57,12 @@ def check_unit_quaternion(q: ArrayLike, name: str = "q", *, atol: float = ATOL) 
     """Return ``q`` (shape (..., 4)) after checking it is a finite unit quaternion.
 
     Raises ``ValueError`` on a wrong shape, NaN/inf, a zero quaternion, or a norm that
-    differs from 1 by more than ``atol`` (use :func:`normalize_quaternion` explicitly).
+    differs from 1 by more than ``atol`` (use :func:`normalize_quaternion` explicitly), and
+    if ``atol`` is not a real number >= 0 (a bool too: ``atol=True`` would accept norms up
+    to sqrt(3)).
     """
+    if atol is not ATOL:  # (the default needs no check: one identity test per call)
+        atol = check_atol(atol)
     arr = as_float_array(q, name, (4,), what="quaternion (w, x, y, z)")
     n2 = _norm_sq(arr)
     if arr.ndim == 1 and abs(n2 - 1.0) <= 2.0 * atol:
@@ -315,7 +325,8 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     Raises
     ------
     ValueError
-        On a wrong shape, NaN/inf, a zero or a non-unit quaternion.
+        On a wrong shape, NaN/inf, a zero or a non-unit quaternion; if ``atol`` is not a
+        real number >= 0.
 
     Notes
     -----
@@ -336,6 +347,8 @@ def matrix_from_quaternion(q: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """
     # The unit-norm test below also rejects NaN and inf (|q|^2 is then NaN or inf), so the
     # separate finiteness pass is skipped; check_unit_quaternion names what is wrong.
+    if atol is not ATOL:
+        atol = check_atol(atol)
     arr = as_float_array(q, "q", (4,), what="quaternion (w, x, y, z)", finite=False)
     if arr.ndim == 1:
         w, x, y, z = arr.tolist()
