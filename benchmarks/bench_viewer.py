@@ -15,7 +15,9 @@ No other library offers these to compare with, so the targets are the issue's ab
   flush of the scene update (the websocket message, the Python callback with forward
   kinematics and read-out, the scene nodes), timed on the system clock that the page and
   Python share. With software WebGL the frame itself takes hundreds of milliseconds for
-  the UR5's meshes; a graphics card draws it in a few.
+  the UR5's meshes; a graphics card draws it in a few;
+- the same slider to scene with ``Viewer(environment_map=False)`` (viser's lights alone):
+  without a graphics card the environment map costs more than half of the frame.
 
 The browser and the viewer are started once (case setup) and closed at exit.
 """
@@ -25,6 +27,7 @@ from __future__ import annotations
 import atexit
 import queue
 import threading
+import time
 from typing import Any
 
 import matplotlib
@@ -102,9 +105,13 @@ class _BrowserSession:
                 region = [int(u) - 60, int(v) - 60, 120, 120]
                 ready.put(None)
                 while (job := self.jobs.get()) is not None:
-                    value, rendered, answer = job
+                    value, rendered, environment, answer = job
                     label = "shoulder_pan_joint (deg)"
                     try:
+                        if viewer.environment_map != environment:
+                            viewer.environment_map = environment
+                            time.sleep(1.0)  # (the page loads or drops the map)
+                            wait_for_frames(page)
                         answer.put(float((slider_latency(page, label, [value], region,
                                                          timeout=30.0) if rendered
                                           else slider_update_latency(
@@ -130,13 +137,17 @@ class _BrowserSession:
         """Slider input to the first frame that shows the change (s)."""
         return self._ask(value, True)
 
+    def latency_without_environment(self, value: float) -> float:
+        """The same with ``Viewer.environment_map`` False (viser's lights only) (s)."""
+        return self._ask(value, True, environment=False)
+
     def update_latency(self, value: float) -> float:
         """Slider input to the viewer's scene update sent to the page (s)."""
         return self._ask(value, False)
 
-    def _ask(self, value: float, rendered: bool) -> float:
+    def _ask(self, value: float, rendered: bool, environment: bool = True) -> float:
         answer: queue.Queue[Any] = queue.Queue()
-        self.jobs.put((value, rendered, answer))
+        self.jobs.put((value, rendered, environment, answer))
         ms = answer.get()
         if isinstance(ms, Exception):
             raise RuntimeError(f"the viewer page did not answer: {ms}") from ms
@@ -160,6 +171,7 @@ def make_cases(quick: bool) -> list[Case]:
     arm_move = _Slider(arm.sliders[1].set_val, (25.0, 35.0))
     delta_move = _Slider(delta.sliders[0].set_val, (20.0, -20.0))
     ur5_move = _Slider(BROWSER.latency, (5.0, -5.0))
+    ur5_plain = _Slider(BROWSER.latency_without_environment, (15.0, -15.0))
     # (other values than the row above: every call is a change, whichever row ran last)
     ur5_update = _Slider(BROWSER.update_latency, (10.0, -10.0))
     return [
@@ -170,6 +182,9 @@ def make_cases(quick: bool) -> list[Case]:
         Case("viewer: slider to scene in the browser, UR5 with meshes", robotik=ur5_move,
              max_seconds=0.050, setup=BROWSER.start, self_timed=True,
              note="headless Chromium, software WebGL"),
+        Case("viewer: slider to scene in the browser, UR5 with meshes, no environment map",
+             robotik=ur5_plain, max_seconds=0.050, setup=BROWSER.start, self_timed=True,
+             note="Viewer(environment_map=False)"),
         Case("viewer: slider to scene update sent, UR5 with meshes", robotik=ur5_update,
              max_seconds=0.050, setup=BROWSER.start, self_timed=True,
              note="input event to the viewer's flush; the frame rendering follows"),

@@ -140,6 +140,34 @@ def test_moving_a_joint_changes_the_picture(arm) -> None:
     wait_for_frames(page)
 
 
+def test_the_environment_map_switch_changes_the_light_on_the_links(arm) -> None:
+    # without the environment map only viser's default lights shine: the links get darker
+    # (it is the switch for a browser without a graphics card, where the map doubles the
+    # frame time), and with it again the picture comes back
+    import time
+
+    robot, v, page, _ = arm
+    points = link_points(robot, Q)
+
+    def link_brightness(img):
+        return np.mean([near(img, uv, 2)[:, :3].mean()
+                        for uv in project(v, points, img.shape[1::-1])])
+
+    lit = link_brightness(drawn_at(page, v, robot, Q))
+    v.environment_map = False
+    end, dark = time.monotonic() + 30.0, lit
+    while dark > lit - 15.0 and time.monotonic() < end:
+        wait_for_frames(page)
+        dark = link_brightness(canvas_pixels(page))
+    v.environment_map = True
+    end, back = time.monotonic() + 30.0, dark
+    while abs(back - lit) > 3.0 and time.monotonic() < end:
+        wait_for_frames(page)
+        back = link_brightness(canvas_pixels(page))
+    assert dark < lit - 15.0, (lit, dark)
+    assert abs(back - lit) <= 3.0, (lit, back)
+
+
 def test_a_slider_typed_in_the_page_moves_the_python_side(arm) -> None:
     robot, v, page, _ = arm
     set_slider(page, "axis2 (deg)", 42.5)

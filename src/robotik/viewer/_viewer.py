@@ -17,7 +17,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from robotik._teach_model import TeachModel
-from robotik._validation import check_array
+from robotik._validation import check_array, check_flag
 from robotik.viewer._scenes import TRAIL_COLOR, check_times, make_scene, readout_text
 
 __all__ = ["Viewer", "view"]
@@ -66,6 +66,14 @@ class Viewer:
         Where to find ``package://`` meshes (see :func:`resolve_mesh_path`).
     verbose : bool
         Print the URL.
+    environment_map : bool
+        Light the scene with viser's environment map (image-based light, reflections on
+        the meshes) besides its default lights. Without a graphics card (the browser
+        renders WebGL on the CPU, as in a virtual machine or a remote desktop) a frame takes
+        2 to 2.5 times as long with it (measured for the UR5 with meshes,
+        ``docs/viewer.md``); False keeps the lights alone, the links a little darker. The
+        page has a check box for it too, and :attr:`environment_map` switches it from
+        Python.
 
     Attributes
     ----------
@@ -94,10 +102,12 @@ class Viewer:
     """
 
     def __init__(self, robot: Any, *, port: int | None = None, q: ArrayLike | None = None,
-                 package_dirs: Any = None, verbose: bool = True) -> None:
+                 package_dirs: Any = None, verbose: bool = True,
+                 environment_map: bool = True) -> None:
         if port is not None and (isinstance(port, bool) or not isinstance(port, int)
                                  or not 0 <= port < 65536):
             raise ValueError(f"Expected port as an int in 0..65535 or None, got {port!r}")
+        self._environment = check_flag(environment_map, "environment_map")
         self._scene = make_scene(robot, q, package_dirs)
         self._model: TeachModel = self._scene.model
         self._x: FloatArray = np.array(self._model.home, dtype=float)
@@ -133,6 +143,8 @@ class Viewer:
         s.scene.set_up_direction("+z")
         # shadows cost a factor of ~7 in frame time with software WebGL (no GPU)
         s.scene.configure_default_lights(cast_shadow=False)
+        if not self._environment:
+            s.scene.configure_environment_map(None)
         size = float(self._scene.size)
         s.scene.add_grid("/ground", width=4 * size, height=4 * size, cell_size=0.1 * size,
                          section_size=0.5 * size, shadow_opacity=0.0,
@@ -163,6 +175,10 @@ class Viewer:
                 tcp = s.gui.add_checkbox("TCP frame", initial_value=True)
                 tcp.on_update(lambda _e: setattr(self._scene.tcp, "visible", tcp.value))
                 self._ghost_box = s.gui.add_checkbox("other IK solutions", initial_value=True)
+            self._environment_box: Any = s.gui.add_checkbox(
+                "environment map", initial_value=self._environment)
+            self._environment_box.on_update(
+                lambda _e: self._light(bool(self._environment_box.value)))
         self._gizmo = None
         if self._scene.kind == "serial":
             T = self._scene.tcp_pose(self._x)
@@ -177,6 +193,30 @@ class Viewer:
             self._load(self._scene.t, poses)
             self._paused.set()
             self._play_button.label = "play"
+
+    def _light(self, environment: bool) -> None:
+        with self._lock:
+            if environment != self._environment and not self._closed:
+                self._environment = environment
+                # ("city" is the map viser's page shows until told otherwise)
+                self.server.scene.configure_environment_map("city" if environment else None)
+                self.server.flush()
+
+    @property
+    def environment_map(self) -> bool:
+        """Whether viser's environment map lights the scene (see the ``environment_map``
+        argument); setting it switches the light in every open page and the page's check
+        box."""
+        return self._environment
+
+    @environment_map.setter
+    def environment_map(self, value: bool) -> None:
+        on = check_flag(value, "environment_map")
+        if self._closed:
+            raise ValueError("Expected an open Viewer to set environment_map, got one closed "
+                             "by close()")
+        self._light(on)
+        self._environment_box.value = on
 
     def _show_frames(self, visible: bool) -> None:
         for frame in self._scene.joint_frames:
