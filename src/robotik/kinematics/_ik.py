@@ -38,11 +38,18 @@ IntArray = NDArray[np.int64]
 _TWO_PI = 2.0 * math.pi
 #: two branches whose joint angles agree within this (rad, modulo 2 pi) are one solution
 MERGE_TOL = 1e-7
+#: poses with a factor of det J below this are searched for coinciding branches, whatever
+#: singular_tol (branches agree within MERGE_TOL only where a factor is below ~MERGE_TOL / 2)
+MERGE_GATE = 1e-6
 #: a joint angle this close (rad) beyond a limit counts as at the limit (and is clipped)
 LIMIT_TOL = 1e-10
 #: most combinations of 2 pi copies ``all_turns=True`` lists per configuration (the IRB
 #: 1100's ranges give 12; limits in degrees would give millions)
 MAX_TURN_COMBINATIONS = 4096
+#: a factor of det J within this of zero (m for r) is a tie that reads as non-negative (the
+#: lower cfx): rounding of the joint angles leaves ~1e-16 at a singular configuration, a
+#: configuration the closed form tells apart has |r| >= 1e-13 m, |sin theta5| >= 1e-12
+CONF_TIE = 1e-14
 
 #: status codes of IKSolutions.status_code and their meaning
 STATUS = ("ok", "too far", "too close", "too close to axis 1", "outside joint ranges",
@@ -318,6 +325,13 @@ def confdata_from_joints(params: OPWParameters, q: ArrayLike) -> IntArray:
     ``theta3 = q3 + 90 deg``, joint ranges) this is ABB's definition: wrist centre behind
     axis 1, ``q3 < -90 deg - atan2(a2, c3)``, ``q5 < 0``.
 
+    On a singularity a factor is zero and both labels meet; a factor within 1e-14 (m for
+    ``r``) of zero counts as non-negative: above the rounding the joint angles leave in it
+    (~1e-16), below every factor the closed form still tells apart (``|r| >= 1e-13`` m,
+    ``|sin theta5| >= 1e-12``). So a stretched arm or ``q5 = 0`` gets the lower label, the
+    slot in which :func:`analytic_inverse_kinematics` keeps the coinciding branches, and
+    the confdata of each valid solution equals this function of its ``q``.
+
     Examples
     --------
     >>> from robotik.kinematics import OPWParameters, confdata_from_joints
@@ -327,6 +341,11 @@ def confdata_from_joints(params: OPWParameters, q: ArrayLike) -> IntArray:
     array([0, 0, 0, 0])
     >>> confdata_from_joints(p, np.deg2rad([-160, -70.3, -30, -149.9, 100.5, 94.4]))
     array([-2, -2,  1,  4])
+
+    ``q5 = -1e-15`` rad is the wrist singularity ``q5 = 0`` up to rounding (a tie: cfx 0):
+
+    >>> confdata_from_joints(p, [0.3, 0.2, -0.4, 0.5, -1e-15, 0.6]).tolist()
+    [0, 0, 0, 0]
     """
     if not isinstance(params, OPWParameters):
         raise ValueError(f"Expected params to be OPWParameters, got {type(params).__name__}")
@@ -345,7 +364,7 @@ def _confdata(params: OPWParameters, q: FloatArray, cfx: IntArray | None) -> Int
     out[..., :3] = np.floor(q.take((0, 3, 5), axis=-1) * (2.0 / math.pi))
     if cfx is None:  # the signs of the three factors of det J
         r, s3, s5 = opw_singularity_factors(params, q)
-        cfx = 4 * (r < 0) + 2 * (s3 < 0) + (s5 < 0)
+        cfx = 4 * (r < -CONF_TIE) + 2 * (s3 < -CONF_TIE) + (s5 < -CONF_TIE)
     out[..., 3] = cfx
     return out
 
@@ -533,7 +552,11 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
     # singularity flags (only where a solution exists)
     flags = (np.abs(info["factors"]) < singular) & reach[..., None, :]
     shoulder, elbow, wrist = flags[..., 0, :], flags[..., 1, :], flags[..., 2, :]
-    candidates = flags.any(axis=(-2, -1))
+    if singular >= MERGE_GATE:
+        candidates = flags.any(axis=(-2, -1))
+    else:  # coinciding branches are merged whatever the flags' tolerance
+        candidates = ((np.abs(info["factors"]) < MERGE_GATE)
+                      & reach[..., None, :]).any(axis=(-2, -1))
     dup = _merge(raw, reach, candidates)
     # reach status
     if reach.all():

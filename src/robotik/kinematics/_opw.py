@@ -49,13 +49,16 @@ _SHOULDER_EXACT = 1e-13
 #: (m^2) c_x^2 + c_y^2 - b^2 down to -RHO2_TOL is rounding: the wrist centre is on the
 #: cylinder of radius b about axis 1 (shoulder singularity for b != 0), not inside it
 RHO2_TOL = 1e-14
+#: and up to this fraction of c_x^2 + c_y^2 (~45 ulp) too: the front and back shoulder are
+#: then one branch (the sqrt of the rounding, ~3e-9 m, would part them by ~1e-7 rad)
+_RHO2_ROUNDING = 1e-14
 _UNIT_SIGNS = (1, 1, 1, 1, 1, 1)
 
 
-def sqrt_clip(ops: Ops, x: Column) -> Column:
-    """sqrt, with small negative arguments (rounding, down to ``-RHO2_TOL``) read as 0 and
-    others (and NaN) giving NaN."""
-    return ops.sqrt(ops.where(x >= -RHO2_TOL, ops.maximum(x, 0.0), math.nan))
+def sqrt_clip(ops: Ops, x: Column, tiny: Column) -> Column:
+    """sqrt, with arguments within rounding of 0 (``-RHO2_TOL <= x <= tiny``) read as 0 and
+    more negative ones (and NaN) giving NaN."""
+    return ops.sqrt(ops.where(x > tiny, x, ops.where(x >= -RHO2_TOL, 0.0, math.nan)))
 
 
 def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hint1: Any,
@@ -98,7 +101,7 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
         shoulders = ((cx, cy), (xp.where(exact, cx, -cx), xp.where(exact, cy, -cy)))
     else:
         rho2 = h2 - b * b
-        rho = sqrt_clip(xp, rho2)
+        rho = sqrt_clip(xp, rho2, _RHO2_ROUNDING * h2)
         shoulders = ((cx * rho + cy * b, cy * rho - cx * b),
                      (cy * b - cx * rho, -(cy * rho + cx * b)))
     Z = cz - c1
@@ -160,12 +163,15 @@ def _solve_columns(p: OPWParameters, R: tuple[Any, ...], P: tuple[Any, ...], hin
             exact5 = sin5 < _WRIST_EXACT
             if xp.any(exact5):  # only theta4 +- theta6 is fixed: theta4 = hint
                 s4, co4 = xp.sin(hint4), xp.cos(hint4)
-                t5h = xp.atan2(co4 * m02 + s4 * m12, m22)
+                # sin theta5 (below _WRIST_EXACT) with the sign of the slot's label, so that
+                # the wrist bit of the solution's confdata is the slot's (moves the flange's
+                # orientation by at most 2 _WRIST_EXACT rad)
+                y5 = xp.abs(co4 * m02 + s4 * m12)
                 t6h = xp.atan2(co4 * m10 - s4 * m00, co4 * m11 - s4 * m01)
                 t4h = xp.atan2(s4, co4)
-                hinted = (t4h, t5h, t6h)
-                wrists = [(xp.where(exact5, hinted[0], ws[0]), xp.where(exact5, hinted[1], ws[1]),
-                           xp.where(exact5, hinted[2], ws[2])) for ws in wrists]
+                wrists = [(xp.where(exact5, t4h, t4), xp.where(exact5, xp.atan2(sg * y5, m22), t5),
+                           xp.where(exact5, t6h, t6))
+                          for (t4, t5, t6), sg in zip(wrists, (1.0, -1.0), strict=True)]
             for wr in (0, 1):
                 slot = 4 * sh + 2 * el + wr
                 out["theta"][slot] = [t1, t2, t3, *wrists[wr]]
@@ -272,7 +278,8 @@ def opw_inverse(params: OPWParameters, T: ArrayLike, *, q_near: ArrayLike | None
         Model angles theta1, theta2, theta4, theta5, theta6 lie in (-pi, pi] and
         ``theta3 + psi3`` in [-pi, pi]; ``q = signs * (theta + offsets)``. No joint limits
         are applied (see ``SerialRobot.inverse_kinematics``). Where two branches coincide
-        (singular poses) both rows hold the same solution.
+        (singular poses) both rows hold the same solution (at the wrist singularity,
+        ``|sin theta5| < 1e-12``, up to the sign of theta5: each row has its own cfx bit).
 
     Raises
     ------
