@@ -87,12 +87,19 @@ def test_elbow_singularity_and_reach(robot) -> None:
     far[0, 3] += 0.5  # beyond the reach
     with pytest.raises(UnreachablePoseError, match="out of reach in configuration cfx 0"):
         cartesian_path(robot, T0, far, 21)
-    # stop exactly at the stretched arm: the last step is elbow-singular
+    # stop exactly at the stretched arm: the last step is elbow-singular. The line reaches
+    # the singular set without crossing it (both elbow configurations meet there: the
+    # analytic IK merges cfx 2 into cfx 0), so no configuration change is reported, as for
+    # the reversed line that starts there
     q_str = np.deg2rad([0, 10, -88.0908, 0, 40, 0])
     q_str[2] = -np.pi / 2 - np.arctan2(-0.010, 0.300)
-    path = cartesian_path(robot, T0, robot.forward_kinematics(q_str), 11, on_failure="report")
-    assert path.singularity == "elbow" and path.step == 10
-    assert path.cfx_after == path.cfx ^ 2 and f"cfx {path.cfx ^ 2}" in path.message
+    T_str = robot.forward_kinematics(q_str)
+    path = cartesian_path(robot, T0, T_str, 11, on_failure="report")
+    assert path.singularity == "elbow" and path.step == 10 and not path.success
+    assert path.cfx_after is None and "configuration change" not in path.message
+    assert "ends at the elbow singularity (step 10 of 11" in path.message
+    back = cartesian_path(robot, T_str, T0, 11, cfx=path.cfx, on_failure="report")
+    assert back.singularity == "elbow" and back.step == 0 and back.cfx_after is None
 
 
 def test_explicit_configuration_and_q_start(robot) -> None:

@@ -92,8 +92,9 @@ class CartesianPath:
         i.e. the configuration change the line would need. None where the line comes close
         to a wrist or shoulder singularity without crossing it (the joints move faster than
         ``max_joint_step``, or a step lies within ``singular_tol`` of the set; the joint path
-        is continuous there), and where the path starts on a singular set (no crossing: the
-        start pose itself does not determine the joints).
+        is continuous there), and where the path starts or ends on a singular set (no
+        crossing: the configurations meet there, so the pose does not determine the joints;
+        a reversed path reports the same).
 
     Examples
     --------
@@ -367,6 +368,18 @@ def cartesian_path(robot: ChainLike, T_start: ArrayLike, T_goal: ArrayLike, n_st
                       f"{tol:.3g}): the joints are not determined by configuration cfx "
                       f"{conf} there, and the first step off it may need a sudden joint "
                       "motion; start the line off the singular set")
+        elif singular[k:].all():
+            # no crossing either (the mirror of the start): the line reaches the singular
+            # set at its end, where the configurations meet, so the end pose is reached in
+            # configuration cfx; the run of steps within singular_tol goes on to the end
+            window = factors[-1]
+            kind = _TYPES[int(np.argmin(window))]
+            steps = f"step {k}" if k == s.size - 1 else f"steps {k} to {s.size - 1}"
+            reason = (f"the path ends at the {kind} singularity ({steps} of {s.size}, "
+                      f"factors {np.round(window, 6).tolist()} at the end, below singular_tol "
+                      f"= {tol:.3g}): the configurations meet there, so the line reaches it "
+                      f"in configuration cfx {conf}, but the joints turn fast towards it; end "
+                      "the line off the singular set")
         elif singular[k] and not crossed:
             reason = (f"step {k} of {s.size} (s = {s[k]:.3f}) comes within singular_tol = "
                       f"{tol:.3g} of the {kind} singularity (factors "
