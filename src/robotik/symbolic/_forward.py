@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from robotik._validation import check_flag
 from robotik.kinematics import Chain
 
 if TYPE_CHECKING:
@@ -41,10 +42,20 @@ def joint_symbols(n: int) -> tuple[Any, ...]:
     ImportError
         If sympy is not installed.
 
+    Notes
+    -----
+    Substitute numbers for these symbols (or for ``T.free_symbols``), not for a new
+    ``sympy.Symbol("q1")``: without ``real=True`` that is another symbol, and ``subs``
+    silently leaves the expression unchanged.
+
     Examples
     --------
     >>> joint_symbols(3)
     (q1, q2, q3)
+    >>> import sympy as sp
+    >>> q1, = joint_symbols(1)
+    >>> sp.cos(q1).subs(q1, 0), sp.cos(q1).subs(sp.Symbol("q1"), 0)
+    (1, cos(q1))
     """
     import sympy as sp
 
@@ -166,6 +177,8 @@ def symbolic_forward_kinematics(robot: SerialRobot | Chain, *, simplify: bool = 
     ------
     TypeError
         If ``robot`` is neither a robot nor a :class:`~robotik.kinematics.Chain`.
+    ValueError
+        If ``simplify`` or ``exact`` is not True or False.
     ImportError
         If sympy is not installed.
 
@@ -192,6 +205,7 @@ def symbolic_forward_kinematics(robot: SerialRobot | Chain, *, simplify: bool = 
     """
     import sympy as sp
 
+    simplify, exact = check_flag(simplify, "simplify"), check_flag(exact, "exact")
     chain = chain_of(robot)
     _, T = joint_frames(chain, joint_symbols(chain.n_joints))
     if simplify:

@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from robotik._validation import check_flag
 from robotik.symbolic._forward import chain_of, joint_frames, joint_symbols, number
 
 if TYPE_CHECKING:
@@ -85,7 +86,8 @@ def symbolic_jacobian(robot: SerialRobot | Chain, *, simplify: bool = True,
     TypeError
         If ``robot`` is neither a robot nor a Chain.
     ValueError
-        If ``frame`` is neither ``"world"`` nor ``"tool"``.
+        If ``frame`` is neither ``"world"`` nor ``"tool"``, or ``simplify`` is not True or
+        False.
 
     Notes
     -----
@@ -123,6 +125,7 @@ def symbolic_jacobian(robot: SerialRobot | Chain, *, simplify: bool = True,
 
     if frame not in ("world", "tool"):
         raise ValueError(f"Expected frame 'world' or 'tool', got {frame!r}")
+    simplify = check_flag(simplify, "simplify")
     chain = chain_of(robot)
     q = joint_symbols(chain.n_joints)
     if frame == "tool":
@@ -228,7 +231,8 @@ def jacobian_determinant(robot: SerialRobot | Chain, *, factor: bool = True,
     ------
     ValueError
         If the robot does not have six revolute joints, or (``factor=True``) its axes 2 and
-        3 are not parallel or axes 4, 5, 6 do not meet in one point.
+        3 are not parallel or axes 4, 5, 6 do not meet in one point, or ``factor`` or
+        ``simplify`` is not True or False.
 
     Notes
     -----
@@ -262,6 +266,7 @@ def jacobian_determinant(robot: SerialRobot | Chain, *, factor: bool = True,
     """
     import sympy as sp
 
+    factor, simplify = check_flag(factor, "factor"), check_flag(simplify, "simplify")
     chain = chain_of(robot)
     if chain.n_joints != 6 or np.any(chain.prismatic):
         raise ValueError(f"Expected a robot with six revolute joints, got "

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
-from robotik._validation import check_array
+from robotik._validation import check_array, check_flag
 from robotik.symbolic._forward import chain_of, count, joint_frames, joint_symbols, number
 from robotik.symbolic._jacobian import _axes_and_origins, _float_form
 
@@ -66,7 +66,8 @@ class LagrangeDynamics:
         """``M qdd + C qd + G`` (n, 1), in the symbols ``qdd1..qddn`` by default.
 
         ``qdd`` is a sequence of n sympy expressions or numbers (numpy scalars and 1-D
-        arrays included); a ValueError names a wrong length.
+        arrays included); a ValueError names a wrong length, a string, a bool, or a NaN or
+        infinite entry (a string would otherwise become a symbol, ``"a" -> a``).
 
         Examples
         --------
@@ -80,7 +81,7 @@ class LagrangeDynamics:
 
         n = len(self.q)
         acc = (tuple(sp.symbols(f"qdd1:{n + 1}", real=True)) if qdd is None else
-               tuple(v.item() if isinstance(v, np.generic) else v for v in qdd))
+               _accelerations(qdd))
         if len(acc) != n:
             raise ValueError(f"Expected qdd with {n} entries, got {len(acc)}")
         return self.M * sp.Matrix(acc) + self.C * sp.Matrix(self.qd) + self.G
@@ -100,6 +101,29 @@ class LagrangeDynamics:
 
         return " \\\\\n".join(f"{name} = {sp.latex(value)}"
                               for name, value in (("M", self.M), ("C", self.C), ("G", self.G)))
+
+
+def _accelerations(qdd: Any) -> tuple[Any, ...]:
+    """The entries of ``qdd`` as sympy expressions, or a ValueError naming ``qdd``."""
+    import sympy as sp
+
+    if (isinstance(qdd, str) or not np.iterable(qdd)
+            or (isinstance(qdd, np.ndarray) and qdd.ndim != 1)):
+        raise ValueError(f"Expected qdd as a 1-D sequence of numbers or sympy expressions, "
+                         f"got {qdd!r}")
+    acc = []
+    for v in qdd:
+        e = None
+        if not isinstance(v, (str, bool, np.bool_)):
+            try:
+                e = sp.sympify(v.item() if isinstance(v, np.generic) else v, strict=True)
+            except sp.SympifyError:
+                e = None
+        if not isinstance(e, sp.Expr) or e.has(sp.nan, sp.oo, -sp.oo, sp.zoo):
+            raise ValueError(f"Expected qdd with finite numbers or sympy expressions, got "
+                             f"{v!r} in {list(qdd)!r}")
+        acc.append(e)
+    return tuple(acc)
 
 
 def _christoffel(M: Any, q: tuple[Any, ...], qd: tuple[Any, ...]) -> Any:
@@ -162,7 +186,7 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
         For anything that is neither a robot, a Chain nor a linear drive.
     ValueError
         If ``gravity`` does not have shape (3,) or is not finite, or is given (not the
-        default) for a ``LinearDrive``.
+        default) for a ``LinearDrive``, or ``simplify`` is not True or False.
 
     Notes
     -----
@@ -200,6 +224,7 @@ def lagrange_dynamics(robot: SerialRobot | Chain | Any, *,
     import sympy as sp
 
     g_values = check_array(gravity, "gravity", (3,), batch=False)
+    simplify = check_flag(simplify, "simplify")
     if all(hasattr(robot, a) for a in ("mass", "viscous", "coulomb", "weight")):
         drive: Any = robot
         if not np.array_equal(g_values, _DEFAULT_GRAVITY):
