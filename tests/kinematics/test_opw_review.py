@@ -23,6 +23,7 @@ import pinocchio as pin
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
+from test_ik_opw_robots import ROBOTS as PUBLISHED
 
 from robotik.interop.pinocchio import to_pinocchio
 from robotik.kinematics import (
@@ -37,17 +38,10 @@ from robotik.models import irb1100, puma560
 from robotik.robots import SerialRobot
 
 HALF_PI = math.pi / 2
-PARAMS = {
-    "ABB IRB 6640-235/2.55": OPWParameters(
-        a1=0.320, a2=-0.200, b=0.0, c1=0.780, c2=1.075, c3=1.1425, c4=0.200,
-        offsets=(0, 0, -HALF_PI, 0, 0, 0)),
-    "KUKA KR 16-2": OPWParameters(
-        a1=0.260, a2=-0.035, b=0.0, c1=0.675, c2=0.680, c3=0.670, c4=0.115,
-        offsets=(0, -HALF_PI, 0, 0, 0, 0), signs=(-1, 1, 1, -1, 1, -1)),
-    "FANUC LR Mate 200iD": OPWParameters(
-        a1=0.050, a2=-0.035, b=0.0, c1=0.330, c2=0.330, c3=0.335, c4=0.080,
-        offsets=(0, 0, -HALF_PI, 0, 0, math.pi), signs=(1, 1, -1, -1, -1, -1)),
-}
+#: three of the published parameter sets (one per manufacturer; KUKA's signs, FANUC's
+#: offset of joint 6)
+PARAMS = {name: PUBLISHED[name] for name in
+          ("ABB IRB 6640-235/2.55", "KUKA KR 16-2", "FANUC LR Mate 200iD")}
 KINDS = ("wrist", "wrist at pi", "elbow stretched", "elbow folded", "shoulder")
 #: on the singularity and within rounding of it (rad, or m for the shoulder)
 DISTANCES = (0.0, 1e-16, -1e-16, 1e-15, -1e-15, 1e-13, -1e-13)
