@@ -278,9 +278,9 @@ def opw_inverse(params: OPWParameters, T: ArrayLike, *, q_near: ArrayLike | None
         Model angles theta1, theta2, theta4, theta5, theta6 and ``theta3 + psi3`` lie in
         [-pi, pi] (atan2 gives -pi for a sine of -0.0); ``q = signs * (theta + offsets)``.
         No joint limits are applied (see ``SerialRobot.inverse_kinematics``). Where two
-        branches coincide
-        (singular poses) both rows hold the same solution (at the wrist singularity,
-        ``|sin theta5| < 1e-12``, up to the sign of theta5: each row has its own cfx bit).
+        branches coincide (singular poses) both rows hold the same solution (at the wrist
+        singularity, ``|sin theta5| < 1e-12``, up to the sign of theta5: each row has its
+        own cfx bit).
 
     Raises
     ------
