@@ -608,7 +608,7 @@ def analytic_inverse_kinematics(robot: ChainLike, T: ArrayLike, *,
                        q_near=np.asarray(ref), error=error, within_limits=inside,
                        confdata_values=confdata, singular_tol=singular, name=name)
     if strict:
-        _raise_unreachable(sols, chain)
+        _raise_unreachable(sols, chain, tol)
     return sols
 
 
@@ -662,7 +662,7 @@ def _branch_errors(chain: Chain, raw: FloatArray, T: FloatArray) -> FloatArray:
         return run_batch(columns, [pairs, targets], (*batch, 4), 2).reshape(*batch, 8)
 
 
-def _raise_unreachable(sols: IKSolutions, chain: Chain) -> None:
+def _raise_unreachable(sols: IKSolutions, chain: Chain, tol: float) -> None:
     none = ~sols.valid.any(axis=-1)
     if not np.any(none):
         return
@@ -680,6 +680,13 @@ def _raise_unreachable(sols: IKSolutions, chain: Chain) -> None:
             reason = "too far: the wrist centre is beyond the arm's reach"
         elif reason == "too close":
             reason = "too close: the wrist centre is inside the arm's inner reach limit"
+        elif reason == "inaccurate":
+            errors = sols.error[idx] if idx else sols.error
+            reason = (f"inaccurate: the forward kinematics of every configuration misses the "
+                      f"pose by more than tol = {tol:.3g} (by {float(np.nanmin(errors)):.3g} "
+                      "at best); a target whose rotation block is not orthonormal to "
+                      "rounding (rounded entries) cannot be met: pass it through "
+                      "robotik.rotations.project_to_rotation, or a larger tol")
     where = f"pose {idx} of batch shape {sols.batch_shape}" if idx else "the pose"
     count = int(np.count_nonzero(none))
     more = f" ({count} poses without a solution)" if count > 1 else ""
