@@ -17,7 +17,7 @@ No other library offers these to compare with, so the targets are the issue's ab
   Python share. With software WebGL the frame itself takes hundreds of milliseconds for
   the UR5's meshes; a graphics card draws it in a few;
 - the same slider to scene with ``Viewer(environment_map=False)`` (viser's lights alone):
-  without a graphics card the environment map costs more than half of the frame.
+  without a graphics card the environment map costs 40 to 60 % of the frame.
 
 The browser and the viewer are started once (case setup) and closed at exit.
 """

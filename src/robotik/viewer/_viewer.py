@@ -70,7 +70,7 @@ class Viewer:
         Light the scene with viser's environment map (image-based light, reflections on
         the meshes) besides its default lights. Without a graphics card (the browser
         renders WebGL on the CPU, as in a virtual machine or a remote desktop) a frame takes
-        2 to 2.5 times as long with it (measured for the UR5 with meshes,
+        1.7 to 2.3 times as long with it (measured for the UR5 with meshes,
         ``docs/viewer.md``); False keeps the lights alone, the links a little darker. The
         page has a check box for it too, and :attr:`environment_map` switches it from
         Python.
