@@ -158,7 +158,6 @@ class KalmanFilter(FilterBase):
         self._zshape = (*shape, m)
         self._joseph = JosephForm(self._H, self._R, shape)
         self._n, self._m = n, m
-        self._p = None if B_ is None else B_.shape[-1]
         self._x = np.broadcast_to(x, (*shape, n)).copy()
         self._P = np.broadcast_to(P, (*shape, n, n)).copy()
         self.K: FloatArray | None = None
@@ -187,18 +186,23 @@ class KalmanFilter(FilterBase):
         """Input matrix or None (read-only)."""
         return self._B
 
-    def _Bu(self, u: ArrayLike | None) -> FloatArray | None:
+    def _Bu(self, u: ArrayLike | None, B: FloatArray | None = None) -> FloatArray | None:
+        """``B u`` with the filter's B (or the checked ``B`` of this step), None without u."""
         if u is None:
             return None
-        if self._B is None:
-            raise ValueError("Expected no control input u: the filter was built without B")
+        if B is None:
+            B = self._B
+            if B is None:
+                raise ValueError("Expected no control input u: the filter was built without B "
+                                 "and none was given for this step")
+        p = B.shape[-1]
         # (check_state refuses bools and text, which numpy would read as numbers)
-        u_ = u if type(u) is np.ndarray and u.dtype is _FLOAT64 else check_state(u, "u", self._p)
-        if u_.ndim == 0 or u_.shape[-1] != self._p or not all_finite(u_):
-            check_state(u_, "u", self._p)  # raises the standard message
+        u_ = u if type(u) is np.ndarray and u.dtype is _FLOAT64 else check_state(u, "u", p)
+        if u_.ndim == 0 or u_.shape[-1] != p or not all_finite(u_):
+            check_state(u_, "u", p)  # raises the standard message
         if u_.shape[:-1] != self._x.shape[:-1]:  # (a stack of u would grow x alone)
             check_batch(u_.shape, self._x.shape[:-1], "u")
-        return mv(self._B, u_)
+        return mv(B, u_)
 
     def predict(
         self,
@@ -291,16 +295,8 @@ class KalmanFilter(FilterBase):
             # (a stack would grow x alone, as in correct)
             if given is not None and M is not None and M.shape[:-2] != batch:
                 check_batch(M.shape, batch, name, core=2)
-        Bu = None
-        if u is not None:
-            if B_ is None:
-                raise ValueError("Expected no control input u: the filter was built without "
-                                 "B and none was given for this step")
-            u_ = check_state(u, "u", B_.shape[-1])
-            if u_.shape[:-1] != batch:
-                check_batch(u_.shape, batch, "u")
-            Bu = mv(B_, u_)
-        elif B is not None:
+        Bu = self._Bu(u, B_)
+        if u is None and B is not None:
             raise ValueError("Expected a control input u with the B of this step, got "
                              "u=None (omit B for a step without input)")
         x, P = predict_kernel(self._x, self._P, A_, Q_, Bu)
