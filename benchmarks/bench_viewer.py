@@ -182,10 +182,11 @@ def make_cases(quick: bool) -> list[Case]:
         Case("viewer: slider to scene in the browser, UR5 with meshes", robotik=ur5_move,
              max_seconds=0.050, setup=BROWSER.start, self_timed=True,
              note="headless Chromium, software WebGL"),
-        Case("viewer: slider to scene in the browser, UR5 with meshes, no environment map",
-             robotik=ur5_plain, max_seconds=0.050, setup=BROWSER.start, self_timed=True,
-             note="Viewer(environment_map=False)"),
         Case("viewer: slider to scene update sent, UR5 with meshes", robotik=ur5_update,
              max_seconds=0.050, setup=BROWSER.start, self_timed=True,
              note="input event to the viewer's flush; the frame rendering follows"),
+        # last: the page drops the map once (loading it again costs seconds of software WebGL)
+        Case("viewer: slider to scene in the browser, UR5 with meshes, no environment map",
+             robotik=ur5_plain, max_seconds=0.050, setup=BROWSER.start, self_timed=True,
+             note="Viewer(environment_map=False)"),
     ]

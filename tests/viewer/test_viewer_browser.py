@@ -212,7 +212,9 @@ def test_the_page_loads_nothing_from_outside(arm) -> None:
 def test_ur5_meshes_are_drawn_where_fk_puts_the_links(browser) -> None:
     robot = SerialRobot.from_urdf(ur5_urdf_path(), tip_link="tool0")
     q = np.deg2rad([0, -70, 90, -110, -90, 0])
-    with Viewer(robot, q=q, verbose=False) as v:
+    # viser's lights only (the "arm" pages check the environment map): the map costs each
+    # page load about 5 s of software WebGL, and these checks are about where things are drawn
+    with Viewer(robot, q=q, verbose=False, environment_map=False) as v:
         page = open_page(browser, v)
         set_camera(v, (1.2, 1.0, 0.9), (0.0, 0.1, 0.3))
         wait_for_frames(page)
@@ -239,7 +241,7 @@ def test_parallel_and_map_scenes_draw_their_platform(browser, name) -> None:
     else:
         robot, q = MapScene(load_map("maze")), np.array([10.0, 7.0, 0.3])
         eye, target = (10.0, 0.0, 14.0), (10.0, 7.0, 0.0)
-    with Viewer(robot, q=q, verbose=False) as v:
+    with Viewer(robot, q=q, verbose=False, environment_map=False) as v:  # (as for the UR5)
         page = open_page(browser, v)
         set_camera(v, eye, target)
         wait_for_frames(page)
