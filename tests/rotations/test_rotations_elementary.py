@@ -180,5 +180,39 @@ def test_project_to_rotation_is_nearest_and_idempotent(rng) -> None:
         # a small rotation of P moves away from noisy
         for t in (1e-4, -1e-4):
             assert d_best <= np.linalg.norm(P[n] @ rot.rot_x(t) - noisy[n]) + 1e-15
-    # reflections go to a proper rotation
-    assert rot.is_rotation_matrix(rot.project_to_rotation(np.diag([1.0, 1.0, -1.0])))
+    # a reflection with distinct singular values goes to its (unique) nearest proper rotation
+    U, V = random_rotations(rng, (2,))
+    np.testing.assert_allclose(rot.project_to_rotation(U @ np.diag([3.0, 2.0, -1.0]) @ V.T),
+                               U @ V.T, atol=1e-14)
+
+
+@pytest.mark.parametrize("M, kind", [
+    (-np.eye(3), "reflection"),                    # every half turn is as near
+    (np.diag([1.0, 1.0, -1.0]), "reflection"),     # every turn about x (and z) is as near
+    (np.diag([2.0, 1.0, -1.0]), "reflection"),     # every turn about x
+    (np.zeros((3, 3)), "rank below 2"),
+    (np.outer([1.0, 2.0, 0.0], [0.0, 1.0, 1.0]), "rank below 2"),
+])
+def test_project_to_rotation_refuses_a_matrix_without_a_unique_nearest_rotation(M, kind, rng):
+    # (the SVD would return one member of the family, chosen by rounding)
+    R = random_rotations(rng, (2,))
+    for A in (M, R[0] @ M @ R[1]):  # also when the tie is not along the axes
+        with pytest.raises(ValueError, match=f"unique nearest rotation matrix.*{kind}"):
+            rot.project_to_rotation(A)
+    with pytest.raises(ValueError, match=r"at index \(1,\)"):
+        rot.project_to_rotation(np.stack([np.eye(3), M]))
+    # the family: these members are equally near (so no answer is the nearest one)
+    if kind == "reflection" and M[0, 0] == 1.0:
+        for member in (np.eye(3), rot.rot_x(np.pi), rot.rot_x(0.7)):
+            assert np.isclose(np.trace(member.T @ M), 1.0)
+
+
+def test_project_to_rotation_near_a_tie_is_unique_and_right(rng) -> None:
+    # rank 2 and a reflection with a small gap have one nearest rotation: returned exactly
+    np.testing.assert_allclose(rot.project_to_rotation(np.diag([1.0, 1.0, 0.0])), np.eye(3),
+                               atol=1e-15)
+    M = np.diag([2.0, 1.0, -(1.0 - 1e-6)])
+    np.testing.assert_allclose(rot.project_to_rotation(M), np.eye(3), atol=1e-15)
+    R = random_rotations(rng, (2,))
+    np.testing.assert_allclose(rot.project_to_rotation(R[0] @ M @ R[1]), R[0] @ R[1],
+                               atol=1e-9)

@@ -270,6 +270,12 @@ def is_rotation_matrix(R: ArrayLike, *, atol: float = ATOL) -> bool | NDArray[np
     return np.asarray((defects[..., 0] <= atol) & (defects[..., 1] > 0))
 
 
+#: ``project_to_rotation`` refuses a matrix whose nearest rotation is not unique within
+#: rounding: ``s2 + sign(det M) s3 <= TIE * s1`` (the SVD's backward error is a small
+#: multiple of eps s1; a gap above it gives a unique answer, correct to about eps s1 / gap).
+_TIE = 32.0 * np.finfo(float).eps
+
+
 def project_to_rotation(M: ArrayLike) -> FloatArray:
     """The rotation matrix nearest to ``M`` in the Frobenius norm (by SVD).
 
@@ -286,7 +292,8 @@ def project_to_rotation(M: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        On a wrong shape or NaN/inf entries.
+        On a wrong shape or NaN/inf entries, and for a matrix whose nearest rotation is not
+        unique (see Notes), naming its singular values and, in a batch, its index.
 
     Notes
     -----
@@ -295,6 +302,14 @@ def project_to_rotation(M: ArrayLike) -> FloatArray:
 
     .. math:: R^\\ast = U \\,\\mathrm{diag}(1, 1, \\det(U V^T))\\, V^T
 
+    With singular values ``s1 >= s2 >= s3``, the nearest rotation is unique exactly when
+    ``s2 + sign(det M) s3 > 0``. It is not for a matrix of rank below 2 (e.g. zero) or for
+    a reflection with ``s2 = s3`` (e.g. ``-I``: every half turn is equally near); the SVD
+    would pick one of the family by rounding, so such a matrix is refused (within
+    ``32 eps s1``).
+    Close to such a matrix the answer is unique but sensitive: it moves by about
+    ``|dM| / (s2 + sign(det M) s3)``.
+
     Examples
     --------
     >>> import robotik.rotations as rot
@@ -302,11 +317,27 @@ def project_to_rotation(M: ArrayLike) -> FloatArray:
     >>> R = project_to_rotation(M)
     >>> bool(is_rotation_matrix(R, atol=1e-12)), bool(np.allclose(R, rot.rot_z(0.5), atol=1e-3))
     (True, True)
+    >>> project_to_rotation(-np.eye(3))  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected M to have a unique nearest rotation matrix, got singular values ...
     """
     arr = check_array(M, "M", (3, 3), what="matrix")
-    U, _, Vt = np.linalg.svd(arr)
+    U, s, Vt = np.linalg.svd(arr)
     d = np.sign(np.linalg.det(U @ Vt))
     d = np.where(d == 0, 1.0, d)
+    gap = s[..., 1] + d * s[..., 2]
+    tie = gap <= _TIE * s[..., 0]
+    if np.any(tie):
+        index = tuple(int(i) for i in np.argwhere(tie)[0])
+        where = "" if arr.ndim == 2 else f" at index {index}"
+        values = ", ".join(f"{v:.6g}" for v in s[index])
+        kind = ("rank below 2" if s[index][1] <= _TIE * s[index][0]
+                else "a reflection whose two smallest singular values are equal")
+        raise ValueError(
+            f"Expected M to have a unique nearest rotation matrix, got singular values "
+            f"({values}){where}, det {float(np.linalg.det(arr[index])):.3g} ({kind}): a "
+            f"whole family of rotations is equally near")
     U = U.copy()
     U[..., :, 2] *= d[..., None]
     return np.asarray(U @ Vt)
