@@ -275,15 +275,28 @@ class FilterBase:
         >>> run.x[:, 0].round(4)
         array([2., 3., 3.])
         """
+        return self._run(zs, us, {})
+
+    def _run(self, zs: ArrayLike | Sequence[ArrayLike | None], us: ArrayLike | Sequence[Any] | None,
+             models: dict[str, Any]) -> FilterRun:
+        """:meth:`run` with models for each step: ``models`` maps a keyword of ``predict``
+        (A, Q, B) or ``correct`` (H, R) to a checked (T, ...) array (``KalmanFilter.run``)."""
         Z = measurements_array(zs, self._m)
         T = Z.shape[0]
         inputs = None if us is None else cast(Sequence[Any], us)
         if inputs is not None and len(inputs) != T:
             raise ValueError(f"Expected us with {T} steps like zs, got {len(inputs)}")
+        for name, M in models.items():
+            if M.shape[0] != T:
+                raise ValueError(f"Expected {name}s with {T} steps like zs, got shape {M.shape}")
+        before = {k: M for k, M in models.items() if k in ("A", "Q", "B")}
+        after = {k: M for k, M in models.items() if k in ("H", "R")}
+        predict, correct = cast(Any, self.predict), cast(Any, self.correct)
         rows = []
         for k in range(T):
-            xp, Pp = self.predict(None if inputs is None else inputs[k])
-            c = self.correct(Z[k])
+            u = None if inputs is None else inputs[k]
+            xp, Pp = predict(u, **{a: M[k] for a, M in before.items()}) if before else predict(u)
+            c = correct(Z[k], **{a: M[k] for a, M in after.items()}) if after else correct(Z[k])
             rows.append((xp, Pp, c.x, c.P, c.K, c.y, c.S))
         xp_, Pp_, x_, P_, K_, y_, S_ = (np.stack(col) for col in zip(*rows, strict=True))
         return FilterRun(xp_, Pp_, x_, P_, K_, y_, S_, skipped=np.all(np.isnan(Z), axis=-1))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any, NamedTuple, cast
 
 import numpy as np
@@ -224,8 +225,9 @@ class KalmanFilter(FilterBase):
             time-varying step (a varying dt, a model linearised at each step). Validated as
             the constructor validates them (finite, Q symmetric positive semi-definite), and
             their leading axes must fit the filter's batch. The filter's own ``A``, ``Q`` and
-            ``B`` stay unchanged (``run`` uses those). A ``B`` given here needs ``u``. The
-            result equals :func:`kf_predict` with the same matrices.
+            ``B`` stay unchanged (:meth:`run` takes a model for each step as ``As``, ``Qs``,
+            ``Bs``). A ``B`` given here needs ``u``. The result equals :func:`kf_predict`
+            with the same matrices.
 
         Returns
         -------
@@ -366,6 +368,90 @@ class KalmanFilter(FilterBase):
         self._record_correction(result, z_)
         return result
 
+    def run(
+        self,
+        zs: ArrayLike | Sequence[ArrayLike | None],
+        us: ArrayLike | Sequence[Any] | None = None,
+        *,
+        As: ArrayLike | None = None,
+        Qs: ArrayLike | None = None,
+        Bs: ArrayLike | None = None,
+        Hs: ArrayLike | None = None,
+        Rs: ArrayLike | None = None,
+    ) -> FilterRun:
+        """Filter a whole sequence: for each step, ``predict(u_k)`` then ``correct(z_k)``,
+        optionally with models for each step.
+
+        Parameters
+        ----------
+        zs : array_like, shape (T, ..., m), or a sequence with None entries
+            Measurements; NaN or None entries are skipped corrections. A 1-D array of
+            length T is accepted when m = 1.
+        us : array_like, shape (T, ..., p), optional
+            Control inputs; ``us[k]`` is applied in the prediction before ``zs[k]``.
+        As, Qs, Bs : array_like, shapes (T, ..., n, n), (T, ..., n, n), (T, ..., n, p), optional
+            The models of each prediction: step k runs ``predict(us[k], A=As[k], Q=Qs[k],
+            B=Bs[k])`` (a varying dt, a model linearised along a path). ``Bs`` needs ``us``.
+        Hs, Rs : array_like, shapes (T, ..., m, n), (T, ..., m, m), optional
+            The sensor of each correction, ``correct(zs[k], H=Hs[k], R=Rs[k])``, with the
+            filter's m rows. Each given model is checked before the first step (finite, Qs
+            and Rs symmetric positive semi-definite, T steps, the filter's batch); the
+            filter's own ``A``, ``Q``, ``B``, ``H``, ``R`` stay unchanged.
+
+        Returns
+        -------
+        FilterRun
+            Priors, posteriors, gains, innovations and skip flags, stacked over time (the
+            filter's own ``x``, ``P`` and ``history`` advance as well). Equal to filterpy's
+            ``batch_filter(zs, Fs=As, Qs=Qs, Hs=Hs, Rs=Rs, Bs=Bs, us=us)``; smooth it with
+            ``rts_smoother(run, As=As)``.
+
+        Raises
+        ------
+        ValueError
+            On measurements, inputs or models of the wrong shape, length or batch, non-finite
+            models, a ``Qs`` or ``Rs`` that is not symmetric positive semi-definite, or
+            ``Bs`` without ``us`` (naming the argument, the expected and the actual value).
+
+        Examples
+        --------
+        >>> from robotik.estimation import KalmanFilter
+        >>> kf = KalmanFilter([[1.0]], [[1.0]], [[0.0]], [[1.0]], [0.0], [[1e6]])
+        >>> run = kf.run([2.0, 4.0, 3.0])  # estimating a constant: the running mean
+        >>> run.x[:, 0].round(4)
+        array([2., 3., 3.])
+
+        Samples at irregular times, each step with the A and Q of its own dt:
+
+        >>> from robotik.estimation import white_noise_acceleration
+        >>> t = np.array([0.1, 0.35, 0.4, 0.9])
+        >>> dt = np.diff(t, prepend=0.0)
+        >>> As = np.array([[[1.0, d], [0.0, 1.0]] for d in dt])
+        >>> Qs = np.array([white_noise_acceleration(d, 0.5, 2) for d in dt])
+        >>> kf = KalmanFilter(A=np.eye(2), H=[[1, 0]], Q=np.zeros((2, 2)), R=[[0.01]],
+        ...                   x0=[0.0, 1.0], P0=np.eye(2))
+        >>> kf.run([0.11, 0.34, 0.41, 0.92], As=As, Qs=Qs).x[-1].round(3)
+        array([0.916, 1.023])
+        """
+        n, m, batch = self._n, self._m, self._x.shape[:-1]
+        models: dict[str, FloatArray] = {}
+        for name, given, rows, cols in (("A", As, n, n), ("Q", Qs, n, n), ("B", Bs, n, None),
+                                        ("H", Hs, m, n), ("R", Rs, m, m)):
+            if given is None:
+                continue
+            M = (check_covariance(given, f"{name}s", rows) if name in ("Q", "R")
+                 else check_matrix(given, f"{name}s", rows, cols))
+            if M.ndim < 3:
+                raise ValueError(f"Expected {name}s with one {name} per step, shape (T, ..., "
+                                 f"{rows}, {cols if cols is not None else 'p'}), got shape "
+                                 f"{M.shape}")
+            check_batch(M.shape[1:], batch, f"{name}s[k]", core=2)
+            models[name] = M
+        if "B" in models and us is None:
+            raise ValueError("Expected us with Bs (the inputs that the B of each step maps), "
+                             "got us=None")
+        return self._run(zs, us, models)
+
     def _complete_measurement(self, z: ArrayLike | None) -> FloatArray | None:
         """``z`` as a float array if it is complete and finite with the filter's shape, else
         None (then :func:`measurement_or_nan` validates it and marks missing components)."""
@@ -394,7 +480,8 @@ class SmoothedRun(NamedTuple):
     G: FloatArray
 
 
-def rts_smoother(run: FilterRun, A: ArrayLike) -> SmoothedRun:
+def rts_smoother(run: FilterRun, A: ArrayLike | None = None, *,
+                 As: ArrayLike | None = None) -> SmoothedRun:
     """Rauch-Tung-Striebel smoother for a finished run of a linear Kalman filter.
 
     Parameters
@@ -403,6 +490,12 @@ def rts_smoother(run: FilterRun, A: ArrayLike) -> SmoothedRun:
         The result of :meth:`KalmanFilter.run` (priors and posteriors of every step).
     A : array_like, shape (..., n, n)
         The state transition matrix used in the run.
+    As : array_like, shape (T, ..., n, n)
+        Instead of ``A``: the one of each step, as given to ``KalmanFilter.run(..., As=)``
+        (``As[k]`` led to the prior of step k; the smoother uses ``As[k + 1]`` between steps
+        k and k + 1, as the method ``rts_smoother(Xs, Ps, Fs)`` of filterpy's
+        ``KalmanFilter`` does; filterpy's module-level ``rts_smoother`` uses ``Fs[k]``
+        there, one step off from the lists its ``batch_filter`` takes).
 
     Returns
     -------
@@ -417,7 +510,7 @@ def rts_smoother(run: FilterRun, A: ArrayLike) -> SmoothedRun:
 
     .. math::
 
-        G_k = P_k A^T (P_{k+1}^-)^{-1}, \\quad
+        G_k = P_k A_{k+1}^T (P_{k+1}^-)^{-1}, \\quad
         x_k^s = x_k + G_k (x_{k+1}^s - x_{k+1}^-), \\quad
         P_k^s = P_k + G_k (P_{k+1}^s - P_{k+1}^-) G_k^T
 
@@ -439,14 +532,24 @@ def rts_smoother(run: FilterRun, A: ArrayLike) -> SmoothedRun:
     """
     if not isinstance(run, FilterRun):
         raise ValueError(f"Expected run to be a FilterRun, got {type(run).__name__}")
-    n = run.x.shape[-1]
-    A_ = check_matrix(A, "A", n, n)
+    n, T = run.x.shape[-1], len(run)
+    if A is not None and As is None:
+        A_ = check_matrix(A, "A", n, n)[None]  # (the same A at every step)
+    elif As is not None and A is None:
+        A_ = check_matrix(As, "As", n, n)
+        if A_.ndim < 3 or A_.shape[0] != T:
+            raise ValueError(f"Expected As with one A per step of the run, shape ({T}, ..., "
+                             f"{n}, {n}), got shape {A_.shape}")
+    else:
+        raise ValueError("Expected exactly one of A (one model) and As (one per step), got "
+                         + ("neither" if A is None else "both"))
     xs = run.x.copy()
     Ps = run.P.copy()
     G = np.zeros_like(run.P)
     for k in range(len(run) - 2, -1, -1):
         # G_k^T = (P_{k+1}^-)^{-1} A P_k   (P^- symmetric)
-        Gk = solve_spd(run.P_prior[k + 1], A_ @ run.P[k], _PRIOR_HINT).swapaxes(-1, -2)
+        Ak = A_[min(k + 1, len(A_) - 1)]
+        Gk = solve_spd(run.P_prior[k + 1], Ak @ run.P[k], _PRIOR_HINT).swapaxes(-1, -2)
         G[k] = Gk
         xs[k] = run.x[k] + mv(Gk, xs[k + 1] - run.x_prior[k + 1])
         Pk = run.P[k] + Gk @ (Ps[k + 1] - run.P_prior[k + 1]) @ Gk.swapaxes(-1, -2)
