@@ -337,3 +337,18 @@ def test_property_axis_angle_quaternion_round_trip(x, y, z, angle) -> None:
     v = np.array([0.3, -0.2, 0.9])
     np.testing.assert_allclose(rot.quaternion_rotate(q, v), rot.matrix_from_quaternion(q) @ v,
                                atol=1e-15)
+
+
+def test_quaternion_from_a_loosely_orthonormal_matrix_is_unit(rng) -> None:
+    # accepted with atol=1e-3, a matrix orthonormal to 4e-4 gave a quaternion with a norm off
+    # by 4.7e-5 (documented as unit; matrix_from_quaternion then refused it)
+    R = rot.matrix_from_quaternion(rot.normalize_quaternion(rng.normal(size=(50, 4))))
+    noisy = R + rng.uniform(-1e-4, 1e-4, size=R.shape)
+    for M in (noisy, noisy[0]):  # a batch and one matrix
+        q = rot.quaternion_from_matrix(M, atol=1e-3)
+        np.testing.assert_allclose(np.linalg.norm(q, axis=-1), 1.0, rtol=0, atol=4e-16)
+        np.testing.assert_allclose(rot.matrix_from_quaternion(q), M, atol=3e-3)
+        assert np.all(q[..., 0] >= 0.0)
+    # the default atol: as before, a unit quaternion of each rotation to rounding
+    np.testing.assert_allclose(np.linalg.norm(rot.quaternion_from_matrix(R), axis=-1), 1.0,
+                               rtol=0, atol=4e-16)

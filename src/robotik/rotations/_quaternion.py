@@ -408,12 +408,17 @@ def quaternion_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     R : array_like, shape (..., 3, 3)
         Rotation matrices (orthonormal within ``atol``, det +1).
     atol : float
-        Tolerance of the rotation-matrix check.
+        Tolerance of the rotation-matrix check. With another than the default, the result is
+        normalized (a matrix that is orthonormal only to 1e-4 would give a norm off by about
+        as much); for the quaternion of the nearest rotation, use :func:`project_to_rotation`
+        first.
 
     Returns
     -------
     ndarray, shape (..., 4)
-        Canonical sign: w >= 0; if w == 0 exactly, the first nonzero of (x, y, z) is > 0.
+        Unit quaternions (to rounding; with the default ``atol``, to the matrix's
+        orthonormality error, at most about 1e-9). Canonical sign: w >= 0; if w == 0
+        exactly, the first nonzero of (x, y, z) is > 0.
 
     Raises
     ------
@@ -448,8 +453,15 @@ def quaternion_from_matrix(R: ArrayLike, *, atol: float = ATOL) -> FloatArray:
     """
     arr = check_rotation_matrix(R, atol=atol)
     if arr.ndim == 2:
-        return np.array(shepperd_kernel(columns(arr, 2), FLOAT))
-    return run_items(lambda c: shepperd_kernel(c, ARRAY), arr, 2, 4)
+        q = np.array(shepperd_kernel(columns(arr, 2), FLOAT))
+    else:
+        q = run_items(lambda c: shepperd_kernel(c, ARRAY), arr, 2, 4)
+    if atol is not ATOL:
+        # a matrix accepted with a looser atol gives Shepperd's row a norm off by about its
+        # orthonormality error (4.7e-5 for an error of 4e-4): made unit, as documented
+        # (with the default atol the norm is within it, as every quaternion check accepts)
+        q /= np.linalg.norm(q, axis=-1, keepdims=True)
+    return q
 
 
 def quaternion_from_axis_angle(axis: ArrayLike, angle: ArrayLike, *, degrees: bool = False
