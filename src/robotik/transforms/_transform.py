@@ -316,8 +316,8 @@ def apply_transform(T: ArrayLike, points: ArrayLike, *, atol: float = ATOL) -> F
     ------
     ValueError
         On wrong or non-broadcastable shapes, NaN/inf, a bottom row other than
-        (0, 0, 0, 1) (which the formula would silently ignore), or an ``atol`` that is NaN
-        or negative.
+        (0, 0, 0, 1) (which the formula would silently ignore), or an ``atol`` that is not
+        a real number >= 0.
 
     Notes
     -----
@@ -337,6 +337,8 @@ def apply_transform(T: ArrayLike, points: ArrayLike, *, atol: float = ATOL) -> F
     array([[1., 1., 0.],
            [0., 0., 0.]])
     """
+    if atol is not ATOL:  # (the default needs no check; True would be read as 1.0)
+        atol = check_atol(atol)
     arr = as_float_array(T, "T", (4, 4), what="homogeneous transform")
     pts = as_float_array(points, "points", (3,), what="points")
     try:

@@ -54,13 +54,16 @@ def _v_coefficients(ops: Any, t: Any, s: Any) -> tuple[Any, Any]:
     """``(1 - cos t) / t^2`` and ``(t - sin t) / t^3`` for ``t = |w|``, ``s = t^2``.
 
     The first is ``sinc(t / 2)^2 / 2`` (accurate at every angle, the factor of the SO(3)
-    exponential), the second a power series below :data:`_SERIES_BELOW`.
+    exponential), the second a power series below :data:`_SERIES_BELOW`. Above it the
+    closed form divides by ``t^2`` and then by ``t``: ``t^3`` would overflow from
+    ``t = 5.6e102`` on, giving ``c = 0`` and ``V(w) v = v`` instead of its component along
+    ``w`` (``t^2`` overflows only where ``s`` does, and that is refused).
     """
     half = ops.sinc(0.5 * t)
     b = 0.5 * half * half
     small = t < _SERIES_BELOW
     ts = ops.where(small, 1.0, t)  # (the closed form is evaluated in either branch)
-    c = ops.where(small, _horner(s, _C_SERIES), (ts - ops.sin(ts)) / (ts * ts * ts))
+    c = ops.where(small, _horner(s, _C_SERIES), (ts - ops.sin(ts)) / (ts * ts) / ts)
     return b, c
 
 
