@@ -261,6 +261,13 @@ class TestLikelyMistakes:
         with pytest.raises(AssertionError, match="likely mistake: the transpose"):
             rt.assert_array_close(J.T, J, name="J")
 
+    def test_a_stacked_square_matrix_is_no_transpose(self) -> None:
+        # a (1, 2, 2) answer for a 2x2 P ended in ".. (2, 2)" = its shape reversed
+        with pytest.raises(AssertionError, match=r"got shape \(1, 2, 2\)$"):
+            rt.assert_array_close(np.ones((1, 2, 2)), np.ones((2, 2)), name="P")
+        with pytest.raises(AssertionError, match="likely mistake: the transpose"):
+            rt.assert_array_close(np.ones((2, 3)), np.ones((3, 2)), name="J")
+
     def test_scalar_last_quaternion(self) -> None:
         q = rot.quaternion_from_axis_angle([1.0, 2.0, 3.0], 0.8)
         with pytest.raises(AssertionError, match=r"scalar-last order \(x, y, z, w\)"):

@@ -87,7 +87,8 @@ def _shape_hint(shape: tuple[int, ...], tail: tuple[int, ...]) -> str:
     if len(tail) == 1 and shape[-1:] == (tail[0] + 1,):
         return ("; likely mistake: a homogeneous vector with the trailing 1; return only "
                 f"the first {tail[0]} entries")
-    if len(tail) == 2 and shape[-2:] == tail[::-1]:
+    if len(tail) == 2 and tail[0] != tail[1] and shape[-2:] == tail[::-1]:
+        # (a square matrix transposed keeps its shape: a wrong shape of it is no transpose)
         return "; likely mistake: the transpose (rows and columns swapped)"
     return ""
 

@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 
 import robotik.transforms as tf
+from robotik.exercises._grading import check_one_answer
 from robotik.robots import SerialRobot
 from robotik.testing import assert_transform_close
 
@@ -30,8 +31,10 @@ def test_ex1_dh_transform(student: ModuleType, variant: dict[str, Any]) -> None:
     for row in variant["dh_rows"]:
         alpha, a, theta, d = (float(v) for v in row)
         expected = SerialRobot.from_modified_dh([[alpha, a, theta, d]]).forward_kinematics([0.0])
+        answer = student.dh_transform(alpha, a, theta, d)
+        check_one_answer(answer, "the answer of dh_transform", (4, 4))
         assert_transform_close(
-            student.dh_transform(alpha, a, theta, d), expected, atol_position=1e-12,
+            answer, expected, atol_position=1e-12,
             mistakes={
                 "the standard (Denavit-Hartenberg 1955) order Rz Tz Tx Rx; the sheet uses the "
                 "modified form Rx(alpha) Tx(a) Rz(theta) Tz(d)": _standard(alpha, a, theta, d),
@@ -54,8 +57,10 @@ def test_ex2_forward_kinematics(student: ModuleType, variant: dict[str, Any]) ->
                             @ tf.trans_z(d)) @ reversed_product
     no_offset = rows.copy()
     no_offset[:, 2] = 0.0
+    answer = student.forward_kinematics(rows, q)
+    check_one_answer(answer, "the answer of forward_kinematics", (4, 4))
     assert_transform_close(
-        student.forward_kinematics(rows, q), robot.forward_kinematics(q),
+        answer, robot.forward_kinematics(q),
         mistakes={"the product in reversed order (T_n ... T_1); chain from the base outwards":
                   reversed_product,
                   "theta_i = q_i without the offset theta_i of the table":
@@ -74,8 +79,10 @@ def test_ex3_tool_pose(student: ModuleType, variant: dict[str, Any]) -> None:
     robot = _robot(variant)
     T_0_n = robot.forward_kinematics(q)
     expected = robot.with_base(T_base).with_tool(T_tool).forward_kinematics(q)
+    answer = student.tool_pose(rows, q, T_base, T_tool)
+    check_one_answer(answer, "the answer of tool_pose", (4, 4))
     assert_transform_close(
-        student.tool_pose(rows, q, T_base, T_tool), expected,
+        answer, expected,
         mistakes={"the tool transform multiplied on the left (it belongs at the flange end)":
                   T_base @ T_tool @ T_0_n,
                   "the base transform is missing": T_0_n @ T_tool,

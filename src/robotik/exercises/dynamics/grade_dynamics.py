@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterator
+from contextlib import contextmanager
 from types import ModuleType
 from typing import Any
 
@@ -18,6 +20,33 @@ def _drive(variant: dict[str, Any]) -> LinearDrive:
                        coulomb=variant["coulomb"], weight=variant["weight"])
 
 
+def _drives(variant: dict[str, Any]) -> list[tuple[LinearDrive, str]]:
+    """The variant's drive, and where its weight is 0 (a horizontal axis) the same drive
+    mounted vertically too (weight = m * 9.81 N), with a prefix for the message.
+
+    With g = 0, an answer that drops g or gets its sign wrong gives the right numbers.
+    """
+    drive = _drive(variant)
+    drives = [(drive, "")]
+    if drive.weight == 0.0:
+        weight = round(9.81 * drive.mass, 2)
+        drives.append((LinearDrive(mass=drive.mass, viscous=drive.viscous,
+                                   coulomb=drive.coulomb, weight=weight),
+                       f"with the drive mounted vertically (weight g = {weight:g} N): "))
+    return drives
+
+
+@contextmanager
+def _graded(prefix: str) -> Iterator[None]:
+    """A failure inside gets ``prefix`` (which drive was graded) before its message."""
+    try:
+        yield
+    except AssertionError as err:
+        if not prefix:
+            raise
+        raise AssertionError(f"{prefix}{err}") from None
+
+
 def _scalar(answer: Any, name: str) -> float:
     """The student's scalar answer as a float; a clear failure for None, text, arrays, NaN."""
     arr = answer_array(answer, f"the answer of {name}", "() (a float)")
@@ -29,34 +58,43 @@ def _scalar(answer: Any, name: str) -> float:
 
 
 def test_ex1_drive_force(student: ModuleType, variant: dict[str, Any]) -> None:
-    drive = _drive(variant)
-    m, fv, fc, g = drive.mass, drive.viscous, drive.coulomb, drive.weight
     a, v = np.asarray(variant["a"]), np.asarray(variant["v"])
-    assert_array_close(
-        student.drive_force(m, fv, fc, g, a, v), drive.force(acceleration=a, velocity=v),
-        name="F", unit="N", atol=1e-9,
-        mistakes={"the sign of the friction: it opposes the motion, + f_v v + f_c sign(v)":
-                  m * a - fv * v - fc * np.sign(v) + g,
-                  "f_c v instead of f_c sign(v): Coulomb friction does not grow with speed":
-                  m * a + fv * v + fc * v + g,
-                  "the sign of the weight g (a load force to be overcome: + g)":
-                  m * a + fv * v + fc * np.sign(v) - g})
+    for drive, prefix in _drives(variant):
+        m, fv, fc, g = drive.mass, drive.viscous, drive.coulomb, drive.weight
+        with _graded(prefix):
+            assert_array_close(
+                student.drive_force(m, fv, fc, g, a, v), drive.force(acceleration=a, velocity=v),
+                name="F", unit="N", atol=1e-9,
+                mistakes={"the sign of the friction: it opposes the motion, + f_v v + f_c "
+                          "sign(v)": m * a - fv * v - fc * np.sign(v) + g,
+                          "f_c v instead of f_c sign(v): Coulomb friction does not grow with "
+                          "speed": m * a + fv * v + fc * v + g,
+                          "the sign of the weight g (a load force to be overcome: + g)":
+                          m * a + fv * v + fc * np.sign(v) - g,
+                          "the weight g is missing (a load force to be overcome: + g)":
+                          m * a + fv * v + fc * np.sign(v)})
 
 
 def test_ex2_drive_acceleration_moving(student: ModuleType, variant: dict[str, Any]) -> None:
-    drive = _drive(variant)
-    for a, v in zip(variant["a"], variant["v"], strict=True):
-        if v == 0.0:
-            continue
-        F = float(drive.force(acceleration=a, velocity=v))
-        got = _scalar(student.drive_acceleration(drive.mass, drive.viscous, drive.coulomb,
-                                                 drive.weight, F, v), "drive_acceleration")
-        assert_array_close(got, np.asarray(drive.acceleration(force=F, velocity=v)),
-                           name="a", unit="m/s^2", atol=1e-9)
+    for drive, prefix in _drives(variant):
+        for a, v in zip(variant["a"], variant["v"], strict=True):
+            if v == 0.0:
+                continue
+            F = float(drive.force(acceleration=a, velocity=v))
+            got = _scalar(student.drive_acceleration(drive.mass, drive.viscous, drive.coulomb,
+                                                     drive.weight, F, v), "drive_acceleration")
+            with _graded(prefix):
+                assert_array_close(got, np.asarray(drive.acceleration(force=F, velocity=v)),
+                                   name="a", unit="m/s^2", atol=1e-9)
 
 
 def test_ex2_coulomb_friction_at_rest(student: ModuleType, variant: dict[str, Any]) -> None:
-    drive = _drive(variant)
+    for drive, prefix in _drives(variant):
+        with _graded(prefix):
+            _check_at_rest(student, drive)
+
+
+def _check_at_rest(student: ModuleType, drive: LinearDrive) -> None:
     m, fv, fc, g = drive.mass, drive.viscous, drive.coulomb, drive.weight
     for net in (0.5 * fc, -0.9 * fc, 1.5 * fc + 1.0, -2.0 * fc - 1.0):
         F = g + net

@@ -31,10 +31,13 @@ def _expected(x: float, y: float, l1: float, l2: float) -> np.ndarray:
 def _rows(answer: Any) -> np.ndarray:
     """planar_ik's answer as (k, 2) rows, without the rows that hold NaN."""
     got = answer_array(answer, "the answer of planar_ik", "(k, 2)")
-    if got.size % 2:
-        raise AssertionError(f"planar_ik should return an array of shape (k, 2), got shape "
-                             f"{got.shape}")
-    rows = got.reshape(-1, 2)
+    if got.size == 0:          # [] is no solution, as in exercise 1
+        return np.empty((0, 2))
+    if got.ndim != 2 or got.shape[1] != 2:
+        # a flat (2,) or a column (2, 1) is no (k, 2) array (exercise 1 refuses them too)
+        raise AssertionError(f"planar_ik should return an array of shape (k, 2), one row "
+                             f"(q1, q2) per solution, got shape {got.shape}")
+    rows = got
     return np.asarray(rows[~np.any(np.isnan(rows), axis=1)], dtype=np.float64)
 
 

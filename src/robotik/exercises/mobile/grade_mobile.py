@@ -87,6 +87,10 @@ def test_ex2_dijkstra(student: ModuleType, variant: dict[str, Any]) -> None:
     # every node of the graph, those only named as a neighbour too, in the graph's order
     nodes = list(dict.fromkeys([*graph, *(v for nbrs in graph.values() for v in nbrs),
                                 *expected]))
+    strangers = [node for node in got if node not in nodes]
+    if strangers:
+        raise AssertionError(f"node {strangers[0]!r} is not in the graph, but the result "
+                             "has a distance for it: return the nodes of the graph only")
     for node in nodes:
         d = expected.get(node, math.inf)
         if node not in got:

@@ -9,6 +9,7 @@ import numpy as np
 
 import robotik.rotations as rot
 from robotik._testing import answer_array
+from robotik.exercises._grading import check_one_answer
 from robotik.testing import (
     assert_array_close,
     assert_euler_equivalent,
@@ -20,15 +21,17 @@ from robotik.testing import (
 def test_ex1_rotation_from_axes(student: ModuleType, variant: dict[str, Any]) -> None:
     for angles in variant["euler_zyz"]:
         R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
-        assert_rotation_close(student.rotation_from_axes(R[:, 0], R[:, 1], R[:, 2]), R,
-                              atol=1e-9)
+        answer = student.rotation_from_axes(R[:, 0], R[:, 1], R[:, 2])
+        check_one_answer(answer, "the answer of rotation_from_axes", (3, 3))
+        assert_rotation_close(answer, R, atol=1e-9)
 
 
 def test_ex2_zyz_from_matrix(student: ModuleType, variant: dict[str, Any]) -> None:
     for angles in variant["euler_zyz"]:
         R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
-        assert_euler_equivalent(student.zyz_from_matrix(R), angles, "ZYZ", extrinsic=False,
-                                atol=1e-9)
+        answer = student.zyz_from_matrix(R)
+        check_one_answer(answer, "the answer of zyz_from_matrix", (3,))
+        assert_euler_equivalent(answer, angles, "ZYZ", extrinsic=False, atol=1e-9)
 
 
 def test_ex2_zyz_at_gimbal_lock(student: ModuleType, variant: dict[str, Any]) -> None:
@@ -38,6 +41,7 @@ def test_ex2_zyz_at_gimbal_lock(student: ModuleType, variant: dict[str, Any]) ->
         R = rot.matrix_from_euler(angles, "ZYZ", extrinsic=False)
         answer = answer_array(student.zyz_from_matrix(R), "the answer of zyz_from_matrix",
                               "(3,)")
+        check_one_answer(answer, "the answer of zyz_from_matrix", (3,))
         if answer.shape == (3,) and not np.all(np.isfinite(answer)):
             raise AssertionError(
                 f"at gimbal lock (beta = {np.rad2deg(beta):.0f} deg) the answer is "
@@ -89,6 +93,7 @@ def test_ex4_quaternion_from_matrix(student: ModuleType, variant: dict[str, Any]
         R = rot.matrix_from_axis_angle(w, angle)
         with np.errstate(divide="ignore", invalid="ignore"):
             q = student.quaternion_from_matrix(R)
+        check_one_answer(q, "the answer of quaternion_from_matrix", (4,))
         expected = rot.quaternion_from_axis_angle(w, angle)
         assert_quaternion_close(
             q, expected, atol=1e-8,

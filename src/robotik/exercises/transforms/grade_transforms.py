@@ -9,6 +9,7 @@ import numpy as np
 
 import robotik.rotations as rot
 import robotik.transforms as tf
+from robotik.exercises._grading import check_one_answer
 from robotik.testing import assert_array_close, assert_transform_close
 
 
@@ -23,16 +24,20 @@ def _poses(variant: dict[str, Any]) -> tuple[np.ndarray, np.ndarray]:
 def test_ex1_transform_from(student: ModuleType, variant: dict[str, Any]) -> None:
     T_0_1, _ = _poses(variant)
     R, p = T_0_1[:3, :3], T_0_1[:3, 3]
+    answer = student.transform_from(R, p)
+    check_one_answer(answer, "the answer of transform_from", (4, 4))
     assert_transform_close(
-        student.transform_from(R, p), T_0_1,
+        answer, T_0_1,
         mistakes={"R^T in the rotation block (the inverse rotation)": tf.transform_from(R.T, p)})
 
 
 def test_ex2_invert_transform(student: ModuleType, variant: dict[str, Any]) -> None:
     for T in _poses(variant):
         R, p = T[:3, :3], T[:3, 3]
+        answer = student.invert_transform(T)
+        check_one_answer(answer, "the answer of invert_transform", (4, 4))
         assert_transform_close(
-            student.invert_transform(T), tf.invert_transform(T),
+            answer, tf.invert_transform(T),
             mistakes={"translation -p instead of -R^T p (p is written in the other frame)":
                       tf.transform_from(R.T, -p),
                       "only the rotation was inverted: the translation must become -R^T p":
