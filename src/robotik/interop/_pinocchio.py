@@ -85,8 +85,13 @@ def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
     Coulomb friction ``f_c`` becomes Pinocchio's dry-friction range
     ``lowerDryFrictionLimit = -f_c``, ``upperDryFrictionLimit = f_c`` (``model.friction``
     reads the upper one), as Pinocchio's URDF parser does with ``<dynamics friction=...>``;
-    viscous friction becomes ``model.damping``. Gravity is Pinocchio's default
-    ``(0, 0, -9.81)``, robotik's default too. A robot without joints gives a model whose
+    viscous friction becomes ``model.damping``. These are data only: Pinocchio's ``rnea``
+    and ``aba`` do not apply them, so for a robot with friction (such as
+    :func:`~robotik.models.irb1100`) ``pin.rnea(model, data, q, v, a)`` equals
+    ``robot.inverse_dynamics(q, v, a) - robot.friction_torques(v)``, not
+    ``robot.inverse_dynamics(q, v, a)``. robotik has no rotor inertia, so
+    ``model.armature`` stays zero. Gravity is Pinocchio's default ``(0, 0, -9.81)``,
+    robotik's default too. A robot without joints gives a model whose
     ``"flange"`` and ``"tcp"`` frames sit on the universe at ``base @ flange`` and
     ``base @ flange @ tool``.
 
@@ -100,6 +105,13 @@ def to_pinocchio(robot: SerialRobot) -> tuple[Any, int]:
     >>> q = np.deg2rad([10, 20, -30, 40, 50, 60])
     >>> pin.framesForwardKinematics(model, data, q)
     >>> bool(np.allclose(data.oMf[tcp].homogeneous, robot.forward_kinematics(q)))
+    True
+
+    Pinocchio's inverse dynamics leave the joint friction out:
+
+    >>> v, a = np.full(6, 0.5), np.zeros(6)
+    >>> tau = pin.rnea(model, data, q, v, a)
+    >>> bool(np.allclose(tau, robot.inverse_dynamics(q, v, a) - robot.friction_torques(v)))
     True
     """
     if not isinstance(robot, SerialRobot):

@@ -10,7 +10,8 @@ joint by joint, so the robot's joint frames become Pinocchio's joint frames exac
 - joint limits, speed and effort limits, viscous (``model.damping``) and Coulomb
   coefficients are copied; Coulomb friction ``f_c`` becomes the dry-friction range
   ``[-f_c, f_c]`` (``lowerDryFrictionLimit``, ``upperDryFrictionLimit`` = ``model.friction``),
-  as Pinocchio's URDF parser builds it;
+  as Pinocchio's URDF parser builds it (Pinocchio's ``rnea``/``aba`` do not apply friction:
+  ``pin.rnea(...) == robot.inverse_dynamics(...) - robot.friction_torques(v)``);
 - link i's inertia (mass, centre of mass and tensor about it, in joint frame i) is appended
   to joint i;
 - frames ``"base"`` (fixed on the universe), one ``JOINT`` frame per joint, ``"flange"``

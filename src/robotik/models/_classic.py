@@ -33,8 +33,12 @@ def puma560() -> SerialRobot:
     zero mass but a rotational inertia (its mass does not move). The published link-3
     moments (0.066, 0.086, 0.0125) kg m^2 violate the triangle inequality of a rigid body;
     they are kept as published. Joint ranges (deg):
-    +-160, -45..225, -225..45, -110..170, +-100, +-266. Motor and gear friction of the
-    original model are not included. Frame 0 is at the shoulder (d1 = 0) as in the classic
+    +-160, -45..225, -225..45, -110..170, +-100, +-266. The drive data of the original
+    model are not included: motor friction (``B``, ``Tc``) and the motor inertia reflected
+    through the gear, ``G_i^2 Jm_i`` = (0.784, 2.325, 0.577, 0.191, 0.171, 0.194) kg m^2,
+    which Corke's ``rne`` and ``inertia`` add to the diagonal of M (so
+    ``mass_matrix(q)[0, 0]`` is 0.784 smaller than ``p560.inertia(q)(1, 1)``; the gravity
+    torques are the same). Frame 0 is at the shoulder (d1 = 0) as in the classic
     model; Robotics Toolbox for Python 1.x puts d1 = 0.6718 m (shoulder height above the
     floor) instead, i.e. ``puma560().with_base(Tz(0.6718))`` matches its ``fkine``.
 

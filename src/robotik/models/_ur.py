@@ -9,7 +9,11 @@ Sources
   (``robots/ur_description/urdf/ur5_robot.urdf``, ``ur3_joint_limited_robot.urdf``,
   ``ur10_robot.urdf``). Their link inertials were re-expressed once in the DH link frames
   (a one-off script, not at runtime); there the tensors are diagonal. Joint limits, speeds
-  and efforts are the URDFs' too.
+  and efforts are the URDFs' too. For the UR3 these speeds and efforts are the UR10's
+  (2.16, 2.16, 3.15, 3.2, 3.2, 3.2 rad/s; 330, 330, 150, 54, 54, 54 N m): Universal Robots
+  give 180, 180, 180, 360, 360, 360 deg/s and 56, 56, 28, 12, 12, 12 N m for the UR3 (UR3
+  user manual and the "Max. joint torques" support article, as collected in
+  Universal_Robots_ROS2_Description ``config/ur3/joint_limits.yaml``).
 
 The URDF's ``base_link`` is the DH base frame rotated by pi about z, and its ``tool0`` is the
 DH flange (DH frame 6): ``T_baselink_tool0(q) = Rz(pi) @ ur5().forward_kinematics(q)``.
@@ -152,8 +156,8 @@ _DOC = """The Universal Robots {name} (CB series), standard DH.
     -----
     The URDF's ``base_link`` is this model's base frame rotated by pi about z:
     ``T_baselink_tool0(q) = Rz(pi) @ robot.forward_kinematics(q)``; use
-    ``robot.with_base(Rz(pi))`` to compare with the URDF directly. See
-    :mod:`robotik.models._ur` for the sources.
+    ``robot.with_base(Rz(pi))`` to compare with the URDF directly. Joint limits, speeds
+    and efforts are the URDF's.{limits_note} See :mod:`robotik.models._ur` for the sources.
 
     Examples
     --------
@@ -184,6 +188,13 @@ def _home(data: _URData) -> str:
     return f"[{x:.6g}, {y:.6g}, {z:.6g}]"
 
 
-ur5.__doc__ = _DOC.format(name="UR5", erd="ur5", func="ur5", home=_home(_UR5))
-ur3.__doc__ = _DOC.format(name="UR3", erd="ur3_limited", func="ur3", home=_home(_UR3))
-ur10.__doc__ = _DOC.format(name="UR10", erd="ur10", func="ur10", home=_home(_UR10))
+_UR3_LIMITS_NOTE = """
+    That URDF gives the UR3 the UR10's speeds and efforts (330 N m at the base): Universal
+    Robots rate the UR3 at 56, 56, 28, 12, 12, 12 N m and 180, 180, 180, 360, 360,
+    360 deg/s; pass ``effort_limits``/``velocity_limits`` with ``robot.replace`` to use
+    them."""
+ur5.__doc__ = _DOC.format(name="UR5", erd="ur5", func="ur5", home=_home(_UR5), limits_note="")
+ur3.__doc__ = _DOC.format(name="UR3", erd="ur3_limited", func="ur3", home=_home(_UR3),
+                          limits_note=_UR3_LIMITS_NOTE)
+ur10.__doc__ = _DOC.format(name="UR10", erd="ur10", func="ur10", home=_home(_UR10),
+                           limits_note="")
