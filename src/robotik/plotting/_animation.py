@@ -33,6 +33,7 @@ from robotik.plotting._robot import (
     link_frames_of,
     update_robot,
 )
+from robotik.plotting._signals import _check_time
 from robotik.plotting._style import (
     axes_2d,
     axes_3d,
@@ -43,7 +44,7 @@ from robotik.plotting._style import (
 )
 
 __all__ = ["RobotAnimation", "VehicleAnimation", "animate_robot", "animate_vehicle",
-           "offline_player_html", "save_animation"]
+           "offline_player_html", "save_animation", "time_decimals"]
 
 FloatArray = NDArray[np.float64]
 
@@ -171,10 +172,25 @@ def _check_interval(interval: float) -> float:
 def _time_stamps(t: ArrayLike | None, k: int) -> FloatArray | None:
     if t is None:
         return None
-    ta = check_array(t, "t", (None,), batch=False)
+    ta = _check_time(t)  # (finite, non-decreasing)
     if ta.shape[0] != k:
         raise ValueError(f"Expected t with {k} entries (one per frame), got {ta.shape[0]}")
     return ta
+
+
+def time_decimals(t: FloatArray) -> int:
+    """Decimals (at least 2) with which successive different time stamps read differently.
+
+    Examples
+    --------
+    >>> time_decimals(np.linspace(0.0, 1.0, 11)), time_decimals(np.linspace(0.0, 0.01, 11))
+    (2, 3)
+    """
+    later = np.flatnonzero(np.diff(t) > 0)
+    for d in range(2, 10):
+        if all(f"{t[i]:.{d}f}" != f"{t[i + 1]:.{d}f}" for i in later):
+            return d
+    return 10
 
 
 def animate_robot(
@@ -203,7 +219,8 @@ def animate_robot(
         Delay between frames in milliseconds (> 0); :func:`save_animation` turns it into
         the GIF's frame rate.
     t : array_like, shape (k,), optional
-        Time stamps (s) shown in a corner.
+        Time stamps (s, non-decreasing) shown in a corner, with two decimals (more when
+        the samples are closer than 10 ms, so that each frame shows its own time).
     ax : mpl_toolkits.mplot3d.Axes3D, optional
         Axes to draw on; a new 3-D figure when None. Its limits are widened to the whole
         motion, keeping in view what was drawn there before (a target, an obstacle).
@@ -223,7 +240,8 @@ def animate_robot(
     Raises
     ------
     ValueError
-        If ``q_traj`` is not (k, n) and finite, ``t`` does not match, or ``interval <= 0``.
+        If ``q_traj`` is not (k, n) and finite, ``t`` does not match or decreases, or
+        ``interval <= 0``.
 
     Examples
     --------
@@ -262,8 +280,10 @@ def animate_robot(
         (trace_line,) = a3.plot(tcp[:1, 0], tcp[:1, 1], tcp[:1, 2], color="tab:red",
                                 linewidth=1.0, alpha=0.8, label="TCP path")
     time_text = None
+    # enough decimals that the stamp changes from one sample to the next (1 ms steps)
+    d = 2 if ta is None else time_decimals(ta)
     if ta is not None:
-        time_text = a3.text2D(0.02, 0.95, f"t = {ta[0]:.2f} s", transform=a3.transAxes)
+        time_text = a3.text2D(0.02, 0.95, f"t = {ta[0]:.{d}f} s", transform=a3.transAxes)
     # the whole motion, and on given axes also what was drawn there before (a target)
     include_points(a3, F[..., :3, 3].reshape(-1, 3), fresh=fresh)
     if fresh:
@@ -276,7 +296,7 @@ def animate_robot(
             trace_line.set_data_3d(tcp[: i + 1, 0], tcp[: i + 1, 1], tcp[: i + 1, 2])
             changed.append(trace_line)
         if time_text is not None and ta is not None:
-            time_text.set_text(f"t = {ta[i]:.2f} s")
+            time_text.set_text(f"t = {ta[i]:.{d}f} s")
             changed.append(time_text)
         return changed
 
@@ -307,7 +327,8 @@ def animate_vehicle(
         Vehicle poses ``(x, y, theta)`` per frame: position in m, heading in rad from the
         world x axis (counter-clockwise).
     grid : OccupancyGrid, optional
-        A map drawn underneath with :func:`plot_grid`.
+        A map drawn underneath with :func:`plot_grid`; the limits are the map's, widened
+        (by a vehicle length) when the poses or the path leave it.
     interval : float
         Delay between frames in ms (> 0).
     ax : matplotlib.axes.Axes, optional
@@ -375,10 +396,19 @@ def animate_vehicle(
     if trace:
         (trace_line,) = ax.plot(P[:1, 0], P[:1, 1], color="tab:red", linewidth=1.5,
                                 label="driven", zorder=4)
+    pad = np.array([length, length])
     if grid is None:  # a map fixes the limits and the aspect itself
-        pad = np.array([length, length])
         set_axes_equal(ax, np.concatenate([allp - pad, allp + pad]))
         label_axes(ax)
+    elif extent is not None:
+        # ... but a vehicle that leaves the map must stay in view, not vanish at its edge
+        moving = np.concatenate([P[:, :2]] + ([] if pts is None else [pts]))
+        map_lo, map_hi = np.array([extent[0], extent[2]]), np.array([extent[1], extent[3]])
+        if np.any(moving < map_lo) or np.any(moving > map_hi):
+            lo = np.minimum(map_lo, moving.min(axis=0) - pad)
+            hi = np.maximum(map_hi, moving.max(axis=0) + pad)
+            ax.set_xlim(lo[0], hi[0])
+            ax.set_ylim(lo[1], hi[1])
     outside_legend(ax)  # vehicle, driven and planned path
 
     def step(i: int) -> list[Any]:

@@ -142,24 +142,35 @@ def marker_point(grid: Any, position: ArrayLike, name: str) -> FloatArray:
     ValueError: Expected goal as a grid position (row, col) on the 2 x 3 map ...
     """
     p = check_array(position, name, (2,), batch=False)
+    _check_on_map(grid, p, f"{name} as a grid position")
+    return _world_from_grid(grid, p, name)
+
+
+def _check_on_map(grid: Any, positions: FloatArray, what: str) -> None:
+    """Refuse grid positions ``(row, col)`` (..., 2) off the map (drawn, they would not show)."""
     occ, _, _ = _check_grid(grid)
     hi = np.array(occ.shape) - 0.5
-    if np.any(p < -0.5) or np.any(p > hi):
-        raise ValueError(f"Expected {name} as a grid position (row, col) on the "
+    off = np.flatnonzero(np.any((positions < -0.5) | (positions > hi), axis=-1).reshape(-1))
+    if off.size:
+        p = positions.reshape(-1, 2)[off[0]]
+        where = f" at waypoint {off[0]}" if positions.ndim > 1 else ""
+        raise ValueError(f"Expected {what} (row, col) on the "
                          f"{occ.shape[0]} x {occ.shape[1]} map (row in [-0.5, {hi[0]:g}], "
-                         f"col in [-0.5, {hi[1]:g}]), got ({p[0]:g}, {p[1]:g})")
-    return _world_from_grid(grid, p, name)
+                         f"col in [-0.5, {hi[1]:g}]), got ({p[0]:g}, {p[1]:g}){where}")
 
 
 def path_points(path: Any, grid: Any = None) -> FloatArray:
     """World points (k, 2) of a path: a ``Path``'s ``points``, or grid positions via ``grid``.
 
-    Without ``grid``, a raw array is taken as world points ``(x, y)`` already.
+    Without ``grid``, a raw array is taken as world points ``(x, y)`` already; with it,
+    grid positions off the map are refused (as in :func:`marker_point`).
     """
     if hasattr(path, "points"):
         return check_array(path.points, "path.points", (2,))
     if grid is not None:
-        return _world_from_grid(grid, path, "path")
+        cells = check_array(path, "path", (2,))
+        _check_on_map(grid, cells, "path as grid positions")  # e.g. (x, y) given instead
+        return _world_from_grid(grid, cells, "path")
     return check_array(path, "path", (2,))
 
 
@@ -224,8 +235,9 @@ def plot_grid(
     Raises
     ------
     ValueError
-        If ``grid`` is not a grid, ``cost`` does not have the map's shape or has NaN, or
-        ``start`` or ``goal`` is not one grid position on the map.
+        If ``grid`` is not a grid, ``cost`` does not have the map's shape or has NaN,
+        ``start`` or ``goal`` is not one grid position on the map, or a raw ``path`` leaves
+        the map.
 
     Examples
     --------

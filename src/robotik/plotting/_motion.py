@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from numpy.typing import NDArray
 
-from robotik.plotting._signals import _rows_of_axes
+from robotik.plotting._signals import _indices, _rows_of_axes
 from robotik.plotting._style import axes_2d, outside_legend
 
 __all__ = ["DriveReportArtists", "TrackingArtists", "plot_drive_report", "plot_tracking"]
@@ -62,8 +62,8 @@ class TrackingArtists:
 def _joints(joints: Sequence[int] | None, n: int) -> list[int]:
     if joints is None:
         return list(range(n))
-    out = [int(j) for j in joints]
-    if not out or any(not 0 <= j < n for j in out):
+    out = _indices(joints, "joints", n)  # (a bool or 1.7 is no joint index)
+    if not out:
         raise ValueError(f"Expected joints as indices in 0..{n - 1}, got {list(joints)}")
     return out
 

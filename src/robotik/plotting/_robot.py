@@ -580,7 +580,8 @@ def plot_workspace(
     ------
     ValueError
         On an unknown projection, ``samples < 1``, a section with ``"3d"`` or a negative
-        section, or a prismatic joint without finite limits.
+        (or bool) section, a ``size`` that is not positive, ``alpha`` not in [0, 1], or a
+        prismatic joint without finite limits.
 
     Examples
     --------
@@ -598,9 +599,15 @@ def plot_workspace(
     if projection not in ("3d", *_PROJECTIONS):
         raise ValueError(f"Expected projection '3d', 'xy', 'xz' or 'yz', got {projection!r}")
     samples = check_count(samples, "samples", 1)
-    if section is not None and (projection == "3d" or not section >= 0):
+    if section is not None and (projection == "3d" or isinstance(section, (bool, np.bool_))
+                                or not section >= 0):
         raise ValueError("Expected section >= 0 together with a 2-D projection, got "
                          f"section={section} and projection={projection!r}")
+    if section is not None:
+        section = check_scalar(section, "section", nonnegative=True)
+    # checked before a figure is made: an invisible (negative) size draws nothing
+    size = check_scalar(size, "size", positive=True)
+    alpha = check_alpha(alpha)
     q = sample_joint_values(robot, samples, rng)
     points = tcp_positions(robot, q)
     shown = np.ones(points.shape[0], dtype=bool)

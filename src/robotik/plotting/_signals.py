@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_scalar
+from robotik._validation import check_array, check_count, check_scalar
 from robotik.plotting._style import axes_2d, outside_legend
 
 __all__ = ["FilterArtists", "TrajectoryArtists", "plot_filter", "plot_trajectory"]
@@ -147,14 +147,52 @@ def _robot_limits(robot: Any, unit: str, prismatic: NDArray[np.bool_],
     >>> _robot_limits(Arm(), "turns", np.array([False, True])) is None
     True
     """
+    scale = _unit_scale(unit, prismatic)
+    if scale is None:
+        return None
+    return (np.asarray(robot.lower, dtype=float) * scale,
+            np.asarray(robot.upper, dtype=float) * scale)
+
+
+def _unit_scale(unit: str, prismatic: NDArray[np.bool_]) -> FloatArray | None:
+    """Per-joint factors from rad and m to ``unit`` (see :func:`_robot_limits`); None if unknown.
+
+    Examples
+    --------
+    >>> _unit_scale("deg", np.array([False, True])).tolist()
+    [57.29577951308232, 1.0]
+    >>> _unit_scale("mm", np.array([True, True])).tolist()
+    [1000.0, 1000.0]
+    """
     all_prismatic = bool(prismatic.size) and bool(np.all(prismatic))
     factor = (_PRISMATIC_UNITS if all_prismatic else _REVOLUTE_UNITS).get(unit)
     if factor is None:
         return None
-    # (the prismatic joints of a mixed robot stay in m)
-    scale = factor if all_prismatic else np.where(prismatic, 1.0, factor)
-    return (np.asarray(robot.lower, dtype=float) * scale,
-            np.asarray(robot.upper, dtype=float) * scale)
+    if all_prismatic:
+        return np.full(prismatic.shape, factor)
+    return np.where(prismatic, 1.0, factor)  # (the prismatic joints of a mixed robot: m)
+
+
+def _indices(values: Sequence[int], name: str, n: int) -> list[int]:
+    """Whole numbers in [0, n) (no bools, no 1.7 read as 1), e.g. state components.
+
+    Examples
+    --------
+    >>> _indices([0, 2.0], "states", 3)
+    [0, 2]
+    >>> _indices([0, 1.7], "states", 3)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected states in [0, 3) (whole numbers), got [0, 1.7]
+    """
+    items = list(values)
+    try:
+        out = [check_count(i, name, 0) for i in items]
+    except ValueError:
+        out = [-1]
+    if any(i >= n or i < 0 for i in out):
+        raise ValueError(f"Expected {name} in [0, {n}) (whole numbers), got {items}")
+    return out
 
 
 def _check_time(t: ArrayLike) -> FloatArray:
@@ -204,7 +242,9 @@ def plot_trajectory(
         string for a single curve.
     unit : str
         Unit of ``q`` for the axis label (``qd`` gets ``unit/s``, ``qdd`` ``unit/s^2``),
-        e.g. ``"deg"`` for ``np.rad2deg(q)``.
+        e.g. ``"deg"`` for ``np.rad2deg(q)``. A trajectory object's values (rad and m) are
+        converted into ``"deg"`` (revolute joints; the prismatic joints of a ``robot`` stay
+        in m) or ``"mm"`` (prismatic joints: an all-prismatic ``robot``, or none given).
     limits : (lower, upper), optional
         Joint limits, each of shape (n,) or a scalar (inf: no limit), drawn dashed in the
         joints' colours; a limit farther from its curve than the whole data range is left
@@ -221,8 +261,9 @@ def plot_trajectory(
     Raises
     ------
     ValueError
-        If the shapes do not match ``t`` or each other, ``t`` decreases, or ``ax`` is not
-        one 2-D axes per row.
+        If the shapes do not match ``t`` or each other, ``t`` decreases, ``ax`` is not
+        one 2-D axes per row, or a trajectory object is to be shown in a unit other than
+        rad, deg, m or mm.
 
     Examples
     --------
@@ -239,11 +280,14 @@ def plot_trajectory(
     3
     >>> plt.close("all")
     """
+    from_object: set[str] = set()  # the rows taken from a trajectory (rad and m)
     if q is None:
         if not all(hasattr(t, name) for name in ("t", "q", "qd", "qdd")):
             raise ValueError("Expected q (joint values), or t as a trajectory with t, q, qd "
                              "and qdd")
         traj: Any = t
+        from_object = {"q"} | ({"qd"} if qd is None else set()) | (
+            {"qdd"} if qdd is None else set())
         t, q = traj.t, traj.q
         qd = traj.qd if qd is None else qd
         qdd = traj.qdd if qdd is None else qdd
@@ -257,6 +301,8 @@ def plot_trajectory(
         if arr is not None and arr.shape[1] != n:
             raise ValueError(f"Expected {name} with {n} columns like q, got shape {arr.shape}")
     mixed = False
+    # without a robot the unit says which kind the joints are (m, mm: prismatic)
+    prismatic = np.full(n, unit in _PRISMATIC_UNITS)
     if robot is not None:
         if getattr(robot, "n_joints", n) != n:
             raise ValueError(f"Expected q with {robot.n_joints} columns for this robot, "
@@ -275,6 +321,15 @@ def plot_trajectory(
         if limits is None:
             # the limits in the plot's unit: rad limits on a deg plot would be wrong lines
             limits = _robot_limits(robot, unit, prismatic)
+    if from_object:
+        # a trajectory's values are in rad and m: shown in ``unit``, not merely labelled so
+        scale = _unit_scale(unit, prismatic)
+        if scale is None:
+            raise ValueError(f"Expected unit 'rad', 'deg', 'm' or 'mm' for a trajectory "
+                             f"object (its values are in rad and m), got {unit!r}")
+        qa = qa * scale if "q" in from_object else qa
+        qda = qda * scale if (qda is not None and "qd" in from_object) else qda
+        qdda = qdda * scale if (qdda is not None and "qdd" in from_object) else qdda
     if isinstance(labels, str):
         labels = [labels]
     names = list(labels) if labels is not None else [f"q{j + 1}" for j in range(n)]
@@ -402,8 +457,8 @@ def plot_filter(
     ns = check_scalar(n_sigma, "n_sigma", positive=True)
     if error and xt is None:
         raise ValueError("Expected x_true for error=True")
-    idx = list(range(m)) if states is None else [int(i) for i in states]
-    if not idx or any(not 0 <= i < m for i in idx):
+    idx = list(range(m)) if states is None else _indices(states, "states", m)
+    if not idx:
         raise ValueError(f"Expected states in [0, {m}), got {idx}")
     if isinstance(labels, str):
         labels = [labels]
@@ -414,8 +469,8 @@ def plot_filter(
     za = _optional_series(z, "z", k, allow_nan=True)
     zi: list[int] = []
     if za is not None:
-        zi = list(range(za.shape[1])) if z_index is None else [int(i) for i in z_index]
-        if len(zi) != za.shape[1] or any(not 0 <= i < m for i in zi):
+        zi = list(range(za.shape[1])) if z_index is None else _indices(z_index, "z_index", m)
+        if len(zi) != za.shape[1]:
             raise ValueError(f"Expected z_index with {za.shape[1]} entries in [0, {m}), "
                              f"got {zi}")
     fig, axes = _rows_of_axes(ax, len(idx), (6.5, 1.0 + 1.8 * len(idx)))
