@@ -54,6 +54,7 @@ from robotik.kinematics import Chain
 __all__ = [
     "DHTable",
     "chain_from_dh",
+    "dh_mismatch",
     "dh_modified",
     "dh_standard",
     "parse_joint_types",
@@ -370,23 +371,7 @@ def chain_from_dh(
     array([0.3, 0. , 0. ])
     """
     n = table.n_joints
-    prismatic = np.array([t == "P" for t in table.joint_types], dtype=bool)
-    zeros = np.zeros(n)
-    if table.convention == "modified":
-        alpha_prev, a_prev, theta, d = table.rows.T
-        # the joint's own parameter (theta_i or d_i) becomes its offset, the rest is fixed
-        placements = dh_modified(alpha_prev, a_prev, np.where(prismatic, theta, 0.0),
-                                 np.where(prismatic, 0.0, d))
-        post = np.broadcast_to(np.eye(4), (n, 4, 4))
-        flange = np.eye(4)
-    else:
-        theta, d, a, alpha = table.rows.T
-        post = dh_standard(zeros, np.where(prismatic, 0.0, d), a, alpha)
-        pre = dh_standard(np.where(prismatic, theta, 0.0), zeros, zeros, zeros)
-        placements = pre.copy()
-        placements[1:] = post[:-1] @ pre[1:]
-        flange = post[-1] if n else np.eye(4)
-    offsets = np.where(prismatic, d, theta)
+    placements, prismatic, offsets, flange, post = _dh_geometry(table)
     coms_a = None if coms is None else check_array(coms, "coms", (n, 3), batch=False)
     if coms_a is None and masses is not None:
         # no coms: each link's centre of mass is the origin of its DH frame i, which for
@@ -407,6 +392,63 @@ def chain_from_dh(
         "tool": tool, "masses": masses, "coms": coms_a, "inertias": inertias_a,
         "viscous": viscous, "coulomb": coulomb, **limits_and_names}
     return Chain(**arrays)
+
+
+def _dh_geometry(table: DHTable) -> tuple[FloatArray, NDArray[np.bool_], FloatArray,
+                                           FloatArray, FloatArray]:
+    """The joint geometry of a DH table: placements, prismatic flags, offsets, flange, and
+    ``post`` (DH frame i in joint frame i, shape (n, 4, 4); see the module docstring)."""
+    n = table.n_joints
+    prismatic = np.array([t == "P" for t in table.joint_types], dtype=bool)
+    zeros = np.zeros(n)
+    if table.convention == "modified":
+        alpha_prev, a_prev, theta, d = table.rows.T
+        # the joint's own parameter (theta_i or d_i) becomes its offset, the rest is fixed
+        placements = dh_modified(alpha_prev, a_prev, np.where(prismatic, theta, 0.0),
+                                 np.where(prismatic, 0.0, d))
+        post = np.broadcast_to(np.eye(4), (n, 4, 4))
+        flange = np.eye(4)
+    else:
+        theta, d, a, alpha = table.rows.T
+        post = dh_standard(zeros, np.where(prismatic, 0.0, d), a, alpha)
+        pre = dh_standard(np.where(prismatic, theta, 0.0), zeros, zeros, zeros)
+        placements = pre.copy()
+        placements[1:] = post[:-1] @ pre[1:]
+        flange = post[-1] if n else np.eye(4)
+    return placements, prismatic, np.where(prismatic, d, theta), flange, post
+
+
+def dh_mismatch(table: DHTable, chain: Chain, atol: float = 1e-12) -> str | None:
+    """What of ``chain``'s joint geometry ``table`` does not describe, or None if it does.
+
+    Compared: placements, axes (z), joint types, offsets and flange (base, tool, inertials,
+    friction and limits are not part of a DH table), entry by entry within ``atol``.
+
+    Examples
+    --------
+    >>> t = DHTable("modified", [[0, 0, 0, 0.3]], "R")
+    >>> dh_mismatch(t, chain_from_dh(t)) is None
+    True
+    >>> dh_mismatch(DHTable("modified", [[0, 0, 0, 0.5]], "R"), chain_from_dh(t))
+    'placements (by up to 0.2)'
+    """
+    if table.n_joints != chain.n_joints:
+        return f"the number of joints ({table.n_joints} rows for {chain.n_joints} joints)"
+    placements, prismatic, offsets, flange, _ = _dh_geometry(table)
+    expected = {"prismatic": prismatic, "placements": placements,
+                "axes": np.tile([0.0, 0.0, 1.0], (table.n_joints, 1)), "offsets": offsets,
+                "flange": flange}
+    for key, value in expected.items():
+        actual = getattr(chain, key)
+        if key == "prismatic":
+            if not np.array_equal(actual, value):
+                kinds = "".join("P" if p else "R" for p in actual)
+                return f"the joint types ({table.joint_types} for {kinds})"
+            continue
+        diff = float(np.max(np.abs(actual - value), initial=0.0))
+        if diff > atol:
+            return f"{key} (by up to {diff:.3g})"
+    return None
 
 
 def robot_fields_from_dh(

@@ -56,7 +56,9 @@ class SerialRobot:
         Joint speed (rad/s or m/s) and effort (N m or N) limits, ``>= 0``; ``inf`` by
         default.
     dh : DHTable, optional
-        The DH table the robot was built from (shown by ``repr``).
+        The DH table the robot was built from (shown by ``repr``): it must describe the
+        chain's joint geometry (placements, z axes, joint types, offsets, flange, within
+        1e-12; base, tool, inertials and limits are not part of it).
     opw_parameters : OPWParameters, optional
         Not needed: the parameters of the analytic OPW inverse kinematics are derived from
         the chain (``chain.opw``). A value given is checked against the derived one.
@@ -82,8 +84,8 @@ class SerialRobot:
         value would lie within them), negative speed or effort limits, a wrong number of,
         repeated or empty joint names, link inertials that are not physical (negative mass
         or friction, an inertia that is not symmetric positive semi-definite; see
-        :func:`robotik.kinematics.check_inertials`), or ``opw_parameters`` that do not
-        describe the chain.
+        :func:`robotik.kinematics.check_inertials`), or ``dh`` or ``opw_parameters`` that
+        do not describe the chain.
     TypeError
         If ``name`` or a joint name is not a str.
 
@@ -130,6 +132,12 @@ class SerialRobot:
         names = _joint_names(joint_names, n)
         if dh is not None and dh.n_joints != n:
             raise ValueError(f"Expected dh with {n} rows, got {dh.n_joints}")
+        if dh is not None and (wrong := _dh.dh_mismatch(dh, chain)) is not None:
+            # a table that does not describe the chain would be shown by repr as the robot's
+            raise ValueError(
+                f"Expected dh to describe the chain's joint geometry, got a {dh.convention} DH "
+                f"table that differs in {wrong}; build the robot with from_modified_dh or "
+                f"from_standard_dh, or pass dh=None")
         # the limits live on the chain (the kernels read them there); given ones replace the
         # chain's, and the chain's checks run again with the joint names in the messages
         # (limits that look like degrees warn, once: only those the chain did not have)

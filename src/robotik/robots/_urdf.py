@@ -9,8 +9,8 @@ Every element is either read, or skipped knowingly, or refused, never half-read:
 
 - read: ``<link>``, ``<joint>`` (``origin``, ``parent``, ``child``, ``axis``, ``limit``,
   ``dynamics``), ``<inertial>`` (``origin``, ``mass``, ``inertia``), and ``<visual>``, whose
-  geometry, placement and colour are kept as plain data (:class:`LinkVisual`,
-  ``SerialRobot.visuals``) for viewers;
+  geometry, placement and colour (a material name resolved as urdfdom resolves it) are
+  kept as plain data (:class:`LinkVisual`, ``SerialRobot.visuals``) for viewers;
 - skipped, since they change neither the kinematics nor the rigid-body dynamics:
   ``<collision>``, ``<material>``, ``<transmission>``, ``<gazebo>``, ``<sensor>``,
   ``<ros2_control>``, simulator contact and surface parameters of links (``<contact>``,
@@ -69,13 +69,14 @@ import math
 import os
 import re
 import xml.etree.ElementTree as ET
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
+from robotik._validation import check_array
 from robotik.kinematics import Chain
 from robotik.rotations import matrix_from_euler
 
@@ -168,6 +169,17 @@ class LinkVisual:
     rgba: tuple[float, float, float, float] | None = None
     urdf_dir: str = ""
 
+    def __post_init__(self) -> None:
+        # a read-only copy: the caller's array (or an unpickled one) cannot move the visual,
+        # nor the visuals of every robot derived from this one (they share LinkVisuals)
+        origin = check_array(self.origin, "origin", (4, 4), batch=False).copy()
+        origin.setflags(write=False)
+        object.__setattr__(self, "origin", origin)
+
+    def __reduce__(self) -> tuple[type[LinkVisual], tuple[Any, ...]]:
+        # pickle and deepcopy through __init__, so copies are read-only too
+        return (type(self), tuple(getattr(self, f.name) for f in fields(self)))
+
 
 @dataclass
 class _Joint:
@@ -199,7 +211,9 @@ class _Tree:
     source: str  # "file '<path>'" or "the URDF text", for messages
     directory: str = ""  # the URDF file's directory ("" for URDF text)
     links: dict[str, _Inertial | None] = field(default_factory=dict)
-    visuals: dict[str, list[tuple[ET.Element, str]]] = field(default_factory=dict)
+    #: per link: each <visual> with its colour, resolved as urdfdom does (see _visual_colour)
+    visuals: dict[str, list[tuple[ET.Element, tuple[float, float, float, float] | None]]] = (
+        field(default_factory=dict))
     colours: dict[str, tuple[float, float, float, float]] = field(default_factory=dict)
     joints: dict[str, _Joint] = field(default_factory=dict)  # by child link
     children: dict[str, list[_Joint]] = field(default_factory=dict)  # by parent link
@@ -416,6 +430,24 @@ def _colour(material: ET.Element | None) -> tuple[float, float, float, float] | 
     return (r, g, b, a)
 
 
+def _visual_colour(material: ET.Element | None,
+                   colours: dict[str, tuple[float, float, float, float]]
+                   ) -> tuple[float, float, float, float] | None:
+    """The colour of a ``<visual>``'s ``<material>``, as urdfdom (so Pinocchio) resolves it: a
+    material name known already (from ``<robot>``, or defined inline in an earlier visual)
+    gives that material's colour, even over an inline ``<color>``; otherwise the inline
+    colour, which then defines the name for the visuals that follow (``colours`` grows)."""
+    if material is None:
+        return None
+    name = material.get("name", "")
+    if name and name in colours:
+        return colours[name]
+    rgba = _colour(material)
+    if name and rgba is not None:
+        colours[name] = rgba
+    return rgba
+
+
 def _parse(source: str | os.PathLike[str]) -> _Tree:
     root = _read_root(source)
     label = _source_label(source)
@@ -439,7 +471,8 @@ def _parse(source: str | os.PathLike[str]) -> _Tree:
         for inertial in link.findall("inertial"):
             _check_children(inertial, "inertial", f"the <inertial> of link {name!r}", label)
         tree.links[name] = _parse_inertial(link, name)
-        tree.visuals[name] = [(v, name) for v in link.findall("visual")]
+        tree.visuals[name] = [(v, _visual_colour(v.find("material"), tree.colours))
+                              for v in link.findall("visual")]
     joint_names: set[str] = set()
     for elem in root.findall("joint"):
         joint = _parse_joint(elem, label)
@@ -651,22 +684,17 @@ def _visuals(tree: _Tree, base_link: str, movable: list[_Joint]) -> tuple[LinkVi
     bodies = [base_link] + [j.child for j in movable]
     for body, root_link in enumerate(bodies):
         for name, T in _body_links(tree, root_link, np.eye(4)):
-            for elem, _ in tree.visuals.get(name, []):
-                visual = _visual(elem, name, body, T, tree)
+            for elem, rgba in tree.visuals.get(name, []):
+                visual = _visual(elem, name, body, T, rgba, tree.directory)
                 if visual is not None:
                     out.append(visual)
     return tuple(out)
 
 
-def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray, tree: _Tree
-            ) -> LinkVisual | None:
+def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray,
+            rgba: tuple[float, float, float, float] | None, urdf_dir: str) -> LinkVisual | None:
     where = f"the <visual> of link {link!r}"
     origin = T_body_link @ _origin(elem.find("origin"), where)
-    origin.setflags(write=False)
-    material = elem.find("material")
-    rgba = _colour(material)
-    if rgba is None and material is not None:
-        rgba = tree.colours.get(material.get("name", ""))
     geometry = elem.find("geometry")
     shape = None if geometry is None or len(geometry) == 0 else geometry[0]
     if shape is None:
@@ -674,7 +702,7 @@ def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray, tre
     if shape.tag == "mesh":
         sx, sy, sz = _numbers(shape.get("scale"), 3, f"<mesh scale> of {where}", "1 1 1")
         return LinkVisual(link, body, origin, "mesh", shape.get("filename"), (sx, sy, sz),
-                          rgba=rgba, urdf_dir=tree.directory)
+                          rgba=rgba, urdf_dir=urdf_dir)
     if shape.tag == "box":
         size = tuple(_numbers(shape.get("size"), 3, f"<box size> of {where}", ""))
     elif shape.tag == "cylinder":
@@ -683,5 +711,4 @@ def _visual(elem: ET.Element, link: str, body: int, T_body_link: FloatArray, tre
         size = (_attr(shape, "radius", where, 0.0),)
     else:  # e.g. <capsule>: no geometry robotik knows how to draw; nothing kinematic either
         return None
-    return LinkVisual(link, body, origin, shape.tag, size=size, rgba=rgba,
-                      urdf_dir=tree.directory)
+    return LinkVisual(link, body, origin, shape.tag, size=size, rgba=rgba, urdf_dir=urdf_dir)
