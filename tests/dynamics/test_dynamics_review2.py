@@ -275,3 +275,15 @@ def test_simulation_equals_an_independent_rk4_on_pinocchios_aba(rng) -> None:
     scara = dyn.simulate(models.scara().with_friction(0.0, 0.0), [0.1, 0.2, 0.1, 0.3],
                          [1.0, -1.0, 0.5, 2.0], 0.0, (0.0, 0.2), dt=1e-4)  # prismatic z
     assert np.ptp(scara.energy) < 1e-12 * np.abs(scara.energy).max()
+
+
+def test_a_payload_on_a_chain_without_joints_is_refused_by_name() -> None:
+    # (it raised an IndexError from masses[-1])
+    from robotik.kinematics import Chain
+
+    empty = Chain(placements=np.zeros((0, 4, 4)), axes=np.zeros((0, 3)), prismatic=[])
+    for model in (empty, SerialRobot(empty)):
+        with pytest.raises(ValueError, match="at least one joint: the payload is merged"):
+            dyn.with_payload(model, 1.0)
+    with pytest.raises(ValueError, match="at least one joint"):
+        SerialRobot(empty).with_payload(1.0)

@@ -117,9 +117,9 @@ def with_payload(chain: ChainLike, mass: float, com: ArrayLike = (0.0, 0.0, 0.0)
     Raises
     ------
     ValueError
-        On a negative mass, NaN or inf, a bad shape, or an inertia that is not symmetric or
+        On a negative mass, NaN or inf, a bad shape, an inertia that is not symmetric or
         not positive semi-definite (the checks of a link's, so as for a link the triangle
-        inequality of the principal moments is not enforced).
+        inequality of the principal moments is not enforced), or a chain without joints.
 
     Notes
     -----
@@ -151,9 +151,12 @@ def with_payload(chain: ChainLike, mass: float, com: ArrayLike = (0.0, 0.0, 0.0)
     I_p = np.zeros((3, 3)) if inertia is None else check_array(inertia, "inertia", (3, 3),
                                                                  batch=False)
     _check_body(m_p, I_p, "the payload")  # the payload's inertial passes a link's checks
+    n = original.n_joints
+    if n == 0:  # (masses[-1] would raise an IndexError)
+        raise ValueError("Expected a chain with at least one joint: the payload is merged "
+                         "into the last link, and a chain without joints has none")
     T = original.flange @ original.tool
     R = T[:3, :3]
-    n = original.n_joints
     m, c, I = _combine(float(original.masses[-1]), original.coms[-1], original.inertias[-1],
                        m_p, R @ c_p + T[:3, 3], R @ I_p @ R.T)
     masses = np.array(original.masses)
