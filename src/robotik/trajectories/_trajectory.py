@@ -111,6 +111,9 @@ class JointTrajectory:
     -----
     Before ``breaks[0]`` and after ``breaks[-1]`` the trajectory rests at its end points
     (``q`` held, ``qd = qdd = 0``), which is what a controller's reference should do.
+    At a segment boundary the values are those of the segment that starts there, at
+    ``breaks[-1]`` those of the end of the last segment (a segment of length zero is
+    never evaluated, so the acceleration there is the one of the motion beside it).
 
     Examples
     --------
@@ -165,6 +168,12 @@ class JointTrajectory:
         left = np.einsum("kp,kpn->kn", powers, c[:-1])
         right = c[1:, 0, :] if c.shape[1] else np.zeros_like(left)
         return left, right
+
+    def __reduce__(self) -> tuple[Any, tuple[Any, ...]]:
+        """Pickle and copy through the constructor: its checks run again and the copy's
+        arrays are read-only too (numpy's own pickling made them writable, and a mutated
+        ``breaks`` disagreed with the cached grid and segment lookups)."""
+        return (type(self), (self.breaks, self.coefficients, self.dt, self.name))
 
     # ------------------------------------------------------------------ properties
     @property
@@ -310,11 +319,12 @@ class JointTrajectory:
         if not math.isfinite(t):
             raise ValueError(f"Expected t to be finite, got {t}")
         outside = t < breaks[0] or t > breaks[-1]
-        if t <= breaks[0]:
+        if t < breaks[0]:
             i, tau = 0, 0.0
-        elif t >= breaks[-1]:
-            i, tau = k - 1, breaks[-1] - breaks[-2]
-        else:
+        elif t >= breaks[-1]:  # the end of the last segment that has a length
+            i = self._last
+            tau = breaks[-1] - breaks[i]
+        else:  # the segment that starts at t or before (past any of length zero)
             i = min(bisect.bisect_right(breaks, t) - 1, k - 1)
             tau = t - breaks[i]
         powers = [1.0]
@@ -327,6 +337,13 @@ class JointTrajectory:
         # coefficients [c0 | c1 | c2] (the derivatives' missing top powers are zero rows)
         out = np.array(powers) @ self._stacked[i]
         return out[:n], out[n:2 * n], out[2 * n:]
+
+    @cached_property
+    def _last(self) -> int:
+        """The last segment of positive length (the end time is evaluated on it, so that a
+        trailing segment of length zero does not decide the acceleration at the end)."""
+        positive = np.flatnonzero(np.diff(self.breaks) > 0)
+        return int(positive[-1]) if positive.size else self.n_segments - 1
 
     @cached_property
     def _stacked(self) -> FloatArray:
@@ -358,7 +375,9 @@ class JointTrajectory:
                     out[r] = res
             return self._hold(t, out)
         out = [np.empty((m, n)) for _ in range(orders + 1)]
-        edges = [0, *np.searchsorted(tc, b[1:-1], side="left").tolist(), m]
+        last = self._last  # (times at the end belong to it, the rest is of length zero)
+        edges = [0, *np.searchsorted(tc, b[1:last + 1], side="left").tolist(),
+                 *[m] * (self.n_segments - last)]
         for i in range(self.n_segments):
             lo, hi = edges[i], edges[i + 1]
             for a in range(lo, hi, _CHUNK):
@@ -392,7 +411,7 @@ class JointTrajectory:
     def _gathered(self, tc: FloatArray, orders: int) -> list[FloatArray]:
         """Evaluation at clipped times by gathering each time's segment coefficients."""
         b = self.breaks
-        seg = np.clip(np.searchsorted(b, tc, side="right") - 1, 0, self.n_segments - 1)
+        seg = np.clip(np.searchsorted(b, tc, side="right") - 1, 0, self._last)
         tau = tc - b[seg]
         d = self.degree
         V = tau[:, None] ** np.arange(d + 1)[None, :]
