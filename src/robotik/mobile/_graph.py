@@ -398,6 +398,9 @@ def astar_search(succ: Graph, wf: WeightFunction | None, source: Hashable,
             if value is None or math.isnan(value):
                 raise ValueError(f"Expected heuristic({u!r}, {target!r}) to be a number, "
                                  f"got {raw!r}")
+            if value == -math.inf:  # g + h = -inf for every g: the heap order would be lost
+                raise ValueError(f"Expected heuristic({u!r}, {target!r}) > -inf (an estimate "
+                                 f"of the remaining cost; 0 if nothing is known), got {raw!r}")
             return value
 
     settled, prev, expanded = search(succ, wf, source, target, h)
@@ -434,7 +437,9 @@ def astar(graph: Any, source: Hashable, target: Hashable,
     ValueError
         A negative, NaN or non-numeric weight on any edge (checked before the search, also
         off the part of the graph it explores), source or target not in the graph, or a
-        heuristic value that is NaN or not a number (text such as ``"3"``, None).
+        heuristic value that is NaN, ``-inf`` (``g + h`` would be ``-inf`` for every node,
+        so the search would no longer be ordered by cost) or not a number (text such as
+        ``"3"``, None).
     TypeError
         A ``weight`` that is neither an attribute name nor callable.
 

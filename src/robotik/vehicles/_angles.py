@@ -69,6 +69,8 @@ def wrapped(a: Any) -> Any:
     array (the same formula for both: Python's ``%`` and ``np.mod`` take the sign of the
     divisor).
 
+    An angle already in (-pi, pi] is returned unchanged (``k = 0`` exactly): the formula
+    would round ``pi - a`` and give 0.10000000000000009 for 0.1, and 0 for 1e-17.
     The modulo lies in [0, 2 pi] after rounding (a tiny negative ``pi - a`` plus ``2 pi``
     rounds to ``2 pi``), which would give ``-pi``; a modulo equal to ``2 pi`` is taken as 0
     instead, so the result is in (-pi, pi]. The fix costs a comparison on a float; a short
@@ -82,7 +84,11 @@ def wrapped(a: Any) -> Any:
     """
     m = (math.pi - a) % _TWO_PI
     if type(m) is not np.ndarray:  # a float (or a numpy scalar, which stays one)
+        if -math.pi < a <= math.pi:  # already wrapped: itself (pi - (pi - a) rounds)
+            return a[()] if isinstance(a, np.ndarray) else a  # (a 0-d array: a scalar)
         return math.pi - m * (m != _TWO_PI)
     if m.size > _SHORT or _TWO_PI in (m if m.ndim == 1 else m.ravel()).tolist():
         np.putmask(m, m == _TWO_PI, 0.0)
-    return math.pi - m
+    out = math.pi - m
+    np.copyto(out, a, where=(a > -math.pi) & (a <= math.pi))  # already wrapped: itself
+    return out
