@@ -106,23 +106,30 @@ class Controller:
         Actuator saturation: the torque is clipped to ``[-tau_max, tau_max]``. Assign a
         scalar or shape (n,) (> 0, checked) or None to change it.
 
+    Parameters (the factory functions pass them; calling the class directly, they are
+    checked the same way): ``law``, ``trajectory``, the gains ``kp``, ``kd`` and ``ki``
+    (a scalar, shape (n,) for a diagonal, or (n, n)), ``model`` and ``tau_max``.
+
     Calling it with a non-finite ``q`` or ``qd`` raises a ValueError (naming the time):
     a NaN would otherwise come back as the torque, and a PID's error integral would keep
     it for the rest of the run.
     """
 
-    def __init__(self, law: str, trajectory: JointTrajectory, kp: FloatArray, kd: FloatArray,
-                 ki: FloatArray | None = None, model: Any = None,
-                 tau_max: FloatArray | None = None) -> None:
+    def __init__(self, law: str, trajectory: JointTrajectory, kp: ArrayLike, kd: ArrayLike,
+                 ki: ArrayLike | None = None, model: Any = None,
+                 tau_max: ArrayLike | None = None) -> None:
         if law not in _LAWS:
             raise ValueError(f"Expected law in {tuple(_LAWS)}, got {law!r}")
         self.law = law
         self._trajectory = _check_reference(trajectory)
-        self._set_gains(kp, kd)
-        n = trajectory.n_joints
-        self._ki = _read_only(np.zeros((n, n)) if ki is None else ki)
+        n = self._trajectory.n_joints
+        # checked here too (the factories' values pass unchanged): a gain of shape (n,)
+        # taken as the matrix made the torque (n, n), a negative limit clipped to -tau_max
+        self._set_gains(_gain(kp, "kp", n), _gain(kd, "kd", n))
+        self._ki = _read_only(np.zeros((n, n)) if ki is None else _gain(ki, "ki", n))
         self.model = model
-        self._tau_max = None if tau_max is None else _read_only(tau_max)
+        limits = _limits(tau_max, n)
+        self._tau_max = None if limits is None else _read_only(limits)
         self._integral = np.zeros(n)
         self._t_last: float | None = None
         self._history_t: list[float] = []  # call times and the integral after each call
@@ -242,6 +249,8 @@ class Controller:
                 np.isfinite(qa).all() and np.isfinite(va).all()):
             raise ValueError(f"Expected q and qd with finite entries, got q = {qa.tolist()}, "
                              f"qd = {va.tolist()} at t = {float(t):.6g} s")
+        if isinstance(t, (bool, np.bool_)):  # (float(True) is 1 s, as the reference refuses)
+            raise ValueError(f"Expected t as a time in s, got the bool {t!r}")
         q_ref, qd_ref, qdd_ref = self._trajectory.sample(float(t))
         e = q_ref - qa
         ed = qd_ref - va
