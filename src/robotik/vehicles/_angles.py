@@ -75,13 +75,18 @@ def wrapped(a: Any) -> Any:
     rounds to ``2 pi``), which would give ``-pi``; a modulo equal to ``2 pi`` is taken as 0
     instead, so the result is in (-pi, pi]. The fix costs a comparison on a float; a short
     array is searched as a Python list (cheaper than a numpy pass) and fixed in place only if
-    it holds ``2 pi``, a long one is fixed in place with a mask.
+    it holds ``2 pi``, a long one is fixed in place with a mask. A short array whose angles
+    all lie in (-pi, pi] (a residual, as a rule) is returned as a copy at once.
 
     Examples
     --------
     >>> wrapped(float(np.nextafter(np.pi, 4.0)))  # (pi - a) % 2 pi rounds to 2 pi here
     3.141592653589793
     """
+    if type(a) is np.ndarray and 0 < a.size <= _SHORT and a.ndim:
+        # (the usual case of a residual: every angle wrapped already; one pass as a list)
+        if all(-math.pi < v <= math.pi for v in a.ravel().tolist()):
+            return a.astype(np.float64)  # (a copy, as the formula's result is one)
     m = (math.pi - a) % _TWO_PI
     if type(m) is not np.ndarray:  # a float (or a numpy scalar, which stays one)
         if -math.pi < a <= math.pi:  # already wrapped: itself (pi - (pi - a) rounds)
