@@ -14,3 +14,13 @@ def _close_figures():
 
     yield
     plt.close("all")
+
+
+@pytest.fixture
+def no_new_figures():
+    """Assert that the test body leaves no figure behind (e.g. after a refused call)."""
+    import matplotlib.pyplot as plt
+
+    before = set(plt.get_fignums())
+    yield
+    assert set(plt.get_fignums()) == before

@@ -36,14 +36,6 @@ def _rot_z(angle: float) -> np.ndarray:
     return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
 
 
-@pytest.fixture
-def no_new_figures():
-    """Assert that the test body leaves no figure behind (e.g. after a refused call)."""
-    before = set(plt.get_fignums())
-    yield
-    assert set(plt.get_fignums()) == before
-
-
 # ---------------------------------------------------------------------------- robot, frames
 def test_robot_points_are_the_link_frames_with_base_and_tool() -> None:
     T_base = np.eye(4)

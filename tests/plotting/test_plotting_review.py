@@ -30,14 +30,6 @@ from robotik.plotting import (
 )
 
 
-@pytest.fixture
-def no_new_figures():
-    """Assert that the test body leaves no figure behind (e.g. after a refused call)."""
-    before = set(plt.get_fignums())
-    yield
-    assert set(plt.get_fignums()) == before
-
-
 # ---------------------------------------------------------------------------- signals
 def test_trajectory_in_degrees_draws_the_robots_limits_in_degrees() -> None:
     # was: the limits in rad (+-6.28) drawn on the degree axis, near the curves

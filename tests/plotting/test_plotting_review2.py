@@ -6,7 +6,6 @@ are read back from the artists and compared with the library's own values.
 
 from __future__ import annotations
 
-import matplotlib.pyplot as plt
 import numpy as np
 import pytest
 
@@ -23,14 +22,6 @@ from robotik.plotting import (
     plot_workspace,
 )
 from robotik.trajectories import quintic
-
-
-@pytest.fixture
-def no_new_figures():
-    """Assert that the test body leaves no figure behind (e.g. after a refused call)."""
-    before = set(plt.get_fignums())
-    yield
-    assert set(plt.get_fignums()) == before
 
 
 # ---------------------------------------------------------------------------- trajectories
