@@ -105,6 +105,12 @@ def _range_message(where: str, leg: int, length: float, lo: float, hi: float) ->
 #: in :meth:`StewartPlatform.actuator_forces` (condition number above 1e12).
 _SINGULAR = 1e-12
 
+#: Tolerance and steps of the polish of :meth:`StewartPlatform.all_solutions` (relative to
+#: max(1, longest leg), as ``tol``): a few ulp, reached in a step or two at a regular root
+#: and in about 5 + log4(tol / 1e-12) steps (linear convergence) where two modes meet.
+_POLISH = 1e-15
+_POLISH_STEPS = 25
+
 #: Largest entry of ``|R^T R - I|`` of a start rotation that counts as rigid to rounding.
 _RIGID = 8.0 * np.finfo(np.float64).eps
 
@@ -791,8 +797,14 @@ class StewartPlatform:
         Returns
         -------
         ndarray, shape (m, 4, 4)
-            The distinct poses found (duplicates within 1e-6 m and 1e-6 rad merged),
-            sorted by decreasing height of the platform origin.
+            The distinct poses found, sorted by decreasing height of the platform origin.
+            Each converged pose is first polished by further Newton steps to rounding
+            (relative residual 1e-15, see ``forward_kinematics``), then poses that agree
+            within 1e-6 in the rotation entries and ``1e-6 * max(1, max_i l_i)`` in the
+            position (1e-6 m for legs in metres, relative for legs in mm) are merged into
+            one. The polish matters where two modes meet (a singular pose, where Newton
+            ends only about ``sqrt(tol)`` from the root) and for a loose ``tol``: else one
+            mode would be reported several times.
 
         Raises
         ------
@@ -835,8 +847,16 @@ class StewartPlatform:
         T[:, :3, :3] = matrix_from_quaternion(unit_quaternions(gen, n))
         T[:, :3, 3] = centre + radius * direction
         T[:, 3, 3] = 1.0
+        scale = max(float(ln.max()), 1.0)
         out = self._newton(ln, T.reshape(n, 16), (n,), tol, n_iter)
-        found = _poses(out)[out[:, 13] <= tol * max(float(ln.max()), 1.0)]
+        out = out[out[:, 13] <= tol * scale]
+        # polish the converged poses to rounding before merging: a pose within tol of a
+        # root is only about sqrt(tol) from it where two modes meet (singular J), and tol
+        # from it anywhere for tol >> rounding; duplicates of one mode would stay apart
+        fine = self._newton(ln, _poses(out).reshape(-1, 16), (len(out),), _POLISH,
+                            _POLISH_STEPS)
+        better = (fine[:, 13] <= out[:, 13])[:, None]
+        found = _poses(np.where(better, fine, out))
         if above_base:
             found = found[found[:, 2, 3] > 0.0]
-        return distinct_poses(found)
+        return distinct_poses(found, length=scale)

@@ -308,10 +308,14 @@ def unit_quaternions(gen: np.random.Generator, n: int) -> FloatArray:
     return out
 
 
-def distinct_poses(poses: FloatArray, atol: float = 1e-6) -> FloatArray:
-    """Merge poses equal within ``atol`` (position and rotation entries); sort by height."""
+def distinct_poses(poses: FloatArray, atol: float = 1e-6, length: float = 1.0
+                   ) -> FloatArray:
+    """Merge poses equal within ``atol`` in the rotation entries and ``atol * length`` in
+    the position; sort by height."""
     kept: list[FloatArray] = []
+    scale = np.ones((4, 4))
+    scale[:3, 3] = 1.0 / length  # positions in units of ``length``
     for T in poses[np.argsort(-poses[:, 2, 3], kind="stable")]:
-        if not any(np.max(np.abs(T - K)) <= atol for K in kept):
+        if not any(np.max(np.abs(T - K) * scale) <= atol for K in kept):
             kept.append(T)
     return np.array(kept).reshape(-1, 4, 4)
