@@ -20,11 +20,19 @@ def _normalized_square(e: FloatArray, C: FloatArray, name: str) -> FloatArray:
     except ValueError:
         raise ValueError(f"Expected {name} with a batch shape broadcastable to the errors' "
                          f"{e.shape[:-1]}, got shape {C.shape}") from None
+    # e^T C^-1 e = |L^-1 e|^2 with C = L L^T: never negative. (A solve of C itself gave a
+    # negative value for a C that check_covariance lets pass as semi-definite to rounding,
+    # e.g. -1e11 for diag(1, -1e-11) and e = (0, 1).)
     try:
-        sol = np.linalg.solve(C, e[..., None])[..., 0]
+        L = np.linalg.cholesky(C)
     except np.linalg.LinAlgError:
-        raise ValueError(f"Expected {name} positive definite, got a singular matrix") from None
-    result: FloatArray = np.sum(e * sol, axis=-1)
+        low = float(np.min(np.linalg.eigvalsh(C)))
+        raise ValueError(f"Expected {name} positive definite, got a singular or indefinite "
+                         f"matrix (smallest eigenvalue {low:.3g})") from None
+    shape = np.broadcast_shapes(e.shape[:-1], C.shape[:-2])
+    L = np.broadcast_to(L, (*shape, *C.shape[-2:]))
+    w = np.linalg.solve(L, np.broadcast_to(e, (*shape, e.shape[-1]))[..., None])[..., 0]
+    result: FloatArray = np.sum(w * w, axis=-1)
     return result
 
 
@@ -50,7 +58,8 @@ def nees(x_true: ArrayLike, x_est: ArrayLike, P: ArrayLike) -> FloatArray:
     ------
     ValueError
         On mismatched shapes, non-finite entries, or a P that is not symmetric positive
-        definite (the message names it).
+        definite (the message names it; also a P semi-definite or indefinite only by
+        rounding, whose NEES would be meaningless, even negative).
 
     Notes
     -----

@@ -192,13 +192,13 @@ class ExtendedKalmanFilter(FilterBase):
                               "(unwrapped) inside f, as robotik's vehicle models do, or pass "
                               "F_jacobian")
 
-    def _Hjac(self, x: FloatArray, h: Callable[[FloatArray], ArrayLike] | None = None
-              ) -> FloatArray:
+    def _Hjac(self, x: FloatArray, h: Callable[[FloatArray], ArrayLike] | None = None,
+              residual: Residual | None = None) -> FloatArray:
         if h is None and self.H_jacobian is not None:
             return _as_output(self.H_jacobian(x), "H_jacobian",
                               (*x.shape[:-1], self._m, self._n))
         H = numerical_jacobian(self.h if h is None else h, x, step=self.fd_step,
-                               residual=self.residual)
+                               residual=self.residual if residual is None else residual)
         return _check_no_wrap(H, x, self.fd_step, "h(x)", "pass residual=bearing_residual "
                               "(or angle_residual), which also wraps the innovation, or "
                               "H_jacobian")
@@ -229,6 +229,7 @@ class ExtendedKalmanFilter(FilterBase):
         h: Callable[[FloatArray], ArrayLike] | None = None,
         R: ArrayLike | None = None,
         H_jacobian: Callable[[FloatArray], ArrayLike] | None = None,
+        residual: Residual | None = None,
     ) -> Correction:
         """Correct with a measurement, linearizing h at the predicted estimate.
 
@@ -243,6 +244,12 @@ class ExtendedKalmanFilter(FilterBase):
             A different sensor for this correction only (its model, noise covariance and
             Jacobian; without ``H_jacobian`` the Jacobian of ``h`` is taken by central
             differences). Sensors of one time step may be fused one after the other.
+        residual : callable, optional
+            The innovation of this correction, ``residual(z, z_pred)``; default the
+            filter's own (also for a different ``h``). A sensor whose components differ from
+            the filter's needs its own: a position fix on a filter built with
+            ``residual=bearing_residual`` would otherwise have its second coordinate
+            wrapped as a bearing; pass ``residual=np.subtract`` for it.
 
         Returns
         -------
@@ -256,13 +263,14 @@ class ExtendedKalmanFilter(FilterBase):
         if H_jacobian is not None:
             H = _as_output(H_jacobian(self._x), "H_jacobian", (*self._x.shape[:-1], m, self._n))
         else:
-            H = self._Hjac(self._x, h)
+            H = self._Hjac(self._x, h, residual)
         batch = self._x.shape[:-1]
         z_pred = np.asarray(hf(self._x), dtype=np.float64)
         if z_pred.shape[:-1] != batch or z_pred.shape[-1:] != (m,):  # (the check, inlined)
             _check_prediction(z_pred, m, batch)
         check_model_output(z_pred, "h(x)")
-        y = np.asarray(self.residual(z_, z_pred), dtype=np.float64)
+        y = np.asarray((self.residual if residual is None else residual)(z_, z_pred),
+                       dtype=np.float64)
         missing = check_innovation(y, z_, m, "residual(z, h(x))", batch)
         joseph = None
         if R is None:  # the filter's own sensor: reuse the Joseph form's work arrays

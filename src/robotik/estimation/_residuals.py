@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -124,7 +125,7 @@ def bearing_mean(points: ArrayLike, weights: ArrayLike) -> FloatArray:
     Raises
     ------
     ValueError
-        If the points are not (..., N, 2 k) or the weights not (N,).
+        If the points are not (..., N, 2 k), the weights not (N,) or their sum not 1.
 
     Notes
     -----
@@ -156,6 +157,15 @@ def bearing_mean(points: ArrayLike, weights: ArrayLike) -> FloatArray:
                          f"shape {w.shape}")
     if X.shape[-2] == 0:
         raise ValueError(f"Expected points with at least one vector, got shape {X.shape}")
+    # the sums below are relative to one point, equal to sum_i w_i x_i only for weights
+    # summing to 1 (for [1, 1] the ranges 1 and 3 gave 3, neither the sum 4 nor the mean 2);
+    # the tolerance allows Merwe's weights for a tiny alpha (a central weight of -1e6)
+    # (on a list: the UKF calls this at every step with a few weights, where numpy's
+    # reductions cost microseconds)
+    wl = w.tolist()
+    total = math.fsum(wl)
+    if not abs(total - 1.0) <= 1e-9 * max(1.0, sum(map(abs, wl))):
+        raise ValueError(f"Expected weights summing to 1, got a sum of {total!r}")
     # everything relative to the point of the largest weight magnitude, ref: the same sums
     # for weights summing to 1, without the cancellation of a large negative weight
     k = int(np.argmax(np.abs(w)))

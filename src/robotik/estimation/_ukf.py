@@ -113,6 +113,14 @@ def merwe_sigma_points(
     b = check_scalar(beta, "beta")
     k = check_scalar(kappa, "kappa")
     Wm, Wc = merwe_weights(n, a, b, k)
+    batch = x_.shape[:-1]
+    if batch != P_.shape[:-2]:  # a stack of P around one mean: a stack of means
+        try:
+            batch = np.broadcast_shapes(batch, P_.shape[:-2])
+        except ValueError:
+            raise ValueError(f"Expected x and P with broadcastable batch shapes, got shapes "
+                             f"{x_.shape} and {P_.shape}") from None
+        x_ = np.broadcast_to(x_, (*batch, n))
     return SigmaPoints(_points(x_, P_, Wm, n), Wm, Wc)
 
 
@@ -298,10 +306,12 @@ class UnscentedKalmanFilter(FilterBase):
             return np.empty((*batch, N, width))
         return np.asarray(out, dtype=np.float64).reshape(*batch, N, -1)
 
-    def _residuals(self, Z: FloatArray, ref: FloatArray) -> FloatArray:
-        """``residual(Z, ref)`` of sigma points Z (..., N, m), checked: Z's shape, finite."""
-        assert self.residual is not None
-        dZ = np.asarray(self.residual(Z, ref), dtype=np.float64)
+    def _residuals(self, Z: FloatArray, ref: FloatArray, residual: Any = None) -> FloatArray:
+        """``residual(Z, ref)`` of sigma points Z (..., N, m), checked: Z's shape, finite
+        (the filter's residual, or the one given)."""
+        res = self.residual if residual is None else residual
+        assert res is not None
+        dZ = np.asarray(res(Z, ref), dtype=np.float64)
         if dZ.shape != Z.shape:
             raise ValueError(f"Expected residual(h(sigma points), z_mean) to return shape "
                              f"{Z.shape}, got shape {dZ.shape}")
@@ -338,6 +348,8 @@ class UnscentedKalmanFilter(FilterBase):
         *,
         h: Callable[[FloatArray], ArrayLike] | None = None,
         R: ArrayLike | None = None,
+        residual: Callable[[FloatArray, FloatArray], ArrayLike] | None = None,
+        z_mean: Callable[[FloatArray, FloatArray], ArrayLike] | None = None,
     ) -> Correction:
         """Unscented correction with a measurement.
 
@@ -353,6 +365,13 @@ class UnscentedKalmanFilter(FilterBase):
             The sigma points are drawn from the current estimate, so sensors of one time step
             may be fused one after the other (filterpy's ``update`` reuses the sigma points
             of the last prediction, so a second update in the same step sees stale points).
+        residual, z_mean : callable, optional
+            The innovation and the measurement mean of this correction; default the
+            filter's own (also for a different ``h``). A sensor whose components differ from
+            the filter's needs its own: on a filter built for (range, bearing) pairs
+            (``residual=bearing_residual, z_mean=bearing_mean``) a position fix would be
+            averaged and differenced as such pairs; give it ``residual=np.subtract,
+            z_mean=lambda Z, Wm: Wm @ Z`` (the plain difference and weighted mean).
 
         Returns
         -------
@@ -369,9 +388,10 @@ class UnscentedKalmanFilter(FilterBase):
             raise ValueError(f"Expected h to return shape {(*X.shape[:-1], m)} for the sigma "
                              f"points {X.shape} (m = {m}), got shape {Z.shape}")
         check_model_output(Z, "h(x)")  # NaN here would pass for a dropped sample
-        res = self.residual
-        if self.z_mean is not None:
-            z_hat = np.asarray(self.z_mean(Z, self.Wm), dtype=np.float64)
+        res = self.residual if residual is None else residual
+        mean = self.z_mean if z_mean is None else z_mean
+        if mean is not None:
+            z_hat = np.asarray(mean(Z, self.Wm), dtype=np.float64)
             if z_hat.shape != (*batch, m):
                 raise ValueError(f"Expected z_mean to return shape {(*batch, m)}, got shape "
                                  f"{z_hat.shape}")
@@ -380,8 +400,9 @@ class UnscentedKalmanFilter(FilterBase):
         else:  # the weighted mean of the residuals to the central point (see z_mean above)
             z_0 = Z[..., 0, :]
             z_hat = z_0 + np.einsum("n,...nk->...k", self.Wm[1:],
-                                    self._residuals(Z[..., 1:, :], z_0[..., None, :]))
-        dZ = Z - z_hat[..., None, :] if res is None else self._residuals(Z, z_hat[..., None, :])
+                                    self._residuals(Z[..., 1:, :], z_0[..., None, :], res))
+        dZ = (Z - z_hat[..., None, :] if res is None
+              else self._residuals(Z, z_hat[..., None, :], res))
         dX = X - self._x[..., None, :]
         S = _weighted_cov(dZ, dZ, self.Wc) + R_
         Pxz = _weighted_cov(dX, dZ, self.Wc)
