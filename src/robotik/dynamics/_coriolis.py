@@ -30,16 +30,18 @@ def _states_per_chunk(n: int) -> int:
 
 
 def _chunked(kernel: Callable[..., FloatArray], states: Sequence[FloatArray],
-             item: tuple[int, ...]) -> FloatArray:
+             item: tuple[int, ...], chunk: int | None = None) -> FloatArray:
     """``kernel(*states)``, shape (*batch, *item), chunk by chunk of the flattened batch.
 
     ``states`` are joint arrays of one shape (*batch, n). A batch of at most one chunk runs
     the kernel once, on the arrays as given; a larger one runs it on consecutive chunks of
-    :func:`_states_per_chunk` states, each written into one preallocated result. The kernel
-    treats every state alone, so the result is the same to the bit either way.
+    ``chunk`` states (default :func:`_states_per_chunk`, the Coriolis kernel's), each written
+    into one preallocated result. The kernel treats every state alone, so the result is the
+    same to the bit either way.
     """
     batch, n = states[0].shape[:-1], states[0].shape[-1]
-    size, chunk = math.prod(batch), _states_per_chunk(n)
+    size = math.prod(batch)
+    chunk = _states_per_chunk(n) if chunk is None else chunk
     if size <= chunk:
         return kernel(*states)
     flat = [s.reshape(size, n) for s in states]  # (a copy only for broadcast views)
