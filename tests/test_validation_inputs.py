@@ -302,3 +302,29 @@ def test_single_item_path_refuses_bool_and_text_arrays_inside_lists() -> None:
     # a 0-d float array stays a number: the same pose as the float
     np.testing.assert_array_equal(robot.forward_kinematics([np.array(0.5), 0, 0, 0, 0, 0]),
                                   robot.forward_kinematics([0.5, 0, 0, 0, 0, 0]))
+
+
+def test_a_masked_array_is_refused_not_read_through_its_mask() -> None:
+    # np.asarray reads the values under the mask: apply_transform used the masked 2.0
+    import robotik.rotations as rot
+    import robotik.transforms as tf
+    from robotik.estimation import KalmanFilter
+    from robotik.models import irb1100
+    from robotik.vehicles import wrap_angle
+
+    masked = np.ma.array([1.0, 2.0, 3.0], mask=[False, True, False])
+    kf = KalmanFilter(np.eye(3), np.eye(3), np.eye(3), np.eye(3), np.zeros(3), np.eye(3))
+    R = np.ma.array(rot.rot_z(0.3), mask=np.eye(3, dtype=bool))
+    q = np.ma.array(np.zeros(6), mask=[0, 0, 1, 0, 0, 0])
+    for call, name in ((lambda: tf.apply_transform(np.eye(4), masked), "points"),
+                       (lambda: wrap_angle(masked), "angle"),
+                       (lambda: kf.correct(masked), "z"),
+                       (lambda: rot.quaternion_from_matrix(R), "R"),
+                       (lambda: irb1100().forward_kinematics(q), "q")):
+        with pytest.raises(ValueError, match=rf"Expected {name} to be a numeric array, got a "
+                                             rf"masked array.*{name}\.filled\(np\.nan\)"):
+            call()
+    assert kf.history == []
+    # without a masked entry it is just its data
+    np.testing.assert_array_equal(tf.apply_transform(np.eye(4), np.ma.array([1.0, 2.0, 3.0])),
+                                  [1.0, 2.0, 3.0])

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import sys
 from collections.abc import Sequence
 from typing import Any
 
@@ -116,7 +117,8 @@ def check_array(
         string or bytes (``"1.5"`` as 1.5), None (NaN; with a ``tail`` the message names the
         shape that was due), an array of dtype bool, str or bytes, and an object array or
         a (nested) list or tuple with such an entry, also a bool among numbers (``[1.0,
-        True]``, which numpy reads as ``[1.0, 1.0]``; see :func:`bool_entry`).
+        True]``, which numpy reads as ``[1.0, 1.0]``; see :func:`bool_entry`), and a masked
+        array with masked entries (``np.asarray`` would read the values under the mask).
 
     Examples
     --------
@@ -139,6 +141,11 @@ def check_array(
     ...
     ValueError: Expected z to be a numeric array, got list with entry bool True
     """
+    if type(x) is not np.ndarray and isinstance(x, np.ndarray) and _masked(x):
+        raise ValueError(
+            f"Expected {name} to be a numeric array, got a masked array: its masked entries "
+            f"would be read as the values under the mask; use {name}.filled(np.nan) where "
+            f"NaN means missing (e.g. a dropped measurement), or leave the entries out")
     try:
         arr = np.asarray(x)  # numpy's own reading first: its dtype tells bools and text apart
     except (TypeError, ValueError, OverflowError) as exc:  # (a ragged list, ...)
@@ -172,6 +179,13 @@ def check_array(
 
 
 _FLOAT64 = np.dtype(np.float64)
+
+
+def _masked(x: Any) -> bool:
+    """Whether ``x`` is a numpy masked array with a masked entry (without importing
+    numpy.ma: if nothing has imported it, no masked array exists)."""
+    ma = sys.modules.get("numpy.ma")
+    return ma is not None and isinstance(x, ma.MaskedArray) and bool(ma.is_masked(x))
 
 #: what numpy reads as a number although it is none: a bool as 1.0, a text as the number it
 #: spells, None as NaN
