@@ -6,12 +6,14 @@ UR5's solutions are cross-checked with Pinocchio's forward kinematics of the sam
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 import numpy as np
 import pinocchio as pin
 import pytest
 from example_robot_data import load
 
-from robotik.kinematics import IKResult, solve_ik
+from robotik.kinematics import IKResult, _numeric_ik, solve_ik
 from robotik.models import irb1100, planar
 from robotik.robots import SerialRobot
 
@@ -205,10 +207,16 @@ def test_invalid_counts_and_batches_name_the_argument() -> None:
         solve_ik(robot, np.tile(T, (3, 1, 1)), np.zeros((2, 6)))
 
 
-def test_single_target_path_equals_the_batch_path(rng: np.random.Generator) -> None:
+@pytest.mark.parametrize("few", [None, 0])
+def test_single_target_path_equals_the_batch_path(few: int | None, rng: np.random.Generator,
+                                                  monkeypatch: pytest.MonkeyPatch) -> None:
     # one target runs on Python floats, a batch on arrays: the same iterations. Starts with
     # the orientation error near pi (the robust rotation vector), joints held at a limit,
-    # and an unlimited chain and a full-turn joint (wrapped, not clipped)
+    # and an unlimited chain and a full-turn joint (wrapped, not clipped). A batch this
+    # small is handed to the float path at once; with few=0 it iterates on columns to the
+    # end (the stacked solve of the steps, held joints and position_only included)
+    if few is not None:
+        monkeypatch.setattr(_numeric_ik, "_FEW", few)
     robot = irb1100()
     q_true = np.deg2rad([[20, 10, -30, 40, 50, 60], [0, 30, -60, 0, 10, 170],
                          [-100, 20, -10, 200, 60, -350]])
@@ -262,3 +270,49 @@ def test_result_fields_of_the_fast_constructor_equal_the_dataclass() -> None:
         assert getattr(fast, name) is getattr(slow, name)
     with pytest.raises(AttributeError):
         fast.q = np.zeros(2)  # type: ignore[misc]
+
+
+@pytest.mark.parametrize("position_only", [False, True])
+def test_stacked_step_equals_the_generated_kernel(position_only: bool,
+                                                  rng: np.random.Generator) -> None:
+    # a batch solves the damped normal equations of its steps as one (k, n, n) stack, one
+    # target the generated LDL^T on floats: the same step and predicted decrease. Constant
+    # (float) Jacobian entries, as the kernels return for a fixed axis, are broadcast
+    from robotik._columns import ARRAY, FLOAT
+    from robotik.kinematics._chain import as_chain
+
+    chain = as_chain(irb1100())
+    s = _numeric_ik._Settings(chain, "lm", position_only, 100, 1e-10, 0.0)
+    k, m, n = 7, (3 if position_only else 6), 6
+    J = [rng.normal(size=k) for _ in range(m * n)]
+    J[5], J[n + 4] = 0.0, 1.0
+    M = [] if position_only else [np.eye(3).ravel()[i] + 0.1 * rng.normal(size=k)
+                                  for i in range(9)]
+    e = [rng.normal(size=k) for _ in range(m)]
+    table = _numeric_ik._table
+    state = _numeric_ik._Targets(q=rng.uniform(-1.0, 1.0, (n, k)), target=[],
+                                 e=table(e, k), cost=rng.uniform(0.1, 2.0, k), J=table(J, k),
+                                 M=table(M, k), lam=rng.uniform(1e-3, 1.0, k),
+                                 nu=np.full(k, 2.0))
+    stacked = _numeric_ik._step(ARRAY, s, state)
+    assert len(stacked) == n + 1
+    def at(t: int) -> Callable[[object], float]:
+        return lambda c: float(c[t]) if isinstance(c, np.ndarray) else float(c)  # type: ignore[arg-type]
+
+    for t in range(k):
+        entry = at(t)
+        one = _numeric_ik._Targets(q=[entry(c) for c in state.q], target=[],
+                                   e=[entry(c) for c in e], cost=entry(state.cost),
+                                   J=[entry(c) for c in J], M=[entry(c) for c in M],
+                                   lam=entry(state.lam), nu=2.0)
+        floats = _numeric_ik._step(FLOAT, s, one)
+        np.testing.assert_allclose([c[t] for c in stacked], floats, rtol=1e-10, atol=1e-12)
+        # and both solve (J'^T J' + lam |e| I) dq = J'^T e, J' with the corrected rows
+        Jt = np.array([entry(c) for c in J]).reshape(m, n)
+        if not position_only:
+            Jt[3:] = np.array([entry(c) for c in M]).reshape(3, 3) @ Jt[3:]
+        lam = max(entry(state.lam) * np.sqrt(entry(state.cost)), 1e-12)
+        g = Jt.T @ np.array([entry(c) for c in e])
+        dq = np.linalg.solve(Jt.T @ Jt + lam * np.eye(n), g)
+        np.testing.assert_allclose(floats[:n], dq, rtol=1e-9, atol=1e-12)
+        np.testing.assert_allclose(floats[n], dq @ (g + lam * dq), rtol=1e-9)

@@ -174,8 +174,10 @@ def damped_solve_kernel(m: int, n: int, corrected: bool = False) -> GeneratedKer
     ``corrected`` (m = 6) the kernel is ``solve(J, M, e, lam)`` and uses the Jacobian whose
     rows 3..5 are ``M @ J[3:6]`` (M: 9 entries, row-major 3x3). The normal equations are
     solved by an unrolled LDL^T (Cholesky without square roots, stable for the symmetric
-    positive definite ``J^T J + lam I``): straight-line code that runs on floats (one target,
-    no numpy call) and on columns (a batch of targets).
+    positive definite ``J^T J + lam I``): straight-line code for one target on floats (no
+    numpy call). A batch stacks the same equations for LAPACK instead
+    (``robotik.kinematics._numeric_ik._solve_stacked``): on columns the kernel would cost
+    one numpy call per operation.
     """
     em = Emitter()
     J: list[Entry] = [em.new(f"J[{k}]") for k in range(m * n)]

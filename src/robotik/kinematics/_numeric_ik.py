@@ -4,7 +4,8 @@
 once, on columns: for one target every entry is a Python float (no numpy call inside the
 loop: the chain's generated pose-and-Jacobian kernel, the SO(3) log of the error and a
 generated unrolled solve of the damped normal equations, a few microseconds per step), for a
-batch every entry is a numpy column over the targets that have not converged yet. Joint
+batch every entry is a numpy column over the targets that have not converged yet (and the
+damped normal equations of all of them are one stacked LAPACK solve). Joint
 limits are respected by projection (clipping after every step), failed attempts restart from
 random configurations within the limits, and ``success`` is honest: the residual at the
 returned ``q`` is below ``tol`` and ``q`` lies within the limits.
@@ -16,7 +17,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from itertools import pairwise
-from typing import Any, Literal
+from typing import Any, Literal, TypeAlias
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -32,6 +33,9 @@ __all__ = ["IKResult", "solve_ik"]
 
 FloatArray = NDArray[np.float64]
 Method = Literal["lm", "dls"]
+#: the entries of one quantity (q, e, J, M, the target): a list of floats for one target, a
+#: 2-D table for a batch (row r holds entry r of every target: its rows are the columns)
+Entries: TypeAlias = "Sequence[Column] | FloatArray"
 
 #: LM: the bounds and the initial value of the damping factor mu (the damping of a step is
 #: mu |e|, see _step), and its strongest decrease per accepted step (Nielsen's update, see
@@ -40,9 +44,10 @@ Method = Literal["lm", "dls"]
 _LM_MIN, _LM_MAX, _LM_START, _LM_SHRINK = 1e-12, 1e6, 0.1, 0.01
 _LM_FLOOR = 1e-12
 #: a batch iterates on numpy columns while more than this many targets are left, then on
-#: floats target by target: one iteration costs about 40 float iterations as columns of any
-#: short length (the numpy call overhead), measured on the UR5
-_FEW = 32
+#: floats target by target: one iteration on columns of any short length costs about 15
+#: float iterations (the numpy call overhead; the residual kernel is most of it), measured
+#: on the UR5 (the benchmark's 50 targets took the least time from 8 to 16)
+_FEW = 12
 #: random samples per restart and the LM iterations each gets before the best is kept
 _SAMPLES = 16
 _PROBE_ITERATIONS = 5
@@ -192,8 +197,8 @@ def _robust_rotation_vector(ops: Ops, E: Sequence[Column]) -> list[Column]:
 class _Settings:
     """What one attempt needs, computed once per call (floats and kernels of the chain)."""
 
-    __slots__ = ("clip", "damping", "lower", "max_iterations", "method", "n", "position_only",
-                 "residual", "solve", "tol", "upper", "wrap")
+    __slots__ = ("clip", "damping", "limits", "lower", "max_iterations", "method", "n",
+                 "position_only", "residual", "solve", "tol", "upper", "wrap")
 
     def __init__(self, chain: Chain, method: str, position_only: bool, max_iterations: int,
                  tol: float, damping: float) -> None:
@@ -210,13 +215,54 @@ class _Settings:
         self.wrap: tuple[int, ...] = ranges.wrap
         #: ... and the other limited joints (clipped; held when a step pushes them outwards)
         self.clip: tuple[int, ...] = ranges.clip
+        #: the limits as (n, 1) columns, for a batch's table of joint values
+        self.limits = (np.array(ranges.lower)[:, None], np.array(ranges.upper)[:, None])
         self.residual: GeneratedKernel = chain.kernels.residual(position_only, _rotation_error)
         self.solve: GeneratedKernel = (chain.kernels.damped_solve(3, False) if position_only
                                        else chain.kernels.damped_solve(6, True))
 
 
-def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Column]
-              ) -> tuple[list[Column], Column, Sequence[Column], Sequence[Column]]:
+def _table(entries: Sequence[Column], size: int) -> FloatArray:
+    """The columns of a batch as the rows of one (len(entries), size) table (a constant,
+    float entry, such as a zero Jacobian entry, is broadcast along its row)."""
+    table = np.empty((len(entries), size))
+    for r, c in enumerate(entries):
+        table[r] = c
+    return table
+
+
+def _solve_stacked(s: _Settings, J: FloatArray, M: FloatArray, e: FloatArray,
+                   lam: FloatArray) -> FloatArray:
+    """The step of :func:`_step` for a batch of k targets: the same damped normal equations
+    as the generated kernel (``s.solve``, whose LDL^T on floats is the one-target path),
+    stacked into (k, n, n) and solved by LAPACK (:func:`numpy.linalg.solve`).
+
+    The unrolled LDL^T costs one numpy call per operation on columns (about 450 for the
+    UR5: 220 us for 50 targets); the stack costs a dozen calls (about 60 us, and it stays
+    ahead for long batches). ``J`` (m n, k), ``M`` (9, k) or empty, ``e`` (m, k) and the
+    damping ``lam`` (k,) are tables; returns the (n + 1, k) table of the step and, in its
+    last row, the predicted decrease.
+    """
+    k, n = lam.shape[0], s.n
+    m = e.shape[0]
+    Jk = J.reshape(m, n, k).transpose(2, 0, 1)  # (k, m, n)
+    if M.size:
+        Jk = np.concatenate([Jk[:, :3], M.T.reshape(k, 3, 3) @ Jk[:, 3:]], axis=1)
+    Jt = Jk.transpose(0, 2, 1)
+    A = Jt @ Jk
+    diagonal = np.arange(n)
+    A[:, diagonal, diagonal] += lam[:, None]
+    g = Jt @ e.T[:, :, None]
+    x = np.linalg.solve(A, g)
+    out = np.empty((n + 1, k))
+    out[:n] = x[:, :, 0].T
+    # the decrease of |e|^2 the linear model predicts: x^T (g + lam x)
+    out[n] = (x * (g + lam[:, None, None] * x)).sum(axis=(1, 2))
+    return out
+
+
+def _evaluate(ops: Ops, s: _Settings, q: Entries, target: Entries
+              ) -> tuple[Entries, Column, Entries, Entries]:
     """Error ``e``, cost ``|e|^2``, the world Jacobian and the rotation-row correction at q.
 
     ``e = [p* - p; log(R* R^T)^vee]`` (or ``p* - p``) with ``target`` the 12 entries of the
@@ -225,11 +271,16 @@ def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Colu
     inverse right Jacobian of SO(3) at the error ``phi`` (9 entries, row-major; empty for
     ``position_only``). Far from the target this keeps the Gauss-Newton direction true to
     the error. One generated kernel computes it all (:func:`_rotation_error` traced in).
+    For a batch, e, J and M come as tables (:data:`Entries`).
     """
     out = s.residual(q, target, ops.sin, ops.cos, ops.atan2, ops.sqrt0, ops.where)
     dx, dy, dz = out[0], out[1], out[2]
     if s.position_only:
-        return [dx, dy, dz], dx * dx + dy * dy + dz * dz, out[3:], []
+        cost = dx * dx + dy * dy + dz * dz
+        if ops is FLOAT:
+            return [dx, dy, dz], cost, out[3:], []
+        size = np.size(dx)
+        return _table(out[:3], size), cost, _table(out[3:], size), np.empty((0, size))
     px, py, pz, theta, c = out[12:17]
     M: Sequence[Column] = out[17:26]
     far = c < _FAR
@@ -238,41 +289,42 @@ def _evaluate(ops: Ops, s: _Settings, q: Sequence[Column], target: Sequence[Colu
         px, py, pz = (ops.where(far, a, b) for a, b in zip(robust, (px, py, pz), strict=True))
         M = _correction(ops, px, py, pz, theta)
     cost = dx * dx + dy * dy + dz * dz + px * px + py * py + pz * pz
-    return [dx, dy, dz, px, py, pz], cost, out[26:], M
+    if ops is FLOAT:
+        return [dx, dy, dz, px, py, pz], cost, out[26:], M
+    size = np.size(dx)
+    return (_table([dx, dy, dz, px, py, pz], size), cost, _table(out[26:], size),
+            _table(M, size))
 
 
 # ------------------------------------------------------------------ the iteration
 @dataclass
 class _Targets:
-    """The state of one attempt: floats for one target, columns for a batch."""
+    """The state of one attempt: floats for one target, tables (:data:`Entries`) and
+    columns for a batch."""
 
-    q: list[Column]
-    target: list[Column]
-    e: list[Column]
+    q: Entries
+    target: Entries
+    e: Entries
     cost: Column
-    J: Sequence[Column]
-    M: Sequence[Column]
+    J: Entries
+    M: Entries
     lam: Column
     nu: Column
 
     def take(self, keep: NDArray[np.bool_]) -> _Targets:
-        """The targets where ``keep`` holds (columns only)."""
-        def pick(cols: Sequence[Column]) -> list[Column]:
-            # constant entries (a zero Jacobian column) stay floats
-            return [c[keep] if isinstance(c, np.ndarray) else c for c in cols]
-        cost, lam, nu = pick([self.cost, self.lam, self.nu])
-        return _Targets(q=pick(self.q), target=pick(self.target), e=pick(self.e), cost=cost,
-                        J=pick(self.J), M=pick(self.M), lam=lam, nu=nu)
+        """The targets where ``keep`` holds (a batch only): one indexing per table."""
+        def pick(table: Any) -> Any:
+            return table[:, keep]
+        return _Targets(q=pick(self.q), target=pick(self.target), e=pick(self.e),
+                        cost=np.asarray(self.cost)[keep], J=pick(self.J), M=pick(self.M),
+                        lam=np.asarray(self.lam)[keep], nu=np.asarray(self.nu)[keep])
 
     def items(self) -> list[_Targets]:
-        """Every target of a batch as floats, in order (one conversion of all columns:
+        """Every target of a batch as floats, in order (one conversion of all tables:
         entry by entry, ``float(c[j])`` cost about 0.35 ms for 32 targets of the UR5)."""
-        groups = (self.q, self.target, self.e, self.J, self.M, (self.cost, self.lam, self.nu))
-        entries = [c for g in groups for c in g]
-        size = next(np.size(c) for c in entries if isinstance(c, np.ndarray))
-        table = np.empty((len(entries), size))
-        for r, c in enumerate(entries):
-            table[r] = c  # a constant (float) entry is broadcast
+        groups: tuple[Any, ...] = (self.q, self.target, self.e, self.J, self.M,
+                                   np.array([self.cost, self.lam, self.nu]))
+        table = np.concatenate(groups)
         cuts = [0, *np.cumsum([len(g) for g in groups]).tolist()]
         out = []
         for row in table.T.tolist():
@@ -304,8 +356,7 @@ class _Finished:
             self.one = ([float(v) for v in s.q], float(s.cost), iterations)
             return None
         idx = self.index[done]
-        for j, col in enumerate(s.q):
-            self.q[j, idx] = np.asarray(col)[done]
+        self.q[:, idx] = np.asarray(s.q)[:, done]
         self.cost[idx] = np.asarray(s.cost)[done]
         self.iterations[idx] = iterations
         keep = ~done
@@ -315,10 +366,10 @@ class _Finished:
         return s.take(keep)
 
 
-def _choose(ops: Ops, cond: Any, a: Sequence[Column], b: Sequence[Column]) -> list[Column]:
-    """``a`` where ``cond`` holds, else ``b``, entry by entry (columns)."""
-    where = ops.where
-    return [where(cond, x, y) for x, y in zip(a, b, strict=True)]
+def _choose(cond: NDArray[np.bool_], a: Any, b: Any) -> FloatArray:
+    """``a`` where ``cond`` holds, else ``b``: the columns of two tables of a batch."""
+    chosen: FloatArray = np.where(cond, a, b)
+    return chosen
 
 
 def _wrapped(v: Column, lo: float) -> Column:
@@ -326,9 +377,12 @@ def _wrapped(v: Column, lo: float) -> Column:
     return lo + (v - lo) % _TWO_PI
 
 
-def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
-    """Clip into the limits; joints whose range spans a full turn are wrapped instead."""
-    lower, upper, any_ = s.lower, s.upper, ops.any
+def _project(ops: Ops, s: _Settings, q: Any) -> Any:
+    """Clip into the limits; joints whose range spans a full turn are wrapped instead.
+
+    ``q``: a list of floats (changed in place) or a batch's (n, k) table (left unchanged:
+    a new table where a value moves)."""
+    lower, upper = s.lower, s.upper
     if ops is FLOAT:  # the same tests on floats, as chained comparisons (every iteration)
         for i in s.wrap:
             if not lower[i] <= q[i] <= upper[i]:
@@ -337,20 +391,22 @@ def _project(ops: Ops, s: _Settings, q: list[Column]) -> list[Column]:
             if not lower[i] <= q[i] <= upper[i]:
                 q[i] = min(max(q[i], lower[i]), upper[i])
         return q
+    lo, hi = s.limits
+    outside = (q < lo) | (q > hi)  # all joints at once (no joint without limits is outside)
+    if not outside.any():
+        return q
+    q = np.array(q)
+    moved = outside.any(axis=1).tolist()
     for i in s.wrap:
-        v, lo = q[i], lower[i]
-        outside = (v < lo) | (v > upper[i])
-        if any_(outside):
-            q[i] = ops.where(outside, _wrapped(v, lo), v)
+        if moved[i]:
+            q[i] = np.where(outside[i], _wrapped(q[i], lower[i]), q[i])
     for i in s.clip:
-        v = q[i]
-        outside = (v < lower[i]) | (v > upper[i])
-        if any_(outside):
-            q[i] = ops.minimum(ops.maximum(v, lower[i]), upper[i])
+        if moved[i]:
+            q[i] = np.minimum(np.maximum(q[i], lower[i]), upper[i])
     return q
 
 
-def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
+def _step(ops: Ops, s: _Settings, state: _Targets) -> Any:
     """The damped least-squares step ``(J'^T J' + lam I)^-1 J'^T e`` (n entries) and the
     decrease of the cost it predicts (the last entry); joints at a limit that the step
     pushes outwards are held (their Jacobian columns zeroed: projected LM).
@@ -362,12 +418,21 @@ def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
     Computing 74, 2005; N. Yamashita and M. Fukushima, 2001). A damping that only adapts
     to the gain ratio shrinks too slowly there: one target of the benchmark's UR5 workload
     took 55 iterations, now 10 (``docs/benchmarks.md``).
+
+    One target gets the n + 1 floats, a batch the (n + 1, k) table of
+    :func:`_solve_stacked`.
     """
     J, lam = state.J, state.lam
     if s.method == "lm":
         lam = ops.maximum(lam * ops.sqrt0(state.cost), _LM_FLOOR)
-    out = (s.solve(J, state.e, lam) if s.position_only
-           else s.solve(J, state.M, state.e, lam))
+    stacked = ops is not FLOAT
+    out: Any
+    if stacked:
+        out = _solve_stacked(s, np.asarray(J), np.asarray(state.M), np.asarray(state.e),
+                             np.asarray(lam))
+    else:
+        out = (s.solve(J, state.e, lam) if s.position_only
+               else s.solve(J, state.M, state.e, lam))
     if not s.clip:
         return out
     held: dict[int, Any] = {}
@@ -379,6 +444,11 @@ def _step(ops: Ops, s: _Settings, state: _Targets) -> tuple[Column, ...]:
     if not held:
         return out
     n = s.n
+    if stacked:
+        Jh = np.array(J)
+        for i, h in held.items():
+            Jh[i::n] = np.where(h, 0.0, Jh[i::n])
+        return _solve_stacked(s, Jh, np.asarray(state.M), np.asarray(state.e), np.asarray(lam))
     J = [ops.where(held[k % n], 0.0, x) if k % n in held else x for k, x in enumerate(J)]
     return (s.solve(J, state.e, lam) if s.position_only
             else s.solve(J, state.M, state.e, lam))
@@ -389,9 +459,9 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
     """Run one attempt: LM (or DLS) steps until converged, stuck or out of iterations.
 
     The same code runs one target on floats (``size`` None) and a batch of ``size``
-    targets on columns; a batch iterates only on the targets that are not done yet, and
-    hands the last :data:`_FEW` of them to the float path. ``start`` is the number of
-    iterations already done.
+    targets on columns (the rows of its tables); a batch iterates only on the targets that
+    are not done yet, and hands the last :data:`_FEW` of them to the float path. ``start``
+    is the number of iterations already done.
     """
     lm = s.method == "lm"
     tol2 = s.tol * s.tol
@@ -417,7 +487,8 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
             break
         step = _step(ops, s, current)
         predicted = step[-1]
-        q_new = _project(ops, s, [a + b for a, b in zip(current.q, step, strict=False)])
+        q_new = _project(ops, s, current.q + step[:-1] if ops is not FLOAT
+                         else [a + b for a, b in zip(current.q, step, strict=False)])
         e_new, cost_new, J_new, M_new = _evaluate(ops, s, q_new, current.target)
         it += 1
         accept: Any = cost_new < current.cost if lm else True
@@ -432,24 +503,26 @@ def _iterate(ops: Ops, s: _Settings, state: _Targets, size: int | None,
             current.lam = ops.minimum(ops.maximum(
                 current.lam * where(accept, shrink, current.nu), _LM_MIN), _LM_MAX)
             current.nu = where(accept, 2.0, 2.0 * current.nu)
+        if ops is not FLOAT and accept is not True and not ops.any(~accept):
+            accept = True  # every target of the batch improved: no entry to choose
         if ops is FLOAT or accept is True:  # one branch for a single target
             if accept:
                 current.q, current.e, current.J, current.M = q_new, e_new, J_new, M_new
                 current.cost = cost_new
         else:
-            current.q = _choose(ops, accept, q_new, current.q)
-            current.e = _choose(ops, accept, e_new, current.e)
-            current.J = _choose(ops, accept, J_new, current.J)
-            current.M = _choose(ops, accept, M_new, current.M)
+            current.q = _choose(accept, q_new, current.q)
+            current.e = _choose(accept, e_new, current.e)
+            current.J = _choose(accept, J_new, current.J)
+            current.M = _choose(accept, M_new, current.M)
             current.cost = ops.where(accept, cost_new, current.cost)
     return out
 
 
-def _attempt(ops: Ops, s: _Settings, target: list[Column], q: list[Column],
+def _attempt(ops: Ops, s: _Settings, target: Entries, q: Entries,
              size: int | None) -> _Finished:
     """One attempt from the starts ``q`` (projected into the limits first) towards the 12
     ``target`` entries (3x4, row-major): floats for one target (``size`` None), else
-    columns of ``size`` targets."""
+    (12, size) and (n, size) tables of ``size`` targets."""
     q = _project(ops, s, q)
     e, cost, J, M = _evaluate(ops, s, q, target)
     lam = _LM_START if s.method == "lm" else s.damping**2
@@ -470,8 +543,8 @@ def _run(s: _Settings, T: FloatArray, q: FloatArray, *, on_floats: bool
         q1, cost1, it1 = _attempt(FLOAT, s, T[0, :3].ravel().tolist(), q[0].tolist(), None).one
         return (np.array([q1]), np.array([math.sqrt(cost1)]),
                 np.array([it1], dtype=np.int64))
-    out = _attempt(ARRAY, s, list(np.ascontiguousarray(T[:, :3].reshape(k, 12).T)),
-                   list(np.ascontiguousarray(q.T)), k)
+    out = _attempt(ARRAY, s, np.ascontiguousarray(T[:, :3].reshape(k, 12).T),
+                   np.ascontiguousarray(q.T), k)
     return out.q.T, np.sqrt(out.cost), out.iterations
 
 
