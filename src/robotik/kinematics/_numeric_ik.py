@@ -536,13 +536,16 @@ def _run(s: _Settings, T: FloatArray, q: FloatArray, *, on_floats: bool
          ) -> tuple[FloatArray, FloatArray, NDArray[np.int64]]:
     """One attempt for targets ``T`` (k, 4, 4) from ``q`` (k, n): q, residual, iterations.
 
-    ``on_floats`` (k = 1): the iteration runs on Python floats.
+    ``on_floats`` (k = 1), or at most :data:`_FEW` targets: the iteration runs on Python
+    floats, target by target.
     """
     k = T.shape[0]
-    if on_floats:
-        q1, cost1, it1 = _attempt(FLOAT, s, T[0, :3].ravel().tolist(), q[0].tolist(), None).one
-        return (np.array([q1]), np.array([math.sqrt(cost1)]),
-                np.array([it1], dtype=np.int64))
+    if on_floats or k <= _FEW:
+        poses, starts = T[:, :3].reshape(k, 12).tolist(), q.tolist()
+        ends = [_attempt(FLOAT, s, pose, start, None).one
+                for pose, start in zip(poses, starts, strict=True)]
+        return (np.array([e[0] for e in ends]).reshape(k, s.n),
+                np.sqrt([e[1] for e in ends]), np.array([e[2] for e in ends], dtype=np.int64))
     out = _attempt(ARRAY, s, np.ascontiguousarray(T[:, :3].reshape(k, 12).T),
                    np.ascontiguousarray(q.T), k)
     return out.q.T, np.sqrt(out.cost), out.iterations
