@@ -215,8 +215,9 @@ class _Settings:
         self.wrap: tuple[int, ...] = ranges.wrap
         #: ... and the other limited joints (clipped; held when a step pushes them outwards)
         self.clip: tuple[int, ...] = ranges.clip
-        #: the limits as (n, 1) columns, for a batch's table of joint values
-        self.limits = (np.array(ranges.lower)[:, None], np.array(ranges.upper)[:, None])
+        #: the limits as (n, 1) columns, for a batch's table of joint values (made by the
+        #: first batch projection: one target does not need them)
+        self.limits: tuple[FloatArray, FloatArray] | None = None
         self.residual: GeneratedKernel = chain.kernels.residual(position_only, _rotation_error)
         self.solve: GeneratedKernel = (chain.kernels.damped_solve(3, False) if position_only
                                        else chain.kernels.damped_solve(6, True))
@@ -391,6 +392,8 @@ def _project(ops: Ops, s: _Settings, q: Any) -> Any:
             if not lower[i] <= q[i] <= upper[i]:
                 q[i] = min(max(q[i], lower[i]), upper[i])
         return q
+    if s.limits is None:
+        s.limits = (np.array(lower)[:, None], np.array(upper)[:, None])
     lo, hi = s.limits
     outside = (q < lo) | (q > hi)  # all joints at once (no joint without limits is outside)
     if not outside.any():
