@@ -163,7 +163,7 @@ def cartesian_line(robot: Any, T0: ArrayLike, T1: ArrayLike, *, v_max: float, a_
     path = cartesian_path(robot, A, B, steps, cfx=cfx, q_start=q_start)
     geometry = spline(path.s, path.q, bc_type="not-a-knot")
     out = compose(geometry, timing, "Cartesian line")
-    result = JointTrajectory(out.breaks, out.coefficients, name="Cartesian line")
+    result = JointTrajectory(out.breaks, out.coefficients, name="Cartesian line", end=out.end)
     limits = np.asarray(getattr(robot, "velocity_limits", np.inf), dtype=float)
     if np.isfinite(limits).any():
         _warn_if_too_fast(result, limits, timing,

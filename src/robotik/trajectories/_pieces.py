@@ -117,7 +117,7 @@ def from_axis_phases(durations: FloatArray, coefficients: FloatArray, q_end: Flo
     shifted[~moving] = 0.0
     shifted[..., 0] = np.where(moving, shifted[..., 0], q_end[None, :])
     out = np.ascontiguousarray(shifted.transpose(0, 2, 1))
-    return JointTrajectory(breaks, out, name=name)
+    return JointTrajectory(breaks, out, name=name, end=np.stack([q_end, np.zeros(n)]))
 
 
 def _poly_mul(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -176,4 +176,8 @@ def compose(path: JointTrajectory, timing: JointTrajectory, name: str) -> JointT
         if k:
             power = _poly_mul(power, cs)
         out[:, : power.shape[1]] += power[:, :, None] * cp[:, k][:, None, :]
-    return JointTrajectory(breaks, out, name=name)
+    # the end: the path's end position, its slope times the timing's end speed (exactly 0
+    # when the timing comes to rest)
+    q_end, dq_end = path.end_state
+    return JointTrajectory(breaks, out, name=name,
+                           end=np.stack([q_end, dq_end * timing.end_state[1, 0]]))

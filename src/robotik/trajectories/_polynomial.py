@@ -70,7 +70,7 @@ def cubic(q0: ArrayLike, q1: ArrayLike, duration: float, *, qd0: ArrayLike = 0.0
     v0, v1 = _boundary(qd0, "qd0", n), _boundary(qd1, "qd1", n)
     h = b - a
     c = np.stack([a, v0, 3 * h / T**2 - (2 * v0 + v1) / T, -2 * h / T**3 + (v0 + v1) / T**2])
-    return JointTrajectory(np.array([0.0, T]), c[None], name="cubic")
+    return JointTrajectory(np.array([0.0, T]), c[None], name="cubic", end=np.stack([b, v1]))
 
 
 def quintic(q0: ArrayLike, q1: ArrayLike, duration: float, *, qd0: ArrayLike = 0.0,
@@ -139,4 +139,4 @@ def quintic(q0: ArrayLike, q1: ArrayLike, duration: float, *, qd0: ArrayLike = 0
         (-30 * h + (14 * v1 + 16 * v0) * T + (3 * g0 - 2 * g1) * T**2) / (2 * T**4),
         (12 * h - 6 * (v1 + v0) * T + (g1 - g0) * T**2) / (2 * T**5),
     ])
-    return JointTrajectory(np.array([0.0, T]), c[None], name="quintic")
+    return JointTrajectory(np.array([0.0, T]), c[None], name="quintic", end=np.stack([b, v1]))

@@ -437,5 +437,6 @@ def time_optimal(robot_or_limits: Any, path: Any, *, qd_max: ArrayLike | None = 
     breaks = np.concatenate([[0.0], np.cumsum(dt)])
     timing = np.zeros((M - 1, 3, 1))
     timing[:, 0, 0], timing[:, 1, 0], timing[:, 2, 0] = grid[:-1], sd[:-1], u / 2.0
-    s_of_t = JointTrajectory(breaks, timing, name="s(t)")
+    # (the end: the last grid point at the end speed, exactly 0 at rest)
+    s_of_t = JointTrajectory(breaks, timing, name="s(t)", end=np.array([[grid[-1]], [sd[-1]]]))
     return compose(geometry, s_of_t, "time-optimal")

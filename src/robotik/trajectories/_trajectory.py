@@ -27,6 +27,12 @@ def _read_only(a: ArrayLike) -> FloatArray:
     return arr
 
 
+def _rebuild(breaks: FloatArray, coefficients: FloatArray, dt: float, name: str,
+             end: FloatArray | None) -> JointTrajectory:
+    """A JointTrajectory from its fields (for pickling: ``end`` is keyword only)."""
+    return JointTrajectory(breaks, coefficients, dt, name, end=end)
+
+
 def _refuse_bool(t: Any) -> None:
     """Times given as bools (a bool scalar or a bool array) are a mistake, not 0 and 1 s."""
     if isinstance(t, (bool, np.bool_)) or getattr(t, "dtype", None) == np.bool_:
@@ -88,6 +94,15 @@ class JointTrajectory:
         Largest step (s) of the uniform sample grid ``t`` (default 1 ms).
     name : str
         What made the trajectory (e.g. ``"quintic"``), shown by ``repr``.
+    end : array_like, shape (2, n), optional
+        The exact position and velocity at ``breaks[-1]`` (keyword only): what
+        :meth:`sample` returns there, and the position held after it. The polynomials reach
+        the end only to rounding: a rest-to-rest quintic ended with velocities of about
+        1e-15 of either sign, and ``sign(qd)`` switched the Coulomb friction of
+        :meth:`~robotik.robots.SerialRobot.inverse_dynamics` (and the drive sizing) at the
+        last sample. Every profile of :mod:`robotik.trajectories` passes its end condition
+        (its goal and, at rest, a velocity of exactly 0). Must agree with the last segment's
+        end to 1e-8 (relative); default: the last segment's values at its end.
 
     Attributes
     ----------
@@ -130,6 +145,7 @@ class JointTrajectory:
     coefficients: FloatArray
     dt: float = 1e-3
     name: str = field(default="")
+    end: FloatArray | None = field(default=None, kw_only=True)
 
     def __post_init__(self) -> None:
         b = check_array(self.breaks, "breaks", (None,), batch=False)
@@ -146,6 +162,52 @@ class JointTrajectory:
         object.__setattr__(self, "coefficients", _read_only(c))
         object.__setattr__(self, "dt", dt)
         self._check_continuity()
+        if self.end is not None:
+            object.__setattr__(self, "end", _read_only(self._checked_end(self.end)))
+
+    def _checked_end(self, end: ArrayLike) -> FloatArray:
+        """``end`` as a (2, n) array that agrees with the last segment's end values."""
+        e = check_array(end, "end")
+        n = self.n_joints
+        if e.shape != (2, n):
+            raise ValueError(f"Expected end (position and velocity at the end) with shape "
+                             f"(2, {n}), got shape {e.shape}")
+        poly, terms = self._polynomial_end(), self._polynomial_end(magnitude=True)
+        for r, what in enumerate(("position", "velocity")):
+            # relative to the terms' size, the scale of the polynomial's own rounding
+            gap = np.abs(e[r] - poly[r])
+            if gap.max() > 1e-8 * (1.0 + float(terms[r].max())):
+                j = int(np.argmax(gap))
+                raise ValueError(f"Expected end to agree with the trajectory's {what} at "
+                                 f"t = {self.breaks[-1]:.6g} s, got {e[r, j]:.6g} for joint "
+                                 f"{j + 1} where the polynomial ends at {poly[r, j]:.6g}")
+        return e
+
+    @cached_property
+    def end_state(self) -> FloatArray:
+        """Position and velocity at ``breaks[-1]``, shape (2, n): :attr:`end` where given,
+        else the last segment's values at its end (read-only).
+
+        Examples
+        --------
+        >>> from robotik.trajectories import quintic
+        >>> quintic(0.0, 1.0, 2.0).end_state.tolist()   # exactly the goal, at rest
+        [[1.0], [0.0]]
+        """
+        out = self.end if self.end is not None else _read_only(self._polynomial_end())
+        return out
+
+    def _polynomial_end(self, magnitude: bool = False) -> FloatArray:
+        """Position and velocity of the last segment of positive length at its end, (2, n)
+        (with ``magnitude``: the sums of the terms' magnitudes instead)."""
+        i = self._last
+        h = float(self.breaks[-1] - self.breaks[i])
+        out = np.zeros((2, self.n_joints))
+        for r in range(2):
+            c = self._derivatives[r][i]
+            if c.shape[0]:
+                out[r] = h ** np.arange(c.shape[0]) @ (np.abs(c) if magnitude else c)
+        return out
 
     def _check_continuity(self) -> None:
         if self.n_segments < 2:
@@ -173,7 +235,7 @@ class JointTrajectory:
         """Pickle and copy through the constructor: its checks run again and the copy's
         arrays are read-only too (numpy's own pickling made them writable, and a mutated
         ``breaks`` disagreed with the cached grid and segment lookups)."""
-        return (type(self), (self.breaks, self.coefficients, self.dt, self.name))
+        return (_rebuild, (self.breaks, self.coefficients, self.dt, self.name, self.end))
 
     # ------------------------------------------------------------------ properties
     @property
@@ -331,11 +393,16 @@ class JointTrajectory:
         for _ in range(self.degree):
             powers.append(powers[-1] * tau)
         n = self.n_joints
+        end = self.end
         if outside:
-            return np.array(powers) @ self._derivatives[0][i], np.zeros(n), np.zeros(n)
+            q = end[0].copy() if end is not None and t > breaks[0] else (
+                np.array(powers) @ self._derivatives[0][i])
+            return q, np.zeros(n), np.zeros(n)
         # q, qd and qdd in one product: (d + 1) powers times the segment's stacked
         # coefficients [c0 | c1 | c2] (the derivatives' missing top powers are zero rows)
         out = np.array(powers) @ self._stacked[i]
+        if end is not None and t >= breaks[-1]:  # the exact end (the sum has rounding)
+            out[:2 * n] = end.ravel()
         return out[:n], out[n:2 * n], out[2 * n:]
 
     @cached_property
@@ -368,6 +435,7 @@ class JointTrajectory:
         d = self.degree
         if m < 8 * self.n_segments:  # few times on many segments: gather, no segment loop
             out = self._gathered(tc, orders)
+            self._exact_end(tc, out)
             if order is not None:
                 for r in range(orders + 1):
                     res = np.empty_like(out[r])
@@ -393,12 +461,22 @@ class JointTrajectory:
                         out[r][a:z] = 0.0
                     else:
                         np.matmul(V[:rows].T, coefs[r][i], out=out[r][a:z])
+        self._exact_end(tc, out)
         if order is not None:
             for r in range(orders + 1):
                 res = np.empty_like(out[r])
                 res[order] = out[r]
                 out[r] = res
         return self._hold(t, out)
+
+    def _exact_end(self, tc: FloatArray, out: list[FloatArray]) -> None:
+        """Write :attr:`end` into the samples at the end time (``tc`` sorted and clipped)."""
+        if self.end is None:
+            return
+        k = int(np.searchsorted(tc, self.breaks[-1], side="left"))
+        if k < tc.size:
+            for r in range(min(2, len(out))):
+                out[r][k:] = self.end[r]
 
     def _hold(self, t: FloatArray, out: list[FloatArray]) -> list[FloatArray]:
         """Zero derivatives outside the time span (the trajectory rests there)."""
@@ -435,7 +513,8 @@ class JointTrajectory:
         >>> quintic(0.0, 1.0, 2.0).resample(0.5).t
         array([0. , 0.5, 1. , 1.5, 2. ])
         """
-        return JointTrajectory(self.breaks, self.coefficients, dt=dt, name=self.name)
+        return JointTrajectory(self.breaks, self.coefficients, dt=dt, name=self.name,
+                               end=self.end)
 
     def then(self, other: JointTrajectory) -> JointTrajectory:
         """This trajectory followed by ``other`` (see :func:`concatenate`)."""
@@ -543,4 +622,5 @@ def concatenate(*trajectories: JointTrajectory) -> JointTrajectory:
             breaks.append(tr.breaks[1:] + shift)
     return JointTrajectory(np.concatenate(breaks), np.concatenate(coefs),
                            dt=trajectories[0].dt, name="+".join(
-                               dict.fromkeys(tr.name for tr in trajectories if tr.name)))
+                               dict.fromkeys(tr.name for tr in trajectories if tr.name)),
+                           end=trajectories[-1].end)

@@ -357,7 +357,8 @@ def via_points(points: ArrayLike, *, v_max: ArrayLike, a_max: ArrayLike,
     breaks.append(t_pts[-1] + tb[-1] / 2)
     # a segment that T_k = (t_b,k + t_b,k+1)/2 leaves without length can end an ulp before
     # it starts (rounding of the sums above): it has length zero
-    return JointTrajectory(np.maximum.accumulate(breaks), np.array(coefs), name="via points")
+    return JointTrajectory(np.maximum.accumulate(breaks), np.array(coefs), name="via points",
+                           end=np.stack([P[-1], np.zeros(n)]))
 
 
 def spline(times: ArrayLike, points: ArrayLike, *,
@@ -417,4 +418,6 @@ def spline(times: ArrayLike, points: ArrayLike, *,
                          f"rounding), got {P[0].tolist()} and {P[-1].tolist()}")
     cs = CubicSpline(t, P, axis=0, bc_type=bc_type)
     coefficients = np.transpose(cs.c[::-1], (1, 0, 2))  # (m - 1, 4, n), ascending powers
-    return JointTrajectory(t, coefficients, name=f"{bc_type} spline")
+    # the end: the last point, and for a clamped spline a velocity of exactly 0
+    end = np.stack([P[-1], np.zeros(P.shape[1]) if bc_type == "clamped" else cs(t[-1], 1)])
+    return JointTrajectory(t, coefficients, name=f"{bc_type} spline", end=end)
