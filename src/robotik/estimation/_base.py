@@ -277,6 +277,17 @@ class FilterBase:
         """
         return self._run(zs, us, {})
 
+    def _predict_step(self, u: Any, models: dict[str, FloatArray]) -> Prediction:
+        """One prediction of ``_run`` with this step's checked models (filters that take
+        models for each step override it)."""
+        raise TypeError(f"{type(self).__name__}.run takes no models for each step")
+
+    def _correct_step(self, z: ArrayLike | None, models: dict[str, FloatArray]
+                      ) -> Correction:
+        """One correction of ``_run`` with this step's checked models (see
+        :meth:`_predict_step`)."""
+        raise TypeError(f"{type(self).__name__}.run takes no models for each step")
+
     def _run(self, zs: ArrayLike | Sequence[ArrayLike | None], us: ArrayLike | Sequence[Any] | None,
              models: dict[str, Any]) -> FilterRun:
         """:meth:`run` with models for each step: ``models`` maps a keyword of ``predict``
@@ -291,12 +302,13 @@ class FilterBase:
                 raise ValueError(f"Expected {name}s with {T} steps like zs, got shape {M.shape}")
         before = {k: M for k, M in models.items() if k in ("A", "Q", "B")}
         after = {k: M for k, M in models.items() if k in ("H", "R")}
-        predict, correct = cast(Any, self.predict), cast(Any, self.correct)
         rows = []
         for k in range(T):
             u = None if inputs is None else inputs[k]
-            xp, Pp = predict(u, **{a: M[k] for a, M in before.items()}) if before else predict(u)
-            c = correct(Z[k], **{a: M[k] for a, M in after.items()}) if after else correct(Z[k])
+            xp, Pp = (self._predict_step(u, {a: M[k] for a, M in before.items()}) if before
+                      else self.predict(u))
+            c = (self._correct_step(Z[k], {a: M[k] for a, M in after.items()}) if after
+                 else self.correct(Z[k]))
             rows.append((xp, Pp, c.x, c.P, c.K, c.y, c.S))
         xp_, Pp_, x_, P_, K_, y_, S_ = (np.stack(col) for col in zip(*rows, strict=True))
         return FilterRun(xp_, Pp_, x_, P_, K_, y_, S_, skipped=np.all(np.isnan(Z), axis=-1))

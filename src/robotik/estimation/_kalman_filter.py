@@ -297,11 +297,17 @@ class KalmanFilter(FilterBase):
             # (a stack would grow x alone, as in correct)
             if given is not None and M is not None and M.shape[:-2] != batch:
                 check_batch(M.shape, batch, name, core=2)
-        Bu = self._Bu(u, B_)
-        if u is None and B is not None:
+        return self._predict_checked(u, A_, Q_, B_, B is not None)
+
+    def _predict_checked(self, u: ArrayLike | None, A: FloatArray, Q: FloatArray,
+                         B: FloatArray | None, b_given: bool) -> Prediction:
+        """The prediction with models already checked (``_predict_with``, or ``run``, which
+        checks each model once for all steps)."""
+        Bu = self._Bu(u, B)
+        if u is None and b_given:
             raise ValueError("Expected a control input u with the B of this step, got "
                              "u=None (omit B for a step without input)")
-        x, P = predict_kernel(self._x, self._P, A_, Q_, Bu)
+        x, P = predict_kernel(self._x, self._P, A, Q, Bu)
         self._x, self._P = x, P
         self.history.append(FilterStep("predict", x, P))
         return Prediction(x, P)
@@ -350,10 +356,7 @@ class KalmanFilter(FilterBase):
             for name, M in (("H", H_), ("R", R_)):  # (a stack would grow x alone)
                 if M.shape[:-2] != batch:
                     check_batch(M.shape, batch, name, core=2)
-            z_ = measurement_or_nan(z, m, self._x.shape[:-1])
-            result = correct_kernel(self._x, self._P, z_, H_, R_)
-            self._record_correction(result, z_)
-            return result
+            return self._correct_checked(z, H_, R_)
         complete = self._complete_measurement(z)
         if complete is not None:  # the common case, kept lean: nothing is missing
             Hx = self._H.dot(self._x) if self._x.ndim == 1 else mv(self._H, self._x)
@@ -367,6 +370,28 @@ class KalmanFilter(FilterBase):
                                 self._HH, self._joseph)
         self._record_correction(result, z_)
         return result
+
+    def _correct_checked(self, z: ArrayLike | None, H: FloatArray, R: FloatArray
+                         ) -> Correction:
+        """The correction with a sensor already checked (``correct(H=, R=)`` or ``run``)."""
+        z_ = measurement_or_nan(z, H.shape[-2], self._x.shape[:-1])
+        result = correct_kernel(self._x, self._P, z_, H, R)
+        self._record_correction(result, z_)
+        return result
+
+    def _predict_step(self, u: Any, models: dict[str, FloatArray]) -> Prediction:
+        """One prediction of :meth:`run` with this step's slices of the checked models."""
+        A, Q, B = models.get("A"), models.get("Q"), models.get("B")
+        return self._predict_checked(u, self._A if A is None else A,
+                                     self._Q if Q is None else Q,
+                                     self._B if B is None else B, B is not None)
+
+    def _correct_step(self, z: ArrayLike | None, models: dict[str, FloatArray]
+                      ) -> Correction:
+        """One correction of :meth:`run` with this step's slices of the checked models."""
+        H, R = models.get("H"), models.get("R")
+        return self._correct_checked(z, self._H if H is None else H,
+                                     self._R if R is None else R)
 
     def run(
         self,
