@@ -33,10 +33,10 @@ from robotik.plotting._robot import (
     link_frames_of,
     update_robot,
 )
-from robotik.plotting._signals import _check_time
 from robotik.plotting._style import (
     axes_2d,
     axes_3d,
+    check_time,
     include_points,
     label_axes,
     outside_legend,
@@ -172,7 +172,7 @@ def _check_interval(interval: float) -> float:
 def _time_stamps(t: ArrayLike | None, k: int) -> FloatArray | None:
     if t is None:
         return None
-    ta = _check_time(t)  # (finite, non-decreasing)
+    ta = check_time(t)  # (finite, non-decreasing)
     if ta.shape[0] != k:
         raise ValueError(f"Expected t with {k} entries (one per frame), got {ta.shape[0]}")
     return ta

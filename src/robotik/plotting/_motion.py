@@ -13,8 +13,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from numpy.typing import NDArray
 
-from robotik.plotting._signals import _indices, _rows_of_axes
-from robotik.plotting._style import axes_2d, outside_legend
+from robotik.plotting._style import axes_2d, outside_legend, rows_of_axes, whole_indices
 
 __all__ = ["DriveReportArtists", "TrackingArtists", "plot_drive_report", "plot_tracking"]
 
@@ -62,7 +61,7 @@ class TrackingArtists:
 def _joints(joints: Sequence[int] | None, n: int) -> list[int]:
     if joints is None:
         return list(range(n))
-    out = _indices(joints, "joints", n)  # (a bool or 1.7 is no joint index)
+    out = whole_indices(joints, "joints", n)  # (a bool or 1.7 is no joint index)
     if not out:
         raise ValueError(f"Expected joints as indices in 0..{n - 1}, got {list(joints)}")
     return out
@@ -210,7 +209,7 @@ def plot_tracking(study: Any, *, joints: Sequence[int] | None = None,
     n = study.trajectory.n_joints
     rows = _joints(joints, n)
     # one 2-D axes per row (a single Axes for one joint), as in plot_trajectory
-    fig, ax_list = _rows_of_axes(ax, len(rows), (6.5, 1.2 + 1.8 * len(rows)))
+    fig, ax_list = rows_of_axes(ax, len(rows), (6.5, 1.2 + 1.8 * len(rows)))
     lines: dict[str, tuple[Line2D, ...]] = {}
     unit = getattr(study, "unit", lambda j: "mrad")  # mm for prismatic joints (x 1e3 both)
     for name, r in study.results.items():

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any, cast
+from typing import Any
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -14,8 +14,13 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from numpy.typing import ArrayLike, NDArray
 
-from robotik._validation import check_array, check_count, check_scalar
-from robotik.plotting._style import axes_2d, outside_legend
+from robotik._validation import check_array, check_scalar
+from robotik.plotting._style import (
+    check_time,
+    outside_legend,
+    rows_of_axes,
+    whole_indices,
+)
 
 __all__ = ["FilterArtists", "TrajectoryArtists", "plot_filter", "plot_trajectory"]
 
@@ -68,25 +73,7 @@ class FilterArtists:
     measurements: tuple[Line2D, ...]
 
 
-def _rows_of_axes(ax: Axes | Sequence[Axes] | None, rows: int, figsize: tuple[float, float],
-                  ) -> tuple[Figure, tuple[Axes, ...]]:
-    if ax is None:
-        fig, axs = plt.subplots(rows, 1, sharex=True, squeeze=False, figsize=figsize,
-                                layout="constrained")
-        return fig, tuple(axs[:, 0])
-    try:
-        axes = (ax,) if isinstance(ax, Axes) else tuple(ax)
-    except TypeError:  # (not a sequence)
-        raise ValueError(f"Expected ax to be {rows} matplotlib Axes (one per row), "
-                         f"got {type(ax).__name__}") from None
-    if len(axes) != rows or not all(isinstance(a, Axes) for a in axes):
-        raise ValueError(f"Expected ax to be {rows} matplotlib Axes (one per row), "
-                         f"got {len(axes)}")
-    for a in axes:
-        axes_2d(a)  # signals over time need 2-D axes: a clear error for a 3-D one
-    # the root figure (also for axes in a subfigure), which savefig and animations need
-    fig = cast(Figure, axes[0].get_figure(root=True))
-    return fig, axes
+
 
 
 def _time_series(x: ArrayLike, name: str, k: int, *, allow_nan: bool = False) -> FloatArray:
@@ -173,33 +160,10 @@ def _unit_scale(unit: str, prismatic: NDArray[np.bool_]) -> FloatArray | None:
     return np.where(prismatic, 1.0, factor)  # (the prismatic joints of a mixed robot: m)
 
 
-def _indices(values: Sequence[int], name: str, n: int) -> list[int]:
-    """Whole numbers in [0, n) (no bools, no 1.7 read as 1), e.g. state components.
-
-    Examples
-    --------
-    >>> _indices([0, 2.0], "states", 3)
-    [0, 2]
-    >>> _indices([0, 1.7], "states", 3)
-    Traceback (most recent call last):
-    ...
-    ValueError: Expected states in [0, 3) (whole numbers), got [0, 1.7]
-    """
-    items = list(values)
-    try:
-        out = [check_count(i, name, 0) for i in items]
-    except ValueError:
-        out = [-1]
-    if any(i >= n or i < 0 for i in out):
-        raise ValueError(f"Expected {name} in [0, {n}) (whole numbers), got {items}")
-    return out
 
 
-def _check_time(t: ArrayLike) -> FloatArray:
-    ta = check_array(t, "t", (None,), batch=False)
-    if ta.size and np.any(np.diff(ta) < 0):
-        raise ValueError("Expected t to be non-decreasing")
-    return ta
+
+
 
 
 def plot_trajectory(
@@ -291,7 +255,7 @@ def plot_trajectory(
         t, q = traj.t, traj.q
         qd = traj.qd if qd is None else qd
         qdd = traj.qdd if qdd is None else qdd
-    ta = _check_time(t)
+    ta = check_time(t)
     k = ta.shape[0]
     qa = _time_series(q, "q", k)
     n = qa.shape[1]
@@ -344,7 +308,7 @@ def plot_trajectory(
         rows.append(("dq/dt", qda, f"{unit}/s"))
     if qdda is not None:
         rows.append(("d²q/dt²", qdda, f"{unit}/s²"))
-    fig, axes = _rows_of_axes(ax, len(rows), (6.5, 1.2 + 2.0 * len(rows)))
+    fig, axes = rows_of_axes(ax, len(rows), (6.5, 1.2 + 2.0 * len(rows)))
     all_lines = []
     colors = plt.rcParams["axes.prop_cycle"].by_key().get("color", ["C0"])
     for a, (symbol, data, u) in zip(axes, rows, strict=True):
@@ -441,7 +405,7 @@ def plot_filter(
     5.1
     >>> plt.close("all")
     """
-    ta = _check_time(t)
+    ta = check_time(t)
     k = ta.shape[0]
     xe = _time_series(x_est, "x_est", k)
     m = xe.shape[1]
@@ -457,7 +421,7 @@ def plot_filter(
     ns = check_scalar(n_sigma, "n_sigma", positive=True)
     if error and xt is None:
         raise ValueError("Expected x_true for error=True")
-    idx = list(range(m)) if states is None else _indices(states, "states", m)
+    idx = list(range(m)) if states is None else whole_indices(states, "states", m)
     if not idx:
         raise ValueError(f"Expected states in [0, {m}), got {idx}")
     if isinstance(labels, str):
@@ -469,11 +433,11 @@ def plot_filter(
     za = _optional_series(z, "z", k, allow_nan=True)
     zi: list[int] = []
     if za is not None:
-        zi = list(range(za.shape[1])) if z_index is None else _indices(z_index, "z_index", m)
+        zi = list(range(za.shape[1])) if z_index is None else whole_indices(z_index, "z_index", m)
         if len(zi) != za.shape[1]:
             raise ValueError(f"Expected z_index with {za.shape[1]} entries in [0, {m}), "
                              f"got {zi}")
-    fig, axes = _rows_of_axes(ax, len(idx), (6.5, 1.0 + 1.8 * len(idx)))
+    fig, axes = rows_of_axes(ax, len(idx), (6.5, 1.0 + 1.8 * len(idx)))
     truth, est, bands, meas = [], [], [], []
     for a, i, name in zip(axes, idx, names, strict=True):
         half = ns * np.sqrt(var[:, i])

@@ -14,8 +14,9 @@ from typing import Any, cast
 import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.axes import Axes
+from matplotlib.figure import Figure
 from mpl_toolkits.mplot3d import Axes3D
-from numpy.typing import ArrayLike
+from numpy.typing import ArrayLike, NDArray
 
 from robotik._validation import check_array, check_count, check_scalar
 
@@ -25,13 +26,18 @@ __all__ = [
     "axes_3d",
     "check_alpha",
     "check_count",
+    "check_time",
     "finish_legend",
     "has_layout",
     "include_points",
     "label_axes",
     "outside_legend",
+    "rows_of_axes",
     "set_axes_equal",
+    "whole_indices",
 ]
+
+FloatArray = NDArray[np.float64]
 
 #: colours of a frame triad's x, y and z axes (red, green, blue)
 AXIS_COLORS: tuple[str, str, str] = ("#d62728", "#2ca02c", "#1f77b4")
@@ -193,3 +199,56 @@ def has_layout(ax: Axes) -> bool:
     """Whether the figure of ``ax`` has a layout engine (constrained or tight)."""
     fig = ax.get_figure(root=True)
     return fig is not None and fig.get_layout_engine() is not None
+
+
+def rows_of_axes(ax: Axes | Sequence[Axes] | None, rows: int, figsize: tuple[float, float],
+                 ) -> tuple[Figure, tuple[Axes, ...]]:
+    """The figure and ``rows`` 2-D axes stacked over a shared time axis: new ones, or the
+    caller's ``ax`` (checked: that many 2-D matplotlib Axes)."""
+    if ax is None:
+        fig, axs = plt.subplots(rows, 1, sharex=True, squeeze=False, figsize=figsize,
+                                layout="constrained")
+        return fig, tuple(axs[:, 0])
+    try:
+        axes = (ax,) if isinstance(ax, Axes) else tuple(ax)
+    except TypeError:  # (not a sequence)
+        raise ValueError(f"Expected ax to be {rows} matplotlib Axes (one per row), "
+                         f"got {type(ax).__name__}") from None
+    if len(axes) != rows or not all(isinstance(a, Axes) for a in axes):
+        raise ValueError(f"Expected ax to be {rows} matplotlib Axes (one per row), "
+                         f"got {len(axes)}")
+    for a in axes:
+        axes_2d(a)  # signals over time need 2-D axes: a clear error for a 3-D one
+    # the root figure (also for axes in a subfigure), which savefig and animations need
+    fig = cast(Figure, axes[0].get_figure(root=True))
+    return fig, axes
+
+
+def whole_indices(values: Sequence[int], name: str, n: int) -> list[int]:
+    """Whole numbers in [0, n) (no bools, no 1.7 read as 1), e.g. state components.
+
+    Examples
+    --------
+    >>> whole_indices([0, 2.0], "states", 3)
+    [0, 2]
+    >>> whole_indices([0, 1.7], "states", 3)
+    Traceback (most recent call last):
+    ...
+    ValueError: Expected states in [0, 3) (whole numbers), got [0, 1.7]
+    """
+    items = list(values)
+    try:
+        out = [check_count(i, name, 0) for i in items]
+    except ValueError:
+        out = [-1]
+    if any(i >= n or i < 0 for i in out):
+        raise ValueError(f"Expected {name} in [0, {n}) (whole numbers), got {items}")
+    return out
+
+
+def check_time(t: ArrayLike) -> FloatArray:
+    """Sample times ``t`` (s): 1-D, finite and non-decreasing."""
+    ta = check_array(t, "t", (None,), batch=False)
+    if ta.size and np.any(np.diff(ta) < 0):
+        raise ValueError("Expected t to be non-decreasing")
+    return ta
