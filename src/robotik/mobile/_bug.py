@@ -48,6 +48,11 @@ State = tuple[Cell, int]
 HEADINGS: tuple[Cell, ...] = ((0, 1), (1, 0), (0, -1), (-1, 0))
 
 
+#: the longest digital line (in steps): far beyond any map, and within memory (as a list
+#: of cell tuples it takes about 1 GB)
+_MAX_LINE = 10**7
+
+
 def digital_line(start: ArrayLike, goal: ArrayLike) -> np.ndarray:
     """The 4-connected cells along the straight line from ``start`` to ``goal``.
 
@@ -63,6 +68,13 @@ def digital_line(start: ArrayLike, goal: ArrayLike) -> np.ndarray:
         which the continuous segment between the cell centres crosses cell borders (row first
         at an exact corner), so every cell is touched by the segment.
 
+    Raises
+    ------
+    ValueError
+        For a start or goal that is not a cell of whole numbers, or cells more than
+        10^7 steps apart (the line would not fit in memory: ``(0, 0)`` to ``(0, 1e300)``
+        used to fill it until the process was killed).
+
     Examples
     --------
     >>> from robotik.mobile import digital_line
@@ -71,6 +83,11 @@ def digital_line(start: ArrayLike, goal: ArrayLike) -> np.ndarray:
     """
     r, c = check_integer_cell(start, "start")
     gr, gc = check_integer_cell(goal, "goal")
+    steps = abs(gr - r) + abs(gc - c)  # (Python ints: exact at any size)
+    if steps > _MAX_LINE:
+        raise ValueError(f"Expected start and goal at most {_MAX_LINE:.0e} steps apart (a line "
+                         f"of 4-connected cells), got {steps:.3g} steps from {(r, c)} to "
+                         f"{(gr, gc)}")
     return np.array(_line(r, c, gr, gc), dtype=np.int64)
 
 

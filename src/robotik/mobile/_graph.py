@@ -18,6 +18,7 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
+import sys
 from collections.abc import Callable, Hashable, Iterable, Mapping
 from typing import Any, TypeAlias
 
@@ -185,11 +186,64 @@ class CompressedGraph:
                                       return_predecessors=True)
         nodes = self.nodes
         dl = dist.tolist()
+        self.dist = dist  # (kept for overflowed and path_overflow)
         # (an unreachable node has no predecessor; scipy before 1.16 names the node before it
         # on an edge of infinite weight)
         prev = [None if p < 0 or d == math.inf else nodes[p]
                 for p, d in zip(pred.tolist(), dl, strict=True)]
         return dict(zip(nodes, dl, strict=True)), dict(zip(nodes, prev, strict=True))
+
+    def overflowed(self) -> int | None:
+        """The first node (index) whose cost overflowed in the last :meth:`shortest`, or None.
+
+        Its distance is ``inf`` although an edge of finite weight leads to it from a node of
+        finite distance: the sum rounded to ``inf`` (weights near 1e308), so the node is
+        reachable and scipy merely could not represent its cost. Looked at only when some
+        distance is ``inf``: one vectorized pass over the edges picks those into such nodes,
+        and only their tails are looked up.
+        """
+        dist = self.dist
+        if not dist.max(initial=0.0) == math.inf:
+            return None
+        m = self.matrix
+        into = np.flatnonzero(np.isinf(dist)[m.indices])  # edges into an inf-distance node
+        tails = np.searchsorted(m.indptr, into, side="right") - 1
+        hit = np.isfinite(dist[tails]) & np.isfinite(m.data[into])
+        return int(m.indices[into[hit]].min()) if hit.any() else None
+
+    def path_overflow(self, source: Hashable, target: Hashable) -> int | None:
+        """The node (index) where the cost of a path source -> target overflowed, or None.
+
+        For a ``target`` at distance ``inf`` after :meth:`shortest` from ``source``: None if
+        no edge path of finite weights leads there (not connected), else the first node on
+        such a path whose distance is ``inf`` (its cost overflowed float64).
+        """
+        if self.overflowed() is None:
+            return None
+        from scipy.sparse import csr_matrix
+        from scipy.sparse.csgraph import breadth_first_order
+
+        m = self.matrix
+        finite = csr_matrix((np.isfinite(m.data).astype(np.float64), m.indices, m.indptr),
+                            shape=m.shape)
+        finite.eliminate_zeros()  # (an edge of weight inf is no edge)
+        s, t = self.index[source], self.index[target]
+        order, pred = breadth_first_order(finite, s, directed=True, return_predecessors=True)
+        if t not in set(order.tolist()):
+            return None
+        walk = [t]
+        while walk[-1] != s:
+            walk.append(int(pred[walk[-1]]))
+        return next(v for v in reversed(walk) if math.isinf(self.dist[v]))
+
+
+def overflow_error(source: Hashable, node: Hashable) -> ValueError:
+    """The error for a reachable node whose path cost overflows float64."""
+    return ValueError(
+        f"Expected graph edge weights whose path sums fit in float64: the cost of the "
+        f"shortest path from source {source!r} to node {node!r} overflows to inf (above "
+        f"{sys.float_info.max:.4g}); scale the weights down"
+    )
 
 
 def check_node(succ: Graph, node: Any, name: str) -> None:
@@ -294,7 +348,10 @@ def dijkstra(graph: Any, source: Hashable, *, weight: Weight = "weight",
     ------
     ValueError
         A negative, NaN or non-numeric weight on any edge (text; weights that are all
-        bools), or a source that is not in the graph.
+        bools), a source that is not in the graph, or finite weights whose sum along a
+        shortest path overflows float64 (two edges of 1e308 in a row): the node is
+        reachable, but its distance is not representable (networkx returns ``inf`` for it,
+        which here would read as "unreachable"). The message names the node.
     TypeError
         A ``weight`` that is neither an attribute name nor callable.
 
@@ -333,7 +390,12 @@ def dijkstra(graph: Any, source: Hashable, *, weight: Weight = "weight",
     """
     succ, wf = successors(graph, weight)
     check_node(succ, source, "source")
-    return CompressedGraph(succ, wf).shortest(source)
+    compressed = CompressedGraph(succ, wf)
+    result = compressed.shortest(source)
+    bad = compressed.overflowed()
+    if bad is not None:
+        raise overflow_error(source, compressed.nodes[bad])
+    return result
 
 
 def _walk_back(prev: Mapping[Hashable, Hashable | None], source: Hashable,
@@ -367,7 +429,9 @@ def shortest_path(graph: Any, source: Hashable, target: Hashable, *,
     NoPathFoundError
         If ``target`` cannot be reached from ``source``.
     ValueError
-        Negative weights, or source or target not in the graph.
+        Negative weights, source or target not in the graph, or a reachable ``target``
+        whose path cost overflows float64 (finite weights near 1e308; the message names
+        the node where the sum became ``inf``).
     TypeError
         A ``weight`` that is neither an attribute name nor callable.
 
@@ -380,10 +444,46 @@ def shortest_path(graph: Any, source: Hashable, target: Hashable, *,
     succ, wf = successors(graph, weight)
     for node, name in ((target, "target"), (source, "source")):
         check_node(succ, node, name)
-    dist, prev = CompressedGraph(succ, wf).shortest(source)
+    compressed = CompressedGraph(succ, wf)
+    dist, prev = compressed.shortest(source)
     if math.isinf(dist[target]):
+        bad = compressed.path_overflow(source, target)
+        if bad is not None:
+            raise overflow_error(source, compressed.nodes[bad])
         raise NoPathFoundError(f"No path from {source!r} to {target!r}: not connected")
     return _walk_back(prev, source, target)
+
+
+def search_overflow(succ: Graph, wf: WeightFunction | None, settled: Mapping[Hashable, float],
+                    target: Hashable) -> Hashable | None:
+    """After a :func:`search` that exhausted its heap without settling ``target``: the node
+    where the cost of a path to it overflowed float64, or None if it is not connected.
+
+    Every node the search reached is settled then, so an edge of finite weight from a
+    settled node to one that is not is an overflow (``g + w`` rounded to ``inf``, which is
+    never below the ``inf`` of an unreached node). ``target`` is reachable when it is
+    reached from such a node over edges of finite weight (a breadth-first search, run only
+    on this failure path; the search loop itself checks nothing).
+    """
+    def finite_edges(u: Hashable) -> list[Hashable]:
+        nbrs = succ.get(u, _NO_EDGES)
+        edges = nbrs.items() if wf is None else weighted_edges(nbrs, wf, u)
+        return [v for v, w in edges if w < math.inf]
+
+    origin: dict[Hashable, Hashable] = {}  # unsettled node -> the overflowed node it hangs on
+    for u in settled:
+        for v in finite_edges(u):
+            if v not in settled:
+                origin.setdefault(v, v)
+    queue = list(origin)
+    for u in queue:  # (grows while it is walked: breadth first)
+        if u == target:
+            return origin[u]
+        for v in finite_edges(u):
+            if v not in origin and v not in settled:
+                origin[v] = origin[u]
+                queue.append(v)
+    return None
 
 
 def astar_search(succ: Graph, wf: WeightFunction | None, source: Hashable,
@@ -405,6 +505,9 @@ def astar_search(succ: Graph, wf: WeightFunction | None, source: Hashable,
 
     settled, prev, expanded = search(succ, wf, source, target, h)
     if target not in settled:
+        bad = search_overflow(succ, wf, settled, target)
+        if bad is not None:
+            raise overflow_error(source, bad)
         raise NoPathFoundError(f"No path from {source!r} to {target!r}: not connected")
     return _walk_back(prev, source, target), settled[target], expanded + 1
 
@@ -439,7 +542,8 @@ def astar(graph: Any, source: Hashable, target: Hashable,
         off the part of the graph it explores), source or target not in the graph, or a
         heuristic value that is NaN, ``-inf`` (``g + h`` would be ``-inf`` for every node,
         so the search would no longer be ordered by cost) or not a number (text such as
-        ``"3"``, None).
+        ``"3"``, None); or a reachable ``target`` whose path cost overflows float64, as
+        for :func:`shortest_path`.
     TypeError
         A ``weight`` that is neither an attribute name nor callable.
 

@@ -446,24 +446,34 @@ class OccupancyGrid:
         Returns
         -------
         ndarray of bool, shape (...)
-            False outside the map and for points on the border of an occupied cell.
+            False outside the map (however far: ``[0, 1e300]`` too) and for points on the
+            border of an occupied cell.
+
+        Raises
+        ------
+        ValueError
+            A position with NaN or inf entries, or of the wrong shape.
 
         Examples
         --------
         >>> grid = OccupancyGrid.from_ascii("..\\n#.")
         >>> grid.is_free([[0.0, 1.0], [0.0, 0.5], [1.0, 0.0]])
         array([ True, False,  True])
+        >>> grid.is_free([0.0, 1e300])
+        array(False)
         """
         p = check_array(positions, "positions", (2,))
-        lo = np.ceil(p - 0.5).astype(np.int64)
-        hi = np.floor(p + 0.5).astype(np.int64)
+        lo = np.ceil(p - 0.5)
+        hi = np.floor(p + 0.5)
         n_rows, n_cols = self.shape
         inside = (lo[..., 0] >= 0) & (hi[..., 0] < n_rows)
         inside &= (lo[..., 1] >= 0) & (hi[..., 1] < n_cols)
-        r_lo = np.clip(lo[..., 0], 0, n_rows - 1)
-        r_hi = np.clip(hi[..., 0], 0, n_rows - 1)
-        c_lo = np.clip(lo[..., 1], 0, n_cols - 1)
-        c_hi = np.clip(hi[..., 1], 0, n_cols - 1)
+        # clipped before the cast: a position beyond the int64 range (1e300) is outside, with
+        # no wrap-round and no RuntimeWarning from the cast
+        r_lo = np.clip(lo[..., 0], 0, n_rows - 1).astype(np.int64)
+        r_hi = np.clip(hi[..., 0], 0, n_rows - 1).astype(np.int64)
+        c_lo = np.clip(lo[..., 1], 0, n_cols - 1).astype(np.int64)
+        c_hi = np.clip(hi[..., 1], 0, n_cols - 1).astype(np.int64)
         occ = self.occupied
         hit = occ[r_lo, c_lo] | occ[r_lo, c_hi] | occ[r_hi, c_lo] | occ[r_hi, c_hi]
         return np.asarray(inside & ~hit)
@@ -484,6 +494,12 @@ class OccupancyGrid:
         ndarray of int64, shape (k, 2)
             The cells ``(row, col)``, k >= 1.
 
+        Raises
+        ------
+        ValueError
+            An end point with NaN or inf entries, or one 2^62 cells or more from cell
+            ``(0, 0)`` (its cell index would not fit in int64).
+
         Examples
         --------
         >>> grid = OccupancyGrid(np.zeros((3, 3), bool))
@@ -495,6 +511,10 @@ class OccupancyGrid:
         """
         p0 = check_array(start, "start", (2,), batch=False)[None]
         p1 = check_array(end, "end", (2,), batch=False)[None]
+        for p, name in ((p0, "start"), (p1, "end")):
+            if not (np.abs(p) < 2.0**62).all():  # int64 would wrap round (1e300 -> -2^63)
+                raise ValueError(f"Expected {name} whose cells fit in int64 (|row| and |col| "
+                                 f"below 2^62), got {p[0].tolist()}")
         _, rows, cols = supercover(p0, p1)
         return np.stack([rows, cols], axis=-1)
 
