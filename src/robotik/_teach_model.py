@@ -74,7 +74,8 @@ class TeachModel:
     scale : ndarray, shape (k,)
         Display value per SI value (``180 / pi`` or ``1000``).
     lower, upper : ndarray, shape (k,)
-        Slider ranges (SI): the joint limits (unlimited revolute joints: +-180 deg), or a
+        Slider ranges (SI): the joint limits (unlimited revolute joints: +-180 deg; an
+        open end one such span past a finite other end beyond it), or a
         box around the parallel robot's workspace (Delta: the bounds each arm's reach sets
         on x and y, ``-(upper_arm + forearm) <= z <= 0``).
     limits : tuple of ndarray
@@ -248,8 +249,10 @@ def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
     reach = float(np.linalg.norm(chain.placements[:, :3, 3], axis=1).sum()
                   + np.linalg.norm(chain.flange[:3, 3]) + np.linalg.norm(chain.tool[:3, 3]))
     span = np.where(prismatic, max(reach, 0.1), math.pi)
-    lower = np.where(np.isfinite(lo), lo, -span)
-    upper = np.where(np.isfinite(hi), hi, span)
+    # an open end: +-span, or one span beyond a finite other end that lies past it (a joint
+    # limited to q <= -4 rad alone would get the inverted range -pi..-4 otherwise)
+    lower = np.where(np.isfinite(lo), lo, np.minimum(-span, hi - span))
+    upper = np.where(np.isfinite(hi), hi, np.maximum(span, lo + span))
     names = tuple(getattr(robot, "joint_names", ()) or (f"q{i + 1}" for i in range(n)))
     zero = np.clip(np.zeros(n), lower, upper)
     home = zero if q is None else check_array(q, "q", (n,), batch=False, what="joint values")
@@ -260,7 +263,10 @@ def _serial_model(robot: Any, q: ArrayLike | None) -> TeachModel:
         out = _pose_readout(np.asarray(forward_kinematics(chain, x), dtype=float))
         out["confdata"] = (tuple(int(c) for c in confdata_from_joints(opw, x))
                            if opw is not None else None)
-        out["manipulability"] = float(manipulability(jacobian(chain, x)))
+        J = jacobian(chain, x)  # world frame, as the planar task directions
+        # a planar arm: of its task Jacobian, as the singularity (the 6 x 2 Jacobian of a
+        # stretched 2R arm keeps w > 0, the 6 x 4 one of a 4R arm has w = 0 everywhere)
+        out["manipulability"] = float(manipulability(J if task is None else task @ J))
         # tol 1: every kind with its measure
         found = singularities(robot, x, tol=1.0, task=task)
         out["singularity"] = _nearest({s.kind: s.measure for s in found})
@@ -419,8 +425,9 @@ def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
           ``gimbal_lock`` True where only alpha + gamma is determined;
         - ``confdata``: ``(cf1, cf4, cf6, cfx)`` (ABB, :func:`~robotik.kinematics.
           confdata_from_joints`) for an arm with OPW parameters, else None;
-        - ``manipulability``: Yoshikawa's ``sqrt(det(J J^T))`` of the world Jacobian (Delta:
-          of ``p_dot = J theta_dot``; Stewart: None, see the singularity);
+        - ``manipulability``: Yoshikawa's ``sqrt(det(J J^T))`` of the world Jacobian (a
+          planar arm: of its task Jacobian ``S J``, see the notes; Delta: of ``p_dot = J
+          theta_dot``; Stewart: None, see the singularity);
         - ``singularity``: the nearest singularity, a dict with ``kind``, ``measure`` (0 on
           the singular set) and ``near`` (``measure < NEAR_SINGULARITY``);
         - ``within_limits`` (k,): per slider, whether it is inside its limits;
@@ -449,7 +456,9 @@ def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
     or more: a 2R arm on its TCP position (singular when stretched, ``det J_xy = l1 l2 sin
     q2``, which the full 6 x 2 Jacobian never shows, its angular row keeping rank 2), a 3R
     arm on ``(x, y, phi)`` (the full Jacobian gives the same singular values), a 4R arm on
-    ``(x, y, phi)`` too (its full 6 x 4 Jacobian has rank 3 < 4 everywhere). Delta robot:
+    ``(x, y, phi)`` too (its full 6 x 4 Jacobian has rank 3 < 4 everywhere). The
+    manipulability of a planar arm is that of the same task Jacobian ``S J`` (2R: ``l1 l2
+    |sin q2|``, 0 when stretched). Delta robot:
     the normalised determinants of its two Jacobian factors (type I and II). Stewart
     platform: ``1 / kappa``, the inverse condition number of its dimensionless Jacobian.
 
@@ -474,6 +483,8 @@ def teach_model(robot: Any, q: ArrayLike | None = None) -> TeachModel:
     ('rank', 0.0, True)
     >>> round(arm.readout([0.3, np.pi / 2])["singularity"]["measure"], 4)  # sigma2 / sigma1
     0.382
+    >>> round(arm.readout([0.3, np.pi / 2])["manipulability"], 12)  # l1 l2 |sin q2|
+    0.5
     """
     if callable(getattr(robot, "elbows", None)):
         return _delta_model(robot, q)
