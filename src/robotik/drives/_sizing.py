@@ -148,7 +148,12 @@ class Drive:
     term :math:`|\\tau| / (i \\eta) \\ge |\\tau| / i`); while the load drives, the friction
     in the gear holds part of the load and the motor brakes less
     (:math:`|\\tau| \\eta / i \\le |\\tau| / i`). At rest (:math:`\\dot q = 0`) a holding
-    torque counts as motoring (the safe side).
+    torque counts as motoring (the safe side). That includes the first and last samples of
+    a profile, which start and end at rest exactly: where a move lowers a load, its last
+    sample carries the braking deceleration as motoring torque without the Coulomb friction
+    that helped brake, above the samples before it (``examples/dynamics_drive_sizing.py``'s
+    axis lowered 0.4 m by the same trapezoid, the "medium" motor, eta = 0.9: 0.28 N m at the
+    last sample, at most 0.21 N m at every other and to hold the load after the stop).
 
     Examples
     --------
@@ -247,14 +252,17 @@ class DriveReport:
 
     def table(self) -> str:
         """The report as a plain-text table, one row per joint."""
-        head = (f"{'joint':<8}{'motor':<12}{'peak M':>9}{'rated':>8}{'RMS M':>8}"
+        # the joint column as wide as the longest name (UR5's "shoulder_lift"), or every
+        # value of its row stood under the header of another column
+        w = max([8, *(len(name) + 1 for name in self.names)])
+        head = (f"{'joint':<{w}}{'motor':<12}{'peak M':>9}{'rated':>8}{'RMS M':>8}"
                 f"{'peak w':>9}{'P peak':>9}{'energy':>9}{'margin':>8}  result")
-        units = (f"{'':<8}{'':<12}{'(N m)':>9}{'(N m)':>8}{'(N m)':>8}{'(rad/s)':>9}"
+        units = (f"{'':<{w}}{'':<12}{'(N m)':>9}{'(N m)':>8}{'(N m)':>8}{'(rad/s)':>9}"
                  f"{'(W)':>9}{'(J)':>9}{'':>8}")
         rows = [head, units]
         for j, d in enumerate(self.drives):
             result = "ok" if self.ok[j] else f"FAILS ({self.limiting[j]})"
-            rows.append(f"{self.names[j]:<8}{d.motor.name[:11]:<12}"
+            rows.append(f"{self.names[j]:<{w}}{d.motor.name[:11]:<12}"
                         f"{self.peak_torque[j]:>9.3g}{d.motor.rated_torque:>8.3g}"
                         f"{self.rms_torque[j]:>8.3g}{self.peak_speed[j]:>9.4g}"
                         f"{self.peak_power[j]:>9.4g}{self.energy[j]:>9.4g}"
@@ -323,7 +331,8 @@ def joint_torques(system: Any, trajectory: Any, payload: Any = None,
     """t, qd, qdd and the inverse-dynamics torques of a motion on a robot or LinearDrive."""
     if isinstance(system, LinearDrive):
         if payload is not None:
-            raise ValueError("Expected payload=None for a LinearDrive (add it to mass)")
+            raise ValueError("Expected payload=None for a LinearDrive (add its mass to mass "
+                             "and, on an inclined or vertical axis, its weight to weight)")
         t, _, qd, qdd = _motion(trajectory, 1)
         return t, qd, qdd, system.force(acceleration=qdd, velocity=qd), ("axis",)
     n = getattr(system, "n_joints", None)
