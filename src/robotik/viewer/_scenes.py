@@ -189,12 +189,16 @@ class DeltaScene:
 
         r = self.robot
         rad = 0.02 * self.size
-        base = trimesh.creation.cylinder(radius=r.base_radius * 1.15, height=rad, sections=3)
+        # triangles with an edge across each arm (turned by 60 deg): the joints at
+        # base_radius (effector_radius) on the edges' middle lines, inside the plate (the
+        # inscribed radius is half the radius through the corners)
+        base = trimesh.creation.cylinder(radius=2.0 * 1.15 * r.base_radius, height=rad,
+                                         sections=3)
         base.apply_transform(_rz(math.pi / 3))
         server.scene.add_mesh_simple("/delta/base", base.vertices, base.faces,
                                      color=JOINT_COLOR)
-        plate = trimesh.creation.cylinder(radius=max(r.effector_radius * 1.3, rad), height=rad,
-                                          sections=3)
+        plate = trimesh.creation.cylinder(radius=2.0 * max(r.effector_radius * 1.3, rad),
+                                          height=rad, sections=3)
         plate.apply_transform(_rz(math.pi / 3))
         self.nodes["effector"] = server.scene.add_frame("/delta/effector", show_axes=False)
         server.scene.add_mesh_simple("/delta/effector/plate", plate.vertices, plate.faces,

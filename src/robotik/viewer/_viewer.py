@@ -47,6 +47,29 @@ def _trajectory(trajectory: Any, t: ArrayLike | None, n: int) -> tuple[FloatArra
     return ta, q
 
 
+def slider_range(lo: float, hi: float) -> tuple[float, float]:
+    """The ends of a slider on the 0.1 grid of its display units, inside ``[lo, hi]``.
+
+    Rounded inwards, so that neither end lies outside the joint limit (rounding a limit of
+    1 rad = 57.2958 deg to the nearest 0.1 gave 57.3 deg: the slider's end put the joint
+    past its limit); a range with no point of the grid inside keeps its exact ends.
+
+    Examples
+    --------
+    >>> slider_range(-57.29578, 57.29578)
+    (-57.2, 57.2)
+    >>> slider_range(-170.00000000000003, 170.00000000000003)   # rounding noise kept off
+    (-170.0, 170.0)
+    """
+    a, b = math.ceil(lo * 10.0 - 1e-9) / 10.0, math.floor(hi * 10.0 + 1e-9) / 10.0
+    return (a, b) if a <= b else (lo, hi)
+
+
+def _slider_value(value: float, lo: float, hi: float) -> float:
+    """A slider's value: ``value`` on the 0.1 grid, inside the slider's ends."""
+    return float(np.clip(round(float(np.clip(value, lo, hi)), 1), lo, hi))
+
+
 class Viewer:
     """A 3-D scene in the browser, served on ``127.0.0.1`` (built on viser).
 
@@ -155,9 +178,9 @@ class Viewer:
         m = self._model
         with s.gui.add_folder("Coordinates" if m.kind != "serial" else "Joints"):
             for i in range(m.n):
-                lo, hi = float(m.lower[i] * m.scale[i]), float(m.upper[i] * m.scale[i])
-                lo, hi = round(lo, 1), round(hi, 1)
-                value = round(float(np.clip(self._x[i] * m.scale[i], lo, hi)), 1)
+                lo, hi = slider_range(float(m.lower[i] * m.scale[i]),
+                                      float(m.upper[i] * m.scale[i]))
+                value = _slider_value(float(self._x[i] * m.scale[i]), lo, hi)
                 slider = s.gui.add_slider(f"{m.names[i]} ({m.units[i]})", min=lo, max=hi,
                                           step=0.1, initial_value=value)
                 slider.on_update(partial(self._on_slider, i))
@@ -277,8 +300,8 @@ class Viewer:
             if sliders:
                 m = self._model
                 for i, slider in enumerate(self.sliders):
-                    slider.value = round(float(np.clip(x[i] * m.scale[i], slider.min,
-                                                       slider.max)), 1)
+                    slider.value = _slider_value(float(x[i] * m.scale[i]), slider.min,
+                                                 slider.max)
             if gizmo and self._gizmo is not None:
                 self._place_gizmo(self._scene.tcp_pose(x))
         self.server.flush()
