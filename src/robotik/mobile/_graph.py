@@ -177,24 +177,33 @@ class CompressedGraph:
 
         self.matrix = csr_matrix((data, np.array(cols, dtype=np.int64), indptr), shape=(n, n))
 
-    def shortest(self, source: Hashable
+    def shortest(self, source: Hashable, target: Hashable | None = None
                  ) -> tuple[dict[Hashable, float], dict[Hashable, Hashable | None]]:
-        """Distances and predecessors from ``source`` (scipy's compiled Dijkstra)."""
+        """Distances and predecessors from ``source`` (scipy's compiled Dijkstra).
+
+        Raises the :func:`overflow_error` where a reachable node's cost overflowed float64:
+        any node, or with a ``target`` only one on the way to it (a target that is not
+        reached stays for the caller to report as not connected).
+        """
         from scipy.sparse.csgraph import dijkstra as csgraph_dijkstra
 
         dist, pred = csgraph_dijkstra(self.matrix, directed=True, indices=self.index[source],
                                       return_predecessors=True)
+        bad = (self.overflowed(dist) if target is None
+               else self.path_overflow(dist, source, target))
+        if bad is not None:
+            raise overflow_error(source, self.nodes[bad])
         nodes = self.nodes
         dl = dist.tolist()
-        self.dist = dist  # (kept for overflowed and path_overflow)
         # (an unreachable node has no predecessor; scipy before 1.16 names the node before it
         # on an edge of infinite weight)
         prev = [None if p < 0 or d == math.inf else nodes[p]
                 for p, d in zip(pred.tolist(), dl, strict=True)]
         return dict(zip(nodes, dl, strict=True)), dict(zip(nodes, prev, strict=True))
 
-    def overflowed(self) -> int | None:
-        """The first node (index) whose cost overflowed in the last :meth:`shortest`, or None.
+    def overflowed(self, dist: NDArray[np.float64]) -> int | None:
+        """The first node (index) whose cost overflowed in the distances ``dist`` from one
+        source, or None.
 
         Its distance is ``inf`` although an edge of finite weight leads to it from a node of
         finite distance: the sum rounded to ``inf`` (weights near 1e308), so the node is
@@ -202,7 +211,6 @@ class CompressedGraph:
         distance is ``inf``: one vectorized pass over the edges picks those into such nodes,
         and only their tails are looked up.
         """
-        dist = self.dist
         if not dist.max(initial=0.0) == math.inf:
             return None
         m = self.matrix
@@ -211,14 +219,15 @@ class CompressedGraph:
         hit = np.isfinite(dist[tails]) & np.isfinite(m.data[into])
         return int(m.indices[into[hit]].min()) if hit.any() else None
 
-    def path_overflow(self, source: Hashable, target: Hashable) -> int | None:
+    def path_overflow(self, dist: NDArray[np.float64], source: Hashable, target: Hashable
+                      ) -> int | None:
         """The node (index) where the cost of a path source -> target overflowed, or None.
 
-        For a ``target`` at distance ``inf`` after :meth:`shortest` from ``source``: None if
+        ``dist``: the distances from ``source``. None if ``target`` has a finite distance or
         no edge path of finite weights leads there (not connected), else the first node on
         such a path whose distance is ``inf`` (its cost overflowed float64).
         """
-        if self.overflowed() is None:
+        if not math.isinf(dist[self.index[target]]) or self.overflowed(dist) is None:
             return None
         from scipy.sparse import csr_matrix
         from scipy.sparse.csgraph import breadth_first_order
@@ -234,7 +243,7 @@ class CompressedGraph:
         walk = [t]
         while walk[-1] != s:
             walk.append(int(pred[walk[-1]]))
-        return next(v for v in reversed(walk) if math.isinf(self.dist[v]))
+        return next(v for v in reversed(walk) if math.isinf(dist[v]))
 
 
 def overflow_error(source: Hashable, node: Hashable) -> ValueError:
@@ -390,12 +399,7 @@ def dijkstra(graph: Any, source: Hashable, *, weight: Weight = "weight",
     """
     succ, wf = successors(graph, weight)
     check_node(succ, source, "source")
-    compressed = CompressedGraph(succ, wf)
-    result = compressed.shortest(source)
-    bad = compressed.overflowed()
-    if bad is not None:
-        raise overflow_error(source, compressed.nodes[bad])
-    return result
+    return CompressedGraph(succ, wf).shortest(source)
 
 
 def _walk_back(prev: Mapping[Hashable, Hashable | None], source: Hashable,
@@ -444,12 +448,8 @@ def shortest_path(graph: Any, source: Hashable, target: Hashable, *,
     succ, wf = successors(graph, weight)
     for node, name in ((target, "target"), (source, "source")):
         check_node(succ, node, name)
-    compressed = CompressedGraph(succ, wf)
-    dist, prev = compressed.shortest(source)
+    dist, prev = CompressedGraph(succ, wf).shortest(source, target)
     if math.isinf(dist[target]):
-        bad = compressed.path_overflow(source, target)
-        if bad is not None:
-            raise overflow_error(source, compressed.nodes[bad])
         raise NoPathFoundError(f"No path from {source!r} to {target!r}: not connected")
     return _walk_back(prev, source, target)
 
